@@ -1,0 +1,2 @@
+valvesph_find_itk()
+add_subdirectory(phantom)

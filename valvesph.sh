@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# valvesph set-up and entry point.
+#   ./valvesph.sh demo   install what is missing, build, run the built-in demo case
+#   ./valvesph.sh test   install what is missing, build, run the tests (nonzero on failure)
+#   ./valvesph.sh build  install what is missing and build
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+build="${VALVESPH_BUILD_DIR:-$root/build}"
+jobs="${VALVESPH_JOBS:-$(nproc)}"
+
+setup() {
+  bash "$root/scripts/install_deps.sh"
+  if [ ! -f "$build/CMakeCache.txt" ]; then
+    cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build.configure.log" 2>&1 || {
+      cat "$build.configure.log"; echo "valvesph: cmake configure failed" >&2; exit 1; }
+  fi
+  cmake --build "$build" -j "$jobs"
+}
+
+case "${1:-}" in
+  build)
+    setup
+    ;;
+  demo)
+    setup
+    out="${VALVESPH_DEMO_OUT:-$root/demo_out}"
+    if [ -x "$build/bin/valvesph" ]; then
+      "$build/bin/valvesph" demo --out "$out"
+    else
+      # The driver is not built yet: run the stages that exist (the phantom generator).
+      "$build/bin/valvesph-phantom" mitral --out "$out/phantoms"
+      "$build/bin/valvesph-phantom" aorta --out "$out/phantoms"
+      echo "valvesph: demo outputs in $out"
+    fi
+    ;;
+  test)
+    setup
+    ctest --test-dir "$build" --output-on-failure -LE bench -j "$jobs"
+    ;;
+  *)
+    echo "usage: ./valvesph.sh demo | test | build" >&2
+    exit 2
+    ;;
+esac
