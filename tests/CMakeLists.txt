@@ -16,7 +16,7 @@ function(valvesph_add_test)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir core segmentation particle_gen solver metrics reports pipelines integration
+foreach(dir core segmentation particle_gen solver structure metrics reports pipelines integration
             validation bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
