@@ -1,0 +1,131 @@
+#include "valvesph/pipelines/batch.hpp"
+
+#include <atomic>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/core/manifest.hpp"
+#include "valvesph/pipelines/process.hpp"
+#include "valvesph/pipelines/stages.hpp"
+
+namespace vsph::pipe {
+
+BatchResult run_batch(const fs::path& csv, const fs::path& out_root, const BatchOptions& opt,
+                      const Reporter& report) {
+  std::vector<CohortEntry> entries = read_cohort(csv);
+  if (opt.row > 0) {
+    VSPH_CHECK(opt.row <= static_cast<int>(entries.size()),
+               csv.string() << ": row " << opt.row << " requested, the cohort has "
+                            << entries.size() << " cases");
+    entries = {entries[opt.row - 1]};
+  }
+  VSPH_CHECK(opt.jobs >= 1, "--jobs: " << opt.jobs << " must be at least 1");
+  prepare_out_root(out_root);
+  require_stages(opt.run.bin_dir, opt.run.from, opt.run.to);
+
+  const int jobs = std::min<int>(opt.jobs, static_cast<int>(entries.size()));
+  RunOptions ro = opt.run;
+  ro.threads = threads_per_job(opt.total_threads, jobs);
+  ro.echo = {};
+  std::mutex mu;
+  Reporter locked = [&](const std::string& line) {
+    std::lock_guard<std::mutex> lock(mu);
+    report(line);
+  };
+  BatchResult res;
+  res.cases.resize(entries.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i; (i = next++) < entries.size();) {
+      try {
+        res.cases[i] = run_case(entries[i].case_file, out_root, ro, locked);
+      } catch (const std::exception& e) {
+        res.cases[i].case_file = entries[i].case_file;
+        res.cases[i].case_id = entries[i].case_id;
+        res.cases[i].error = e.what();
+        locked(entries[i].case_file.string() + ": FAILED: " + e.what());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  for (const auto& c : res.cases) {
+    if (c.failed())
+      ++res.failed;
+    else if (c.any_ran())
+      ++res.done;
+    else
+      ++res.skipped;
+  }
+  if (opt.cohort_tables && opt.run.to == stages().size() - 1)
+    res.cohort = cohort_tables(opt.run.bin_dir, out_root, res.cases, report);
+  return res;
+}
+
+std::string format_summary(const BatchResult& r) {
+  std::ostringstream os;
+  os << r.cases.size() << " cases: " << r.done << " done, " << r.skipped << " skipped, "
+     << r.failed << " failed\n";
+  for (const auto& c : r.cases) {
+    std::string name = c.case_id.empty() ? c.case_file.string() : c.case_id;
+    if (c.failed()) {
+      os << "  failed   " << name << ": " << c.error << "\n";
+      continue;
+    }
+    std::string ran;
+    for (const auto& s : c.stages)
+      if (s.outcome == "ran") ran += (ran.empty() ? "" : ", ") + s.stage;
+    os << (ran.empty() ? "  skipped  " : "  done     ") << name << ": "
+       << (ran.empty() ? "up to date" : "ran " + ran);
+    for (const auto& s : c.stages)
+      if (s.outcome == "not_available") os << "; " << s.stage << " and after not available";
+    os << "\n";
+  }
+  if (!r.cohort.empty()) os << "cohort tables: " << r.cohort << "\n";
+  return os.str();
+}
+
+std::string cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
+                          const std::vector<CaseOutcome>& cases, const Reporter& report) {
+  const StageInfo& rep = stages().back();
+  fs::path exe = stage_executable(bin_dir, rep);
+  if (exe.empty()) return "not made (" + rep.tool + " is not built)";
+  fs::path root = fs::absolute(out_root).lexically_normal();
+  fs::path help_log = root / ".report-help.txt";
+  ChildResult help = run_child({exe.string(), "--help"}, help_log);
+  std::string text;
+  {
+    std::ifstream in(help_log);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  fs::remove(help_log);
+  if (!help.ok() || text.find("--cohort") == std::string::npos)
+    return "not made (" + rep.tool + " offers no --cohort mode)";
+  std::vector<std::string> argv{exe.string(), "--cohort"};
+  int n = 0;
+  for (const auto& c : cases) {
+    if (c.case_dir.empty()) continue;
+    auto m = Manifest::read(c.case_dir / rep.name);
+    if (!m || m->status != "ok") continue;
+    argv.push_back("--in");
+    argv.push_back(c.case_dir.string());
+    ++n;
+  }
+  if (n == 0) return "not made (no case has a finished report)";
+  fs::path out = root / "cohort";
+  argv.push_back("--out");
+  argv.push_back(out.string());
+  ChildResult r = run_child(argv, root / "cohort.log");
+  if (!r.ok()) {
+    report("cohort: FAILED: " + r.error);
+    return "FAILED: " + r.error + " (log: " + (root / "cohort.log").string() + ")";
+  }
+  return std::to_string(n) + " cases -> " + out.string();
+}
+
+}  // namespace vsph::pipe

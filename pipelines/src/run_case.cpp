@@ -1,0 +1,209 @@
+#include "valvesph/pipelines/run_case.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <sstream>
+#include <thread>
+
+#include "valvesph/core/case.hpp"
+#include "valvesph/core/check.hpp"
+#include "valvesph/core/manifest.hpp"
+#include "valvesph/core/atomic.hpp"
+#include "valvesph/pipelines/record.hpp"
+#include "valvesph/pipelines/process.hpp"
+#include "valvesph/pipelines/stages.hpp"
+
+namespace vsph::pipe {
+
+bool CaseOutcome::any_ran() const {
+  for (const auto& s : stages)
+    if (s.outcome == "ran") return true;
+  return false;
+}
+
+bool CaseOutcome::all_available() const {
+  for (const auto& s : stages)
+    if (s.outcome == "not_available") return false;
+  return true;
+}
+
+void require_stages(const fs::path& bin_dir, std::size_t from, std::size_t to) {
+  for (std::size_t i = from; i <= to; ++i) {
+    const StageInfo& s = stages()[i];
+    VSPH_CHECK(!stage_executable(bin_dir, s).empty(),
+               (bin_dir / s.tool).string()
+                   << ": stage executable not found (stage " << s.name << " is not built"
+                   << (i > 0 ? "; --to " + stages()[i - 1].name + " runs the stages before it"
+                             : std::string())
+                   << ")");
+  }
+}
+
+void prepare_out_root(const fs::path& out_root) {
+  std::error_code ec;
+  VSPH_CHECK(!fs::exists(out_root) || fs::is_directory(out_root),
+             out_root.string() << ": output folder exists and is not a folder");
+  fs::create_directories(out_root, ec);
+  VSPH_CHECK(!ec, out_root.string() << ": cannot create the output folder (" << ec.message()
+                                    << ")");
+  VSPH_CHECK(::access(out_root.c_str(), W_OK | X_OK) == 0,
+             out_root.string() << ": output folder is not writable (" << std::strerror(errno)
+                               << ")");
+}
+
+int threads_per_job(int total, int jobs) {
+  if (total <= 0) total = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, total / std::max(1, jobs));
+}
+
+namespace {
+
+// A stage killed mid-run (kill -9) leaves its staging folder "<stage>.partial-<pid>-<n>";
+// remove those whose process is gone. The scratch folder (checkpoints) is kept for --resume.
+void remove_dead_staging(const fs::path& case_dir, const std::string& stage) {
+  std::error_code ec;
+  const std::string prefix = stage + ".partial-";
+  for (const auto& e : fs::directory_iterator(case_dir, ec)) {
+    std::string n = e.path().filename().string();
+    if (!n.starts_with(prefix)) continue;
+    long pid = std::atol(n.c_str() + prefix.size());
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      fs::remove_all(e.path(), ec);
+  }
+}
+
+bool finished(const fs::path& stage_dir) {
+  try {
+    auto m = Manifest::read(stage_dir);
+    return m && m->status == "ok";
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+std::string seconds(double s) {
+  std::ostringstream os;
+  os.precision(s < 10 ? 2 : 3);
+  os << s << " s";
+  return os.str();
+}
+
+}  // namespace
+
+CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const RunOptions& opt,
+                     const Reporter& report) {
+  CaseOutcome out;
+  out.case_file = fs::absolute(case_file).lexically_normal();
+  Case c;
+  try {
+    c = load_case(out.case_file);
+  } catch (const Error& e) {
+    out.error = e.what();
+    report(out.case_file.string() + ": FAILED: " + out.error);
+    return out;
+  }
+  out.case_id = c.id;
+  out.case_dir = fs::absolute(out_root).lexically_normal() / c.id;
+  const std::string tag = c.id + ": ";
+  CaseRecord rec;
+  try {
+    fs::create_directories(out.case_dir / "logs");
+    rec = CaseRecord::read(out.case_dir).value_or(CaseRecord{});
+  } catch (const std::exception& e) {
+    out.error = out.case_dir.string() + ": " + e.what();
+    report(tag + "FAILED: " + out.error);
+    return out;
+  }
+  rec.case_id = c.id;
+  rec.case_file = out.case_file;
+  const json content = case_content(c.raw);
+
+  for (std::size_t i = 0; i < opt.from; ++i) {
+    const StageInfo& s = stages()[i];
+    if (!finished(out.case_dir / s.name)) {
+      out.error = (out.case_dir / s.name).string() + ": stage " + s.name +
+                  " has not finished; run it first (without --from/--only " +
+                  stages()[opt.from].name + ")";
+      report(tag + "FAILED: " + out.error);
+      return out;
+    }
+  }
+
+  for (std::size_t i = opt.from; i <= opt.to; ++i) {
+    const StageInfo& s = stages()[i];
+    StageOutcome so;
+    so.stage = s.name;
+    if (out.failed()) {
+      so.outcome = "not_run";
+      out.stages.push_back(so);
+      continue;
+    }
+    fs::path exe = stage_executable(opt.bin_dir, s);
+    StageRecord& sr = rec.stages[s.name];
+    sr.time = now_iso8601();
+    if (exe.empty()) {
+      so.outcome = "not_available";
+      so.error = (opt.bin_dir / s.tool).string() + " is not built";
+      sr.outcome = so.outcome;
+      sr.error = so.error;
+      out.stages.push_back(so);
+      if (!opt.stop_at_unavailable) {
+        out.error = so.error;
+        report(tag + s.name + ": FAILED: " + so.error);
+      } else {
+        report(tag + s.name + ": not available (" + so.error + "); the chain stops here");
+      }
+      rec.write(out.case_dir);
+      break;
+    }
+    const fs::path stage_dir = out.case_dir / s.name;
+    fs::path scratch = stage_dir;
+    scratch += ".scratch";
+    remove_dead_staging(out.case_dir, s.name);
+    std::vector<std::string> argv{exe.string(), "--case", out.case_file.string()};
+    for (const auto& in : s.inputs) {
+      argv.push_back("--in");
+      argv.push_back((out.case_dir / in).string());
+    }
+    argv.push_back("--out");
+    argv.push_back(stage_dir.string());
+    if (opt.force) argv.push_back("--force");
+    if (opt.threads > 0) {
+      argv.push_back("--threads");
+      argv.push_back(std::to_string(opt.threads));
+    }
+    const bool resume = s.resumable && fs::is_directory(scratch);
+    if (resume) {
+      argv.push_back("--resume");
+      report(tag + s.name + ": resuming from the checkpoint in " + scratch.string());
+    }
+    so.log = out.case_dir / "logs" / (s.name + ".log");
+    ChildResult r = run_child(argv, so.log, opt.echo);
+    so.wall_s = r.wall_s;
+    sr.wall_s = r.wall_s;
+    sr.log = fs::relative(so.log, out.case_dir).string();
+    sr.time = now_iso8601();
+    if (r.ok()) {
+      so.outcome = r.skipped ? "skipped" : "ran";
+      sr.outcome = so.outcome;
+      sr.error.clear();
+      sr.case_file = content;
+      report(tag + s.name + (r.skipped ? ": up to date, skipped" : ": ran in " + seconds(r.wall_s)));
+    } else {
+      so.outcome = "failed";
+      so.error = r.error;
+      sr.outcome = so.outcome;
+      sr.error = r.error;
+      out.error = s.name + ": " + r.error;
+      report(tag + s.name + ": FAILED: " + r.error + " (log: " + so.log.string() + ")");
+    }
+    out.stages.push_back(so);
+    rec.write(out.case_dir);
+  }
+  return out;
+}
+
+}  // namespace vsph::pipe
