@@ -1,0 +1,28 @@
+// Chordae tendineae as tension-only springs from a papillary tip to a leaflet anchor particle
+// (mitral SPH paper eq. 7).
+#pragma once
+#include <vector>
+
+#include "valvesph/structure/solid_body.hpp"
+
+namespace vsph::structure {
+
+struct Chord {
+  int32_t anchor = 0;        // leaflet particle index
+  int32_t papillary = 0;     // 0 anterolateral, 1 posteromedial
+  Vec3 tip_offset = Vec3::Zero();  // attachment point relative to its papillary tip (m)
+  double rest_length = 0.0;  // L0 (m), end-diastolic tip-to-anchor distance
+  double stiffness = 0.0;    // K (N/m); 0 for a ruptured chord
+  double slack = 1.0;        // p: the chord pulls once L >= p L0
+  int32_t region = 0;        // RegionTag of the anchor
+};
+
+/// Spring force magnitude of eq. 7 for a chord of current length L (>= 0, tension only).
+double chord_tension(const Chord& c, double length);
+
+/// Adds each chord's force to its anchor's body.force; `tips` are the current papillary tips;
+/// `tension` (resized) receives each chord's force magnitude (N).
+void add_chordae_forces(SolidBody& body, const std::vector<Chord>& chords,
+                        const std::vector<Vec3>& tips, std::vector<double>& tension);
+
+}  // namespace vsph::structure

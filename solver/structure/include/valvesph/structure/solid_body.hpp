@@ -1,0 +1,49 @@
+// The state of one total-Lagrangian elastic body: one array per field, no algorithms.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "valvesph/structure/neo_hookean.hpp"
+
+namespace vsph::structure {
+
+/// One reference neighbour j of particle i, fixed for the whole run (total-Lagrangian).
+struct RefPair {
+  int32_t j = 0;
+  Vec3 shift = Vec3::Zero();  // periodic lattice shift: x_j + shift is the image of j near i
+  Vec3 X = Vec3::Zero();      // X_j + shift - X_i in the reference configuration
+  double w = 0.0;             // W(|X_ij|)
+  Vec3 g_ij = Vec3::Zero();   // corrected reference gradient of particle i (eq. 3 correction)
+  Vec3 g_ji = Vec3::Zero();   // corrected reference gradient of particle j for the same pair
+};
+
+struct SolidBody {
+  std::vector<Vec3> X;      // reference positions (m)
+  std::vector<Vec3> x;      // current positions (m)
+  std::vector<Vec3> v;      // velocities (m/s)
+  std::vector<Vec3> force;  // total force of this step (N)
+  std::vector<double> volume, mass;
+  std::vector<uint8_t> fixed;    // 1: position prescribed (clamp, annulus)
+  std::vector<int32_t> body_id;  // contact body (leaflet id, block id)
+  std::vector<int32_t> bond;     // reference neighbours only within the same bond group
+  std::vector<Vec3> normal0;     // reference outward unit normal (surface particles, else 0)
+  std::vector<double> area0;     // reference surface area carried by the particle (m^2)
+  std::vector<uint8_t> loaded;   // 1: the transvalvular pressure acts here
+  // Per-particle derived fields (updated each step).
+  std::vector<Mat3> F, P;
+  std::vector<Mat3> cofactor;  // J F^-T (Nanson's formula, pressure-like terms)
+  // Reference neighbourhoods: pairs of particle i are pairs[offset[i] .. offset[i+1]).
+  std::vector<int32_t> offset;
+  std::vector<RefPair> pairs;
+
+  size_t size() const { return X.size(); }
+  /// Appends a particle at rest in its reference position.
+  void add(const Vec3& X0, double vol, double m, int32_t body = 0, bool is_fixed = false,
+           int32_t bond_group = 0);
+  /// Sizes derived arrays to the particle count.
+  void resize_derived();
+  Vec3 momentum() const;
+  double kinetic_energy() const;
+};
+
+}  // namespace vsph::structure

@@ -1,0 +1,30 @@
+#include "valvesph/structure/chordae_springs.hpp"
+
+#include "valvesph/core/check.hpp"
+
+namespace vsph::structure {
+
+double chord_tension(const Chord& c, double length) {
+  // Mitral SPH paper eq. (7): f_s = (L - p L0) K if L >= p L0, else 0
+  const double onset = c.slack * c.rest_length;
+  return length >= onset ? (length - onset) * c.stiffness : 0.0;
+}
+
+void add_chordae_forces(SolidBody& body, const std::vector<Chord>& chords,
+                        const std::vector<Vec3>& tips, std::vector<double>& tension) {
+  tension.assign(chords.size(), 0.0);
+  for (size_t c = 0; c < chords.size(); ++c) {
+    const Chord& ch = chords[c];
+    VSPH_CHECK(ch.anchor >= 0 && size_t(ch.anchor) < body.size(),
+               "chord " << c << ": anchor " << ch.anchor << " is not a leaflet particle");
+    VSPH_CHECK(ch.papillary >= 0 && size_t(ch.papillary) < tips.size(),
+               "chord " << c << ": papillary id " << ch.papillary << " unknown");
+    const Vec3 d = body.x[ch.anchor] - (tips[ch.papillary] + ch.tip_offset);
+    const double L = d.norm();
+    const double f = chord_tension(ch, L);
+    tension[c] = f;
+    if (f > 0.0) body.force[ch.anchor] -= f * d / L;
+  }
+}
+
+}  // namespace vsph::structure

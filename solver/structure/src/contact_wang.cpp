@@ -1,0 +1,153 @@
+#include "valvesph/structure/contact_wang.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/structure/point_grid.hpp"
+#include "valvesph/structure/surface_normals.hpp"
+
+namespace vsph::structure {
+namespace {
+
+struct Pair {
+  int32_t i, k;  // k >= 0: body particle; k < 0: obstacle -k-1
+  Vec3 n;        // average normal from i towards k
+};
+
+// Seo & Min (2006) average normal n = (n_i - n_k)/|n_i - n_k|; the line of centres where a
+// particle has no surface normal or the two normals do not face each other.
+Vec3 average_normal(const Vec3& ni, const Vec3& nk, const Vec3& xik) {
+  const Vec3 line = xik.norm() > 0.0 ? Vec3(xik.normalized()) : Vec3::UnitZ();
+  if (ni.isZero() || nk.isZero()) {
+    const Vec3& one = ni.isZero() ? nk : ni;
+    if (one.isZero()) return line;
+    const Vec3 m = ni.isZero() ? Vec3(-nk) : ni;
+    return m.dot(line) > 0.0 ? m : line;
+  }
+  const Vec3 d = ni - nk;
+  if (d.norm() < 0.5) return line;  // normals nearly parallel: not facing surfaces
+  return d.normalized();
+}
+
+// Mitral SPH paper eq. (6): tangential part limited to mu |v_n| (Coulomb)
+Vec3 coulomb_tangential(const Vec3& vt, double vn, double mu) {
+  const double len = vt.norm();
+  const double cap = mu * std::abs(vn);
+  return len <= cap ? vt : Vec3(vt * (cap / len));
+}
+
+}  // namespace
+
+ContactStats apply_contact(SolidBody& body, const ContactSettings& s, double dt,
+                           std::vector<int32_t>& contact, std::vector<double>& pressure,
+                           ContactObstacles* obs, const std::vector<int32_t>* obstacle_anchor) {
+  VSPH_CHECK(s.distance > 0.0, "contact distance must be > 0, got " << s.distance);
+  const size_t n = body.size();
+  contact.assign(n, 0);
+  pressure.assign(n, 0.0);
+  ContactStats stats;
+  if (obs) obs->impulse.assign(obs->size(), Vec3::Zero());
+  const double ex2 = s.exclusion * s.exclusion;
+
+  std::vector<Pair> pairs;
+  PointGrid grid(body.x, s.distance);
+  if (s.between_bodies || s.self_contact) {
+#pragma omp parallel
+    {
+      std::vector<Pair> mine;
+#pragma omp for schedule(dynamic, 256) nowait
+      for (long i = 0; i < long(n); ++i) {
+        grid.for_each_within(body.x[i], s.distance, [&](int32_t k) {
+          if (k <= i) return;
+          const bool same = body.body_id[i] == body.body_id[k];
+          if (same ? !s.self_contact : !s.between_bodies) return;
+          if (body.bond[i] == body.bond[k] && (body.X[i] - body.X[k]).squaredNorm() < ex2)
+            return;  // reference neighbours interact through the stress, not by contact
+          const Vec3 xik = body.x[k] - body.x[i];
+          mine.push_back({int32_t(i), k,
+                          average_normal(current_normal(body, i), current_normal(body, k), xik)});
+        });
+      }
+#pragma omp critical
+      pairs.insert(pairs.end(), mine.begin(), mine.end());
+    }
+  }
+  if (obs) {
+    for (size_t o = 0; o < obs->size(); ++o) {
+      grid.for_each_within(obs->x[o], s.distance, [&](int32_t i) {
+        if (obstacle_anchor && (body.X[i] - body.X[(*obstacle_anchor)[o]]).squaredNorm() < ex2)
+          return;
+        const Vec3 xik = obs->x[o] - body.x[i];
+        pairs.push_back({i, -int32_t(o) - 1,
+                         average_normal(current_normal(body, i), Vec3::Zero(), xik)});
+      });
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.k < b.k; });
+  stats.pairs = pairs.size();
+
+  std::vector<int32_t> count(n, 0), ocount(obs ? obs->size() : 0, 0);
+  for (const Pair& p : pairs) {
+    ++count[p.i];
+    contact[p.i] = 1;
+    if (p.k >= 0) {
+      ++count[p.k];
+      contact[p.k] = 1;
+    } else {
+      ++ocount[-p.k - 1];
+    }
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  auto mass_of = [&](int32_t k) {
+    if (k >= 0) return body.fixed[k] ? inf : body.mass[k];
+    return obs->mass[-k - 1];
+  };
+  auto area_of = [&](int32_t i) {
+    return body.area0[i] > 0.0 ? body.area0[i] : std::cbrt(body.volume[i] * body.volume[i]);
+  };
+  std::vector<Vec3> dv(n), odv(obs ? obs->size() : 0);
+  for (int it = 0; it < std::max(1, s.iterations); ++it) {
+    std::fill(dv.begin(), dv.end(), Vec3::Zero());
+    std::fill(odv.begin(), odv.end(), Vec3::Zero());
+    size_t active = 0;
+    for (const Pair& p : pairs) {
+      const Vec3 vk = p.k >= 0 ? body.v[p.k] : obs->v[-p.k - 1];
+      const Vec3 vik = body.v[p.i] - vk;
+      const double vn = vik.dot(p.n);
+      if (vn <= 0.0) continue;  // separating or resting: ideal plastic, no bounce
+      ++active;
+      const double mi = mass_of(p.i), mk = mass_of(p.k);
+      if (std::isinf(mi) && std::isinf(mk)) continue;
+      const int ck = p.k >= 0 ? count[p.k] : ocount[-p.k - 1];
+      const double w = 1.0 / double(std::max(count[p.i], ck));
+      // Mitral SPH paper eq. (5): f_ik = zeta_m (v_n + v_t)/dt, here as the impulse of the
+      // ideal plastic collision of the two masses (reduced mass), shared among contacts
+      const Vec3 vnv = vn * p.n;
+      const Vec3 dvrel = w * (vnv + coulomb_tangential(vik - vnv, vn, s.friction));
+      const double mu_red = std::isinf(mi) ? mk : std::isinf(mk) ? mi : mi * mk / (mi + mk);
+      const Vec3 J = mu_red * dvrel;  // impulse on k (towards k); -J on i
+      if (!std::isinf(mi)) dv[p.i] -= J / mi;
+      if (p.k >= 0) {
+        if (!std::isinf(mk)) dv[p.k] += J / mk;
+      } else {
+        odv[-p.k - 1] += J / mk;
+        obs->impulse[-p.k - 1] += J;
+      }
+      const double jn = std::abs(J.dot(p.n));
+      pressure[p.i] += jn / dt / area_of(p.i);
+      if (p.k >= 0) pressure[p.k] += jn / dt / area_of(p.k);
+      stats.max_impulse = std::max(stats.max_impulse, J.norm());
+    }
+    if (it == 0) stats.active = active;
+    if (active == 0) break;
+    for (size_t i = 0; i < n; ++i) body.v[i] += dv[i];
+    if (obs)
+      for (size_t o = 0; o < obs->size(); ++o) obs->v[o] += odv[o];
+  }
+  return stats;
+}
+
+}  // namespace vsph::structure

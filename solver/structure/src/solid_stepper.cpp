@@ -1,0 +1,69 @@
+#include "valvesph/structure/solid_stepper.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/structure/hourglass_ganzenmueller.hpp"
+#include "valvesph/structure/tlsph_deformation.hpp"
+#include "valvesph/structure/tlsph_stress_force.hpp"
+
+namespace vsph::structure {
+
+void SolidModel::configure() {
+  material.validate();
+  VSPH_CHECK(kernel.h > 0.0, "smoothing length must be > 0, got " << kernel.h);
+  VSPH_CHECK(cfl > 0.0 && cfl <= 1.0, "cfl must be in (0, 1], got " << cfl);
+  viscosity.h = kernel.h;
+  viscosity.c = material.sound_speed();
+  viscosity.rho0 = material.density;
+}
+
+double SolidModel::stable_dt(double vmax) const {
+  // CFL condition on the fastest (longitudinal) elastic wave over one smoothing length
+  return cfl * kernel.h / (material.sound_speed() + vmax);
+}
+
+double max_speed(const SolidBody& body) {
+  double v2 = 0.0;
+  for (const Vec3& v : body.v) v2 = std::max(v2, v.squaredNorm());
+  return std::sqrt(v2);
+}
+
+void step(SolidBody& body, const SolidModel& model, const StepHooks& hooks, double t, double dt,
+          StepState& state) {
+  const long n = long(body.size());
+  std::fill(body.force.begin(), body.force.end(), Vec3::Zero());
+  update_deformation(body, model.material);
+  add_stress_force(body);
+  add_artificial_viscosity(body, model.viscosity);
+  add_hourglass_control(body, model.hourglass, model.material.youngs_modulus);
+  if (hooks.external) hooks.external(body, t);
+
+  const double keep = 1.0 / (1.0 + model.damping * dt);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (body.fixed[i]) continue;
+    body.v[i] = keep * (body.v[i] + dt / body.mass[i] * body.force[i]);
+  }
+  if (hooks.prescribe) {
+    hooks.prescribe(body, t + dt);
+  } else {
+    for (long i = 0; i < n; ++i)
+      if (body.fixed[i]) body.v[i].setZero();
+  }
+  if (model.contact_on) {
+    ContactObstacles* obs = hooks.obstacles ? hooks.obstacles(body, t) : nullptr;
+    const std::vector<int32_t>* anchors = hooks.obstacle_anchor ? hooks.obstacle_anchor() : nullptr;
+    state.stats = apply_contact(body, model.contact, dt, state.contact, state.contact_pressure,
+                                obs, anchors);
+    if (obs && hooks.obstacle_reaction) hooks.obstacle_reaction(body, *obs);
+  }
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (body.fixed[i] && hooks.prescribe) continue;  // prescribe() placed it already
+    body.x[i] += dt * body.v[i];
+  }
+}
+
+}  // namespace vsph::structure

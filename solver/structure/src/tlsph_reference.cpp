@@ -1,0 +1,61 @@
+#include "valvesph/structure/tlsph_reference.hpp"
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/structure/point_grid.hpp"
+
+namespace vsph::structure {
+
+void build_reference(SolidBody& body, const WendlandC2& kernel,
+                     const std::vector<Vec3>& periodic_shifts, int min_neighbours) {
+  const size_t n = body.size();
+  body.resize_derived();
+  std::vector<Vec3> shifts{Vec3::Zero()};
+  shifts.insert(shifts.end(), periodic_shifts.begin(), periodic_shifts.end());
+  const double radius = kernel.support();
+  PointGrid grid(body.X, radius);
+
+  std::vector<std::vector<RefPair>> lists(n);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (size_t i = 0; i < n; ++i) {
+    for (const Vec3& s : shifts) {
+      // image of j near i: X_j + s, so search around X_i - s
+      grid.for_each_within(body.X[i] - s, radius, [&](int32_t j) {
+        if ((size_t)j == i && s.isZero()) return;
+        if (body.bond[j] != body.bond[i]) return;
+        RefPair p;
+        p.j = j;
+        p.shift = s;
+        p.X = body.X[j] + s - body.X[i];
+        p.w = kernel.value(p.X.norm());
+        p.g_ij = kernel.gradient(-p.X);  // grad_i W(X_i - X_j)
+        lists[i].push_back(p);
+      });
+    }
+  }
+  // Bonet & Lok (1999) gradient correction: B_i = sum_j V_j X_ij (x) grad W_ij, g = B_i^-T grad W.
+  std::vector<Mat3> Binv(n);
+  for (size_t i = 0; i < n; ++i) {
+    VSPH_CHECK((int)lists[i].size() >= min_neighbours,
+               "TL-SPH: particle " << i << " has " << lists[i].size()
+                                   << " reference neighbours (spacing too coarse for h?)");
+    Mat3 B = Mat3::Zero();
+    for (const RefPair& p : lists[i]) B += body.volume[p.j] * p.X * p.g_ij.transpose();
+    const double d = B.determinant();
+    VSPH_CHECK(std::abs(d) > 1e-8, "TL-SPH: singular gradient correction at particle "
+                                       << i << " (neighbours in one plane or line?)");
+    Binv[i] = B.inverse();
+  }
+  body.offset.assign(n + 1, 0);
+  for (size_t i = 0; i < n; ++i) body.offset[i + 1] = body.offset[i] + int32_t(lists[i].size());
+  body.pairs.resize(body.offset[n]);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t k = 0; k < lists[i].size(); ++k) {
+      RefPair p = lists[i][k];
+      p.g_ji = Binv[p.j].transpose() * (-p.g_ij);  // grad_j W(X_j - X_i) = -grad_i W
+      p.g_ij = Binv[i].transpose() * p.g_ij;
+      body.pairs[body.offset[i] + k] = p;
+    }
+  }
+}
+
+}  // namespace vsph::structure

@@ -1,0 +1,198 @@
+// Total-Lagrangian SPH terms alone: exact affine F, conservation, rigid rotation, hourglass,
+// normals, pressure load, chord springs, one contact collision.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "structure_fixtures.hpp"
+#include "valvesph/core/check.hpp"
+#include "valvesph/structure/artificial_viscosity_monaghan.hpp"
+#include "valvesph/structure/chordae_springs.hpp"
+#include "valvesph/structure/contact_wang.hpp"
+#include "valvesph/structure/hourglass_ganzenmueller.hpp"
+#include "valvesph/structure/pressure_load.hpp"
+#include "valvesph/structure/surface_normals.hpp"
+#include "valvesph/structure/tlsph_deformation.hpp"
+#include "valvesph/structure/tlsph_reference.hpp"
+#include "valvesph/structure/tlsph_stress_force.hpp"
+
+using namespace vsph::structure;
+using vsph::structure::testing::add_box;
+
+namespace {
+
+constexpr double kDp = 1e-3;
+
+SolidBody block(WendlandC2& k) {
+  SolidBody b;
+  add_box(b, Vec3::Zero(), 6, 5, 4, kDp, 1100.0);
+  k.h = 1.3 * kDp;
+  build_reference(b, k);
+  return b;
+}
+
+Mat3 sample_A() {
+  Mat3 A;
+  A << 1.05, 0.1, 0.0, -0.02, 0.97, 0.03, 0.01, 0.0, 1.1;
+  return A;
+}
+
+}  // namespace
+
+TEST(TLSPH, ReferenceGradientIsExactForAffineMotion) {
+  WendlandC2 k;
+  SolidBody b = block(k);
+  const Mat3 A = sample_A();
+  for (size_t i = 0; i < b.size(); ++i) b.x[i] = A * b.X[i] + Vec3(0.3, -0.1, 0.2);
+  update_deformation(b, NeoHookean{});
+  for (size_t i = 0; i < b.size(); ++i) EXPECT_LT((b.F[i] - A).norm(), 1e-10) << i;
+}
+
+TEST(TLSPH, StressForceConservesMomentumAndIsZeroForRigidRotation) {
+  WendlandC2 k;
+  SolidBody b = block(k);
+  // a non-uniform deformation: forces sum to zero and have no net moment
+  for (size_t i = 0; i < b.size(); ++i) {
+    const Vec3& X = b.X[i];
+    b.x[i] = X + 0.2 * kDp *
+                     Vec3(std::sin(0.9 * X.y() / kDp), X.x() * X.z() / (kDp * kDp) * 0.05,
+                          0.2 * std::cos(0.7 * X.x() / kDp));
+  }
+  NeoHookean m;
+  update_deformation(b, m);
+  add_stress_force(b);
+  Vec3 f = Vec3::Zero(), moment = Vec3::Zero();
+  double scale = 0.0;
+  for (size_t i = 0; i < b.size(); ++i) {
+    f += b.force[i];
+    moment += b.x[i].cross(b.force[i]);
+    scale += b.force[i].norm();
+  }
+  EXPECT_LT(f.norm(), 1e-10 * scale);
+  EXPECT_LT(moment.norm(), 1e-10 * scale * 0.01);
+
+  const Mat3 Q = Eigen::AngleAxisd(1.1, Vec3(0.3, -1, 0.5).normalized()).toRotationMatrix();
+  for (size_t i = 0; i < b.size(); ++i) b.x[i] = Q * b.X[i];
+  std::fill(b.force.begin(), b.force.end(), Vec3::Zero());
+  update_deformation(b, m);
+  add_stress_force(b);
+  add_hourglass_control(b, 5.0, m.youngs_modulus);
+  for (size_t i = 0; i < b.size(); ++i) EXPECT_LT(b.force[i].norm(), 1e-6) << i;
+}
+
+TEST(TLSPH, HourglassForceVanishesForAffineAndResistsZeroEnergyMode) {
+  WendlandC2 k;
+  SolidBody b = block(k);
+  const Mat3 A = sample_A();
+  for (size_t i = 0; i < b.size(); ++i) b.x[i] = A * b.X[i];
+  update_deformation(b, NeoHookean{});
+  add_hourglass_control(b, 5.0, 1.5e6);
+  for (size_t i = 0; i < b.size(); ++i) EXPECT_LT(b.force[i].norm(), 1e-8) << i;
+  // checkerboard displacement of one particle: hourglass force pulls it back
+  const size_t c = 2 + 6 * (2 + 5 * 2);
+  std::fill(b.force.begin(), b.force.end(), Vec3::Zero());
+  for (size_t i = 0; i < b.size(); ++i) b.x[i] = b.X[i];
+  b.x[c] += Vec3(0.1 * kDp, 0, 0);
+  update_deformation(b, NeoHookean{});
+  add_hourglass_control(b, 5.0, 1.5e6);
+  EXPECT_LT(b.force[c].x(), 0.0);
+}
+
+TEST(TLSPH, ArtificialViscosityOpposesCompressionOnly) {
+  WendlandC2 k;
+  SolidBody b = block(k);
+  ArtificialViscosity av{1.0, 0.0, k.h, 50.0, 1100.0};
+  for (size_t i = 0; i < b.size(); ++i) b.v[i] = Vec3(-100.0 * b.X[i].x(), 0, 0);  // converging
+  update_deformation(b, NeoHookean{});
+  add_artificial_viscosity(b, av);
+  double work = 0.0;
+  Vec3 f = Vec3::Zero();
+  for (size_t i = 0; i < b.size(); ++i) {
+    work += b.force[i].dot(b.v[i]);
+    f += b.force[i];
+  }
+  EXPECT_LT(work, 0.0);  // dissipative
+  EXPECT_LT(f.norm(), 1e-9);
+  std::fill(b.force.begin(), b.force.end(), Vec3::Zero());
+  for (size_t i = 0; i < b.size(); ++i) b.v[i] = -b.v[i];  // expanding: no viscosity
+  add_artificial_viscosity(b, av);
+  for (size_t i = 0; i < b.size(); ++i) EXPECT_EQ(b.force[i].norm(), 0.0);
+}
+
+TEST(TLSPH, SurfaceNormalsAndPressureLoad) {
+  WendlandC2 k;
+  SolidBody b = block(k);
+  estimate_reference_normals(b);
+  // top face (z max) normals point +z, interior particles have none
+  double area = 0.0;
+  for (size_t i = 0; i < b.size(); ++i) {
+    const Vec3& X = b.X[i];
+    const bool top = X.z() > 3 * kDp, side = X.x() < kDp || X.x() > 5 * kDp || X.y() < kDp ||
+                                             X.y() > 4 * kDp || X.z() < kDp;
+    if (top && !side) {
+      EXPECT_GT(b.normal0[i].z(), 0.99) << i;
+      b.loaded[i] = 1;
+      b.area0[i] = kDp * kDp;
+      area += b.area0[i];
+    }
+    if (!top && !side) {
+      EXPECT_TRUE(b.normal0[i].isZero()) << i;
+    }
+  }
+  // stretch the body 2x in x: loaded area doubles, force stays along -z
+  for (size_t i = 0; i < b.size(); ++i) b.x[i] = Vec3(2 * b.X[i].x(), b.X[i].y(), b.X[i].z());
+  update_deformation(b, NeoHookean{});
+  add_pressure_load(b, 1000.0);
+  Vec3 f = Vec3::Zero();
+  for (size_t i = 0; i < b.size(); ++i) f += b.force[i];
+  EXPECT_NEAR(f.z(), -1000.0 * 2 * area, 1e-3 * 2000 * area);  // normals within 0.1 % of +z
+  EXPECT_NEAR(f.x(), 0.0, 1e-3 * 2000 * area);
+}
+
+TEST(Chordae, TensionOnlyAbovePrestretch) {
+  Chord c;
+  c.rest_length = 0.02;
+  c.slack = 1.05;
+  c.stiffness = 300.0;
+  EXPECT_EQ(chord_tension(c, 0.02), 0.0);
+  EXPECT_EQ(chord_tension(c, 0.0209), 0.0);
+  EXPECT_NEAR(chord_tension(c, 0.022), (0.022 - 0.021) * 300.0, 1e-12);
+  SolidBody b;
+  b.add(Vec3(0, 0, 0.022), 1e-9, 1e-6);
+  b.resize_derived();
+  c.anchor = 0;
+  std::vector<double> t;
+  add_chordae_forces(b, {c}, {Vec3::Zero()}, t);
+  EXPECT_NEAR(b.force[0].z(), -0.3, 1e-12);  // pulls the anchor towards the tip
+  EXPECT_NEAR(t[0], 0.3, 1e-12);
+  c.anchor = 3;
+  EXPECT_THROW(add_chordae_forces(b, {c}, {Vec3::Zero()}, t), vsph::Error);
+}
+
+TEST(Contact, PlasticCollisionWithFrictionConservesMomentum) {
+  SolidBody b;
+  b.add(Vec3(0, 0, 0), 1e-9, 2e-6, 0);
+  b.add(Vec3(0.9e-3, 0, 0), 1e-9, 1e-6, 1);
+  b.resize_derived();
+  b.v[0] = Vec3(1.0, 0.5, 0);
+  b.v[1] = Vec3(-1.0, 0, 0);
+  const Vec3 p0 = b.momentum();
+  ContactSettings s;
+  s.distance = 1e-3;
+  s.friction = 0.05;
+  std::vector<int32_t> flag;
+  std::vector<double> pres;
+  const ContactStats st = apply_contact(b, s, 1e-6, flag, pres);
+  EXPECT_EQ(st.pairs, 1u);
+  EXPECT_LT((b.momentum() - p0).norm(), 1e-15);
+  EXPECT_NEAR(b.v[0].x() - b.v[1].x(), 0.0, 1e-12);  // normal approach cancelled, no bounce
+  // tangential slip reduced by mu |v_n| (v_n = 2), not more: dvt = 0.1 shared by mass ratio
+  EXPECT_NEAR((b.v[0].y() - b.v[1].y()), 0.5 - 0.05 * 2.0, 1e-12);
+  EXPECT_EQ(flag[0] + flag[1], 2);
+  EXPECT_GT(pres[0], 0.0);
+  // separating particles are left alone
+  b.v[0] = Vec3(-1, 0, 0);
+  const Vec3 v0 = b.v[0];
+  apply_contact(b, s, 1e-6, flag, pres);
+  EXPECT_EQ(b.v[0], v0);
+}
