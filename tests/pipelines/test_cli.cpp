@@ -1,0 +1,127 @@
+// The valvesph command line: exit codes, one-line errors, status and demo output.
+#include <gtest/gtest.h>
+
+#include "pipeline_test_util.hpp"
+
+using namespace vsph::pipe::test;
+
+namespace {
+
+struct Cli {
+  fs::path dir, bin;
+  explicit Cli(const std::string& name, const std::set<std::string>& absent = {})
+      : dir(fresh_dir(name)), bin(fake_bin(dir, absent)) {}
+  ~Cli() { fs::remove_all(dir); }
+  Shell operator()(const std::string& args) const {
+    return sh(q(driver()) + " --bin " + q(bin) + " " + args);
+  }
+};
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(Cli, UsageErrorsExitTwo) {
+  Cli cli("cli_usage");
+  EXPECT_EQ(cli("").rc, 2);
+  EXPECT_EQ(cli("run").rc, 2);
+  EXPECT_EQ(cli("frobnicate").rc, 2);
+  EXPECT_EQ(cli("--help").rc, 0);
+}
+
+TEST(Cli, RunStatusAndBadInput) {
+  Cli cli("cli_run");
+  fs::path c = write_case(cli.dir, "p01");
+  fs::path out = cli.dir / "out";
+  Shell r = cli("run " + q(c) + " --out " + q(out) + " --threads 1 --quiet");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("p01: report: ran in"), std::string::npos) << r.out;
+  r = cli("status " + q(out));
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_NE(r.out.find("  report        done           "), std::string::npos) << r.out;
+  r = cli("run " + q(c) + " --out " + q(out) + " --only metrics --to report");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.out, "valvesph: error: --only cannot be combined with --from or --to\n");
+  r = cli("run " + q(c) + " --out " + q(out) + " --from report --to solver");
+  EXPECT_EQ(r.out, "valvesph: error: --from report comes after --to solver\n");
+  r = cli("run " + q(c) + " --out " + q(out) + " --only mesh");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  // A bad case file, an output folder that is a file or cannot be made: nothing written.
+  r = cli("run " + q(cli.dir / "none.json") + " --out " + q(cli.dir / "out2"));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.out, "valvesph: error: " + (cli.dir / "none.json").string() +
+                       ": case file does not exist\n");
+  EXPECT_FALSE(fs::exists(cli.dir / "out2"));
+  std::ofstream(cli.dir / "file") << "x";
+  r = cli("run " + q(c) + " --out " + q(cli.dir / "file"));
+  EXPECT_EQ(r.out, "valvesph: error: " + (cli.dir / "file").string() +
+                       ": output folder exists and is not a folder\n");
+  r = cli("run " + q(c) + " --out " + q(cli.dir / "file/sub"));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("cannot create the output folder"), std::string::npos) << r.out;
+  if (::geteuid() != 0) {
+    fs::create_directories(cli.dir / "ro");
+    fs::permissions(cli.dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+    r = cli("run " + q(c) + " --out " + q(cli.dir / "ro"));
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.out.find("output folder is not writable"), std::string::npos) << r.out;
+    fs::permissions(cli.dir / "ro", fs::perms::owner_all);
+  } else {
+    std::cout << "[ note ] running as root: the read-only output folder case is not checked\n";
+  }
+}
+
+TEST(Cli, AFailingStageIsOneLineAndExitsOne) {
+  Cli cli("cli_fail");
+  fs::path c = write_case(cli.dir, "p01", {{"metrics", {{"threshold_kPa", -5}}}});
+  Shell r = cli("run " + q(c) + " --out " + q(cli.dir / "out") + " --quiet");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("valvesph: error: p01: metrics: valvesph-metrics: error: " + c.string() +
+                       ": metrics.threshold_kPa: "),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(Cli, AMissingStageExecutableIsAnErrorBeforeAnythingRuns) {
+  Cli cli("cli_missing", {"solver"});
+  fs::path c = write_case(cli.dir, "p01");
+  Shell r = cli("run " + q(c) + " --out " + q(cli.dir / "out"));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.out, "valvesph: error: " + (cli.bin / "valvesph-solve").string() +
+                       ": stage executable not found (stage solver is not built; --to particles "
+                       "runs the stages before it)\n");
+  EXPECT_FALSE(fs::exists(cli.dir / "out/p01"));
+  EXPECT_EQ(cli("run " + q(c) + " --out " + q(cli.dir / "out") + " --to particles").rc, 0);
+}
+
+TEST(Cli, DemoRunsWhatIsBuiltAndSaysWhereOutputsAre) {
+  Cli cli("cli_demo", {"metrics", "report"});
+  fs::path out = cli.dir / "demo";
+  Shell r = cli("demo --out " + q(out) + " --threads 1");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("valvesph demo: outputs in " + out.string() + "/"), std::string::npos);
+  EXPECT_NE(r.out.find("    solver: " + (out / "aorta_phantom/solver").string() + "/"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("    metrics: not available"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "mitral_phantom/solver/manifest.json"));
+}
+
+TEST(Cli, BatchSummaryAndExitCode) {
+  Cli cli("cli_batch");
+  write_case(cli.dir, "p01");
+  write_case(cli.dir, "p02", {{"report", {{"fail", true}}}});
+  std::ofstream(cli.dir / "c.csv") << "case\np01.json\np02.json\n";
+  Shell r = cli("batch " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out") + " --jobs 2");
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("2 cases: 1 done, 0 skipped, 1 failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cohort tables: not made (valvesph-report offers no --cohort mode)"),
+            std::string::npos)
+      << r.out;
+  write_case(cli.dir, "p02");
+  r = cli("batch " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out") + " --jobs 2");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("2 cases: 1 done, 1 skipped, 0 failed"), std::string::npos) << r.out;
+}
