@@ -1,0 +1,87 @@
+// valvesph-metrics: solver results -> metrics.json, curves.csv, fields.h5 + fields.xdmf.
+// A metric whose inputs are missing (a field, a plane that cuts no fluid, a cycle longer than
+// the simulated time) is listed as not_computed with the reason; the stage fails only when
+// no metric at all could be computed, or when results.h5 or the case itself is unusable.
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "valvesph/core/config.hpp"
+#include "valvesph/core/particles.hpp"
+#include "valvesph/core/stage.hpp"
+#include "valvesph/metrics/curves.hpp"
+#include "valvesph/metrics/metric_sheet.hpp"
+#include "valvesph/metrics/plane_flux.hpp"
+#include "valvesph/metrics/step_data.hpp"
+
+namespace vsph::metrics {
+
+/// Declared parameters of the case section "metrics".
+std::shared_ptr<Schema> metrics_schema();
+
+/// The resolved settings (SI).
+struct Settings {
+  double cycle_start = 0, cycle_period = 0.8;
+  std::optional<double> peak_systole_time;
+  double contact_threshold = 50e3;
+  double coaptation_radius = 1e-3;
+  std::optional<double> contact_distance;  // default: the particle spacing
+  double footprint_factor = 0.71;
+  std::optional<double> raster_cell;  // default: spacing / 4
+  double closed_fraction = 0.05;
+  double slab_factor = 2.0;  // slab thickness in particle spacings
+  double opening_offset = 3e-3;
+  double tawss_low = 0.4, tawss_high = 2.5, ecap_high = 1.38;
+  double gorlin_constant = 44.3;
+  std::vector<Plane> planes;
+  std::vector<std::string> plane_roles;  // flow, upstream, downstream, vena_contracta
+  std::optional<Plane> valve_plane;
+  std::optional<Vec3> valve_axis;  // declared (atrium/ventricle to aorta direction)
+  static Settings from(const Config& c, const std::string& scenario);
+};
+
+/// Geometry known from the results or the earlier stages' files (SI).
+struct Geometry {
+  double spacing = 0;
+  std::optional<Vec3> valve_axis;      // atrium -> ventricle (mitral), ventricle -> aorta
+  std::optional<Vec3> annulus_centre;
+  json openings = json::array();       // [{name, kind, centre, normal, radius}] SI
+};
+
+/// Everything a metrics module needs.
+struct Run {
+  const ResultsData& data;
+  const Settings& settings;
+  const Geometry& geometry;
+  std::string scenario;
+  MetricSheet& sheet;
+  Curves& curves;
+  ParticleSet& fields;  // per-particle output fields (fields.h5)
+  std::optional<std::pair<double, double>> cycle;  // the cycle when inside the simulated time
+  std::string cycle_error;                          // why not, otherwise
+  std::optional<size_t> peak_step;
+  /// The cycle window or a throw naming why there is none.
+  std::pair<double, double> require_cycle() const;
+  /// The steps to search for maxima: the cycle when valid, else every step.
+  std::pair<double, double> search_window() const;
+};
+
+void peak_systole_metrics(Run& run);
+void orifice_metrics(Run& run);
+void leaflet_stress_metrics(Run& run);
+void coaptation_metrics(Run& run);
+void flow_metrics(Run& run);
+void wall_shear_metrics(Run& run);
+
+/// Geometry from the results attributes, then the --in particles / segmentation folders.
+Geometry load_geometry(const ResultsData& data, const std::vector<std::filesystem::path>& in_dirs);
+
+/// Runs every metric into ctx.out; throws if none could be computed.
+void run_metrics(StageContext& ctx);
+
+StageSpec metrics_stage_spec();
+
+}  // namespace vsph::metrics

@@ -1,0 +1,54 @@
+#include "valvesph/metrics/curves.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "valvesph/core/atomic.hpp"
+#include "valvesph/core/check.hpp"
+
+namespace vsph::metrics {
+
+void Curves::set(const std::string& name, const std::string& unit, size_t k, double value) {
+  VSPH_CHECK(k < times_.size(), "curve " << name << ": step " << k << " out of range");
+  for (Column& c : cols_)
+    if (c.name == name) {
+      c.v[k] = value;
+      return;
+    }
+  cols_.push_back({name, unit, std::vector<double>(times_.size(), std::nan(""))});
+  cols_.back().v[k] = value;
+}
+
+bool Curves::has(const std::string& name) const {
+  for (const Column& c : cols_)
+    if (c.name == name) return true;
+  return false;
+}
+
+const std::vector<double>& Curves::series(const std::string& name) const {
+  for (const Column& c : cols_)
+    if (c.name == name) return c.v;
+  VSPH_FAIL("curve " << name << " does not exist");
+}
+
+std::string Curves::csv() const {
+  std::ostringstream os;
+  os.precision(10);
+  os << "time_s";
+  for (const Column& c : cols_) os << "," << c.name << " [" << c.unit << "]";
+  os << "\n";
+  for (size_t k = 0; k < times_.size(); ++k) {
+    os << times_[k];
+    for (const Column& c : cols_) {
+      os << ",";
+      if (std::isfinite(c.v[k])) os << c.v[k];
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+void Curves::write(const std::filesystem::path& file) const { write_file_atomic(file, csv()); }
+
+}  // namespace vsph::metrics
