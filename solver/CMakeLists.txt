@@ -1,0 +1,12 @@
+# The SPH engine (store, neighbours, kernel, integrator), the fluid, and valvesph-solve.
+add_library(valvesph_solver
+  src/particle_store.cpp src/cell_grid.cpp src/kernel_correction.cpp src/system.cpp
+  src/integrator.cpp)
+target_include_directories(valvesph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(valvesph_solver PUBLIC valvesph_core OpenMP::OpenMP_CXX)
+target_compile_options(valvesph_solver PRIVATE $<$<CONFIG:Release>:-O3>)
+
+# Leaflet mechanics (owned by the structure engineer) builds on the engine.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/structure/CMakeLists.txt)
+  add_subdirectory(structure)
+endif()

@@ -1,0 +1,142 @@
+// Cell linked-list neighbour search. Particles are sorted by (body, cell), so the particles of a
+// body in a cell, and in a row of three cells along x, are contiguous in memory. Periodic axes
+// wrap positions and give neighbours across the boundary with the shifted separation.
+#pragma once
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "valvesph/solver/particle_store.hpp"
+
+namespace vsph::solver {
+
+/// The simulation box. A periodic axis wraps [lo, hi); on the others particles must stay inside.
+struct Domain {
+  std::array<double, 3> lo{0, 0, 0}, hi{1, 1, 1};
+  std::array<bool, 3> periodic{false, false, false};
+  double length(int a) const { return hi[a] - lo[a]; }
+  /// Minimum-image separation a - b along axis k.
+  double separation(double a, double b, int k) const {
+    double d = a - b;
+    if (periodic[k]) {
+      double L = length(k);
+      if (d > 0.5 * L) d -= L;
+      if (d < -0.5 * L) d += L;
+    }
+    return d;
+  }
+};
+
+/// Bit mask of body indices a neighbour loop visits.
+using BodyMask = uint32_t;
+inline constexpr BodyMask kAllBodies = 0xffffffffu;
+inline BodyMask body_bit(int b) { return b >= 0 ? (1u << b) : 0u; }
+
+class CellGrid {
+ public:
+  static constexpr size_t npos = static_cast<size_t>(-1);
+
+  CellGrid() = default;
+  /// Cells at least `min_cell` wide (the kernel support); periodic axes need >= 3 cells.
+  CellGrid(const Domain& domain, double min_cell);
+
+  const Domain& domain() const { return domain_; }
+  std::array<int, 3> cells() const { return n_; }
+  double radius() const { return radius_; }
+
+  /// Wraps periodic coordinates, drops particles whose body index is -1, sorts the store by
+  /// (body, cell) and rebuilds the cell starts. Returns the index (after sorting) of a particle
+  /// outside the non-periodic box, or npos; such particles are kept in the edge cells.
+  size_t sort(ParticleStore& store, const std::string& position = "position");
+
+  /// Calls f(j, dx, dy, dz, r2) for every particle j != self of the bodies in `mask` with
+  /// r2 = |x - x_j|^2 < radius^2, where (dx, dy, dz) = x - x_j (periodic images included).
+  /// `x` is any point; `pos` the store's position array (n x 3).
+  template <class F>
+  void for_each_neighbour(const double* x, const double* pos, BodyMask mask, size_t self,
+                          F&& f) const;
+
+  /// Counts the candidate particles (in the 27 cells) around x, for statistics.
+  size_t candidates(const double* x, BodyMask mask) const;
+
+ private:
+  int cell_coord(double x, int a) const {
+    int c = static_cast<int>(std::floor((x - domain_.lo[a]) * inv_cell_[a]));
+    return c < 0 ? 0 : (c >= n_[a] ? n_[a] - 1 : c);
+  }
+  Domain domain_;
+  std::array<int, 3> n_{1, 1, 1};
+  std::array<double, 3> inv_cell_{1, 1, 1};
+  double radius_ = 0.0;
+  size_t ncells_ = 1;
+  int nbodies_ = 0;
+  std::vector<uint32_t> start_;  // start_[b * ncells + cell], one past the end at the back
+  std::vector<uint32_t> key_, order_, count_;
+};
+
+template <class F>
+void CellGrid::for_each_neighbour(const double* x, const double* pos, BodyMask mask, size_t self,
+                                  F&& f) const {
+  const int cx = cell_coord(x[0], 0), cy = cell_coord(x[1], 1), cz = cell_coord(x[2], 2);
+  const double r2max = radius_ * radius_;
+  for (int dz = -1; dz <= 1; ++dz) {
+    int z = cz + dz;
+    double sz = 0.0;
+    if (z < 0 || z >= n_[2]) {
+      if (!domain_.periodic[2] || n_[2] < 3) continue;
+      sz = z < 0 ? -domain_.length(2) : domain_.length(2);
+      z = z < 0 ? z + n_[2] : z - n_[2];
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+      int y = cy + dy;
+      double sy = 0.0;
+      if (y < 0 || y >= n_[1]) {
+        if (!domain_.periodic[1] || n_[1] < 3) continue;
+        sy = y < 0 ? -domain_.length(1) : domain_.length(1);
+        y = y < 0 ? y + n_[1] : y - n_[1];
+      }
+      const size_t row = static_cast<size_t>(n_[0]) * (static_cast<size_t>(y) +
+                                                       static_cast<size_t>(n_[1]) * z);
+      // Up to three runs along x: one contiguous run unless a periodic wrap splits it.
+      int runs[3][2];
+      double shift[3];
+      int nr = 0;
+      if (domain_.periodic[0] && n_[0] >= 3 && (cx == 0 || cx == n_[0] - 1)) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          int xx = cx + dx;
+          double s = 0.0;
+          if (xx < 0) xx += n_[0], s = -domain_.length(0);
+          if (xx >= n_[0]) xx -= n_[0], s = domain_.length(0);
+          runs[nr][0] = runs[nr][1] = xx;
+          shift[nr++] = s;
+        }
+      } else {
+        runs[0][0] = cx > 0 ? cx - 1 : 0;
+        runs[0][1] = cx + 1 < n_[0] ? cx + 1 : n_[0] - 1;
+        shift[0] = 0.0;
+        nr = 1;
+      }
+      for (int b = 0; b < nbodies_; ++b) {
+        if (!(mask & (1u << b))) continue;
+        const size_t base = static_cast<size_t>(b) * ncells_ + row;
+        for (int r = 0; r < nr; ++r) {
+          const uint32_t j0 = start_[base + static_cast<size_t>(runs[r][0])];
+          const uint32_t j1 = start_[base + static_cast<size_t>(runs[r][1]) + 1];
+          // Image of x_j is x_j + s, so x - image = (x - s) - x_j.
+          const double px = x[0] - shift[r], py = x[1] - sy, pz = x[2] - sz;
+          for (uint32_t j = j0; j < j1; ++j) {
+            const double ddx = px - pos[3 * j], ddy = py - pos[3 * j + 1],
+                         ddz = pz - pos[3 * j + 2];
+            const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
+            if (r2 < r2max && j != self) f(static_cast<size_t>(j), ddx, ddy, ddz, r2);
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace vsph::solver
