@@ -1,0 +1,4 @@
+valvesph_add_test(NAME test_metrics_math LABEL unit
+  SOURCES test_stress.cpp test_wall_shear.cpp test_time_series.cpp test_plane_flux.cpp
+          test_orifice.cpp test_coaptation.cpp
+  LIBS valvesph_metrics)
