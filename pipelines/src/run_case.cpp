@@ -5,6 +5,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <thread>
 
@@ -61,6 +63,16 @@ int threads_per_job(int total, int jobs) {
 
 namespace {
 
+// A process that exists and is not a zombie (a killed stage whose parent was killed too may
+// stay a zombie where nothing reaps orphans, as in some containers).
+bool process_alive(pid_t pid) {
+  if (::kill(pid, 0) != 0 && errno == ESRCH) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), {});
+  auto close = text.rfind(')');
+  return close == std::string::npos || close + 2 >= text.size() || text[close + 2] != 'Z';
+}
+
 // A stage killed mid-run (kill -9) leaves its staging folder "<stage>.partial-<pid>-<n>";
 // remove those whose process is gone. The scratch folder (checkpoints) is kept for --resume.
 void remove_dead_staging(const fs::path& case_dir, const std::string& stage) {
@@ -70,7 +82,7 @@ void remove_dead_staging(const fs::path& case_dir, const std::string& stage) {
     std::string n = e.path().filename().string();
     if (!n.starts_with(prefix)) continue;
     long pid = std::atol(n.c_str() + prefix.size());
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+    if (pid > 0 && !process_alive(static_cast<pid_t>(pid)))
       fs::remove_all(e.path(), ec);
   }
 }

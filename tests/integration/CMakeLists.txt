@@ -1,0 +1,11 @@
+# The pipeline end to end: driver logic on fake stages (always), the real stages where built.
+valvesph_add_test(NAME test_pipeline_integration LABEL integration
+  SOURCES test_reruns.cpp test_cohort_engines.cpp test_kill_resume.cpp
+  LIBS valvesph_pipelines TIMEOUT 300)
+add_dependencies(test_pipeline_integration valvesph_fake_stage valvesph)
+target_include_directories(test_pipeline_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../pipelines)
+
+valvesph_add_test(NAME test_pipeline_real LABEL integration
+  SOURCES test_real_stages.cpp LIBS valvesph_pipelines TIMEOUT 900)
+add_dependencies(test_pipeline_real valvesph)
+target_include_directories(test_pipeline_real PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../pipelines)

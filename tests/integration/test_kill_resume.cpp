@@ -1,0 +1,84 @@
+// kill -9 of a run in the middle of the (fake) solver, then the same run again: it resumes from
+// the solver's checkpoint and ends with the results of an uninterrupted run.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "integration_util.hpp"
+
+using namespace vsph;
+using namespace vsph::pipe;
+using namespace vsph::pipe::test;
+
+namespace {
+
+// Starts the driver in its own process group (so the group, stage included, can be killed).
+pid_t start(const std::vector<std::string>& args) {
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    FILE* null = std::fopen("/dev/null", "w");
+    ::dup2(fileno(null), 1);
+    ::dup2(fileno(null), 2);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  return pid;
+}
+
+int checkpoint_step(const fs::path& f) {
+  std::ifstream in(f);
+  int k = -1;
+  in >> k;
+  return k;
+}
+
+}  // namespace
+
+TEST(KillResume, AKilledSolverResumesAndMatches) {
+  fs::path d = fresh_dir("it_kill");
+  fs::path bin = fake_bin(d);
+  fs::path c = write_case(d, "p01", {{"solver", {{"steps", 40}, {"step_ms", 50}}}});
+  auto args = [&](const fs::path& out) {
+    return std::vector<std::string>{driver(), "--bin", bin.string(), "run", c.string(), "--out",
+                                    out.string(), "--threads", "1", "--quiet"};
+  };
+  fs::path out = d / "killed";
+  pid_t pid = start(args(out));
+  fs::path ckpt = out / "p01/solver.scratch/checkpoint.txt";
+  for (int i = 0; i < 400 && checkpoint_step(ckpt) < 10; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  const int at_kill = checkpoint_step(ckpt);
+  ASSERT_GE(at_kill, 10) << "the solver never reached step 10";
+  ASSERT_LT(at_kill, 40) << "the solver finished before it could be killed";
+  ::kill(-pid, SIGKILL);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the stage, killed with it
+  EXPECT_FALSE(fs::exists(out / "p01/solver/manifest.json"));
+
+  std::string cmd;
+  for (const auto& a : args(out)) cmd += q(a) + " ";
+  Shell r = sh(cmd);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("p01: solver: resuming from the checkpoint"), std::string::npos) << r.out;
+  auto m = Manifest::read(out / "p01/solver");
+  ASSERT_TRUE(m);
+  EXPECT_GE(m->summary.value("resumed_from_step", -1), at_kill);
+  EXPECT_FALSE(fs::exists(out / "p01/solver.scratch"));
+  for (const auto& e : fs::directory_iterator(out / "p01"))
+    EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
+
+  cmd.clear();
+  for (const auto& a : args(d / "whole")) cmd += q(a) + " ";
+  ASSERT_EQ(sh(cmd).rc, 0);
+  EXPECT_EQ(read_text(out / "p01/solver/results.txt"),
+            read_text(d / "whole/p01/solver/results.txt"));
+  EXPECT_EQ(read_text(out / "p01/report/report.html"), read_text(d / "whole/p01/report/report.html"));
+  fs::remove_all(d);
+}
