@@ -1,0 +1,51 @@
+// Small synthetic solver outputs (results.h5 + manifest.json) with known closed-form metrics,
+// written with core's ResultsWriter in the docs/contracts.md layout.
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace synth {
+
+namespace fs = std::filesystem;
+
+/// A fresh empty folder under the temp directory.
+fs::path fresh_dir(const std::string& name);
+
+/// Geometry of the mitral case (SI).
+struct Mitral {
+  double s = 0.5e-3;          // spacing
+  double Ra = 12e-3;          // annulus radius (plane z = 0, valve axis +z)
+  double gap = 2e-3;          // closed: strip |y| < gap / 2 stays open
+  double prolapse = 1.5e-3;   // P2 (|y| >= 2 mm) rises this far to -z (atrium) when closed
+  double contact_x = 5e-3;    // contact (80 kPa) on |x| <= this, |y| <= 1.5 mm, when closed
+  bool with_contact = true;   // write contact_pressure
+};
+
+/// Writes SOLVER_DIR/results.h5 of a mitral cycle: 11 steps over [0, 0.8] s, open before
+/// 0.2 s and after 0.6 s, peak transvalvular pressure at 0.4 s; region r carries uniaxial
+/// Cauchy stress 20 r kPa along x (F = diag(1.1, 1, 1/1.1), P = sigma F^-T).
+void write_mitral(const fs::path& solver_dir, const Mitral& m = {});
+
+/// Geometry and waveforms of the aortic case (SI).
+struct Aortic {
+  double s = 0.5e-3, R = 4e-3, L = 16e-3;  // straight tube along z, inlet z = 0, outlet z = L
+  double Qp = 20e-6;                        // peak flow (m^3/s) at 0.1 s, triangle to 0.3 s
+  double Gp = 2.0e4;                        // peak pressure gradient (Pa/m)
+  double Rj = 2e-3;                         // plug jet radius on z in [7, 9] mm
+  double tau_asc = 2.0, tau_arch = 4.0;     // WSS scales (Pa); ascending z < 8 mm, arch above
+  bool with_wss = true;
+};
+
+/// Writes SOLVER_DIR/results.h5 of an aortic cycle on uneven times: Poiseuille flow with
+/// Q(t) a triangle (0 -> Qp at 0.1 s -> 0 at 0.3 s, 0 after), p = p0 + G(t) (L - z) with
+/// G(t) = Gp Q(t) / Qp, a plug jet carrying the same Q on z in [7, 9] mm, and wall WSS
+/// tau_asc Q/Qp (ascending) and tau_arch (Q/Qp - 1/2) (arch) along z.
+void write_aortic(const fs::path& solver_dir, const Aortic& a = {});
+
+/// Triangle waveform Q(t) / Qp of the aortic case.
+double triangle(double t);
+
+/// A manifest.json saying a solver stage finished in `dir`.
+void write_solver_manifest(const fs::path& dir);
+
+}  // namespace synth

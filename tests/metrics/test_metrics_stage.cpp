@@ -1,0 +1,217 @@
+// valvesph-metrics on synthetic results with closed-form answers, and on bad inputs: the
+// missing metric is listed as not_computed with its reason, the others are still computed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "synthetic_results.hpp"
+#include "valvesph/core/config.hpp"
+#include "valvesph/core/results.hpp"
+#include "valvesph/core/units.hpp"
+#include "valvesph/metrics/metrics_stage.hpp"
+
+using vsph::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+int run_metrics_stage(const fs::path& case_file, const fs::path& in, const fs::path& out) {
+  std::vector<std::string> args{"valvesph-metrics", "--case", case_file.string(), "--in",
+                                in.string(), "--out", out.string(), "--log-level", "error"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  return vsph::run_stage(static_cast<int>(argv.size()), argv.data(),
+                         vsph::metrics::metrics_stage_spec());
+}
+
+struct Sheet {
+  json j;
+  const json& get(const std::string& name) const {
+    for (const json& m : j["metrics"])
+      if (m["name"] == name) return m;
+    static json none;
+    ADD_FAILURE() << "metric " << name << " missing";
+    return none;
+  }
+  double value(const std::string& name) const {
+    const json& m = get(name);
+    EXPECT_EQ(m.value("status", ""), "ok") << name << ": " << m.dump();
+    return m["value"].is_number() ? m["value"].get<double>() : std::nan("");
+  }
+  std::string reason(const std::string& name) const {
+    const json& m = get(name);
+    EXPECT_EQ(m.value("status", ""), "not_computed") << name;
+    return m.value("reason", "");
+  }
+};
+
+Sheet run_case(const std::string& name, const std::string& case_json, const fs::path& solver,
+               int expect_rc = 0) {
+  fs::path d = synth::fresh_dir(name);
+  std::ofstream(d / "case.json") << case_json;
+  int rc = run_metrics_stage(d / "case.json", solver, d / "metrics");
+  EXPECT_EQ(rc, expect_rc);
+  Sheet s;
+  if (rc == 0) s.j = vsph::read_json_file((d / "metrics" / "metrics.json").string());
+  else EXPECT_FALSE(fs::exists(d / "metrics" / "metrics.json"));
+  return s;
+}
+
+const char* kAorticCase = R"({"id": "synth_aortic", "scenario": "aortic_fsi", "metrics": {
+  %EXTRA%
+  "planes": [
+    {"name": "lvot", "role": "upstream", "centre": [0, 0, 4], "normal": [0, 0, 1], "radius": 4.4},
+    {"name": "sinus", "role": "downstream", "centre": [0, 0, 12], "normal": [0, 0, 1], "radius": 4.4},
+    {"name": "vc", "role": "vena_contracta", "centre": [0, 0, 8], "normal": [0, 0, 1], "radius": 4.4}
+    %PLANE%]}})";
+
+std::string aortic_case(const std::string& extra = "", const std::string& plane = "") {
+  std::string c = kAorticCase;
+  c.replace(c.find("%EXTRA%"), 7, extra);
+  c.replace(c.find("%PLANE%"), 7, plane);
+  return c;
+}
+
+}  // namespace
+
+TEST(MetricsStage, MitralSyntheticCycle) {
+  fs::path solver = synth::fresh_dir("mitral_solver");
+  synth::Mitral m;
+  synth::write_mitral(solver, m);
+  Sheet s = run_case("mitral", R"({"id": "synth_mitral", "scenario": "mitral_structural",
+    "metrics": {"closed_area_fraction": 0.15}})", solver);
+  EXPECT_NEAR(s.value("peak_systole_time"), 0.4, 1e-12);
+  EXPECT_NEAR(s.value("peak_transvalvular_pressure"), 120.0, 1e-9);
+  // Uniaxial sigma_xx = 20 r kPa per region r (P1 = 4 ... P3 = 6): principal = von Mises.
+  EXPECT_NEAR(s.value("max_principal_stress_mean_A2"), 40.0, 1e-9);
+  EXPECT_NEAR(s.value("von_mises_stress_p95_P1"), 80.0, 1e-9);
+  EXPECT_NEAR(s.value("max_principal_stress_max_all"), 120.0, 1e-9);
+  EXPECT_EQ(s.get("max_principal_stress_max_location").value("region", ""), "P3");
+  EXPECT_LT(s.value("cauchy_stress_check"), 1e-12);
+  // Contact on |x| <= 5 mm in the two rows nearest the gap: 21 x 2 anterior particles of s^2.
+  EXPECT_NEAR(s.value("coaptation_area"), 42 * 0.25, 1e-9);
+  EXPECT_NEAR(s.value("coaptation_height"), 0.5, 1e-9);  // flat contact: one particle size
+  EXPECT_NEAR(s.value("max_contact_pressure"), 80.0, 1e-9);
+  // Free edges y = +-1 mm from x = -11.5 to 11.5 mm; coapted within 1 mm of contact
+  // (|x| <= 6 mm) plus half of each end segment: 12.5 mm; the rest 10.5 mm.
+  EXPECT_NEAR(s.value("coaptation_length"), 12.5, 1e-9);
+  EXPECT_NEAR(s.value("non_coaptation_length"), 10.5, 1e-9);
+  EXPECT_NEAR(s.value("max_gap"), 1.5, 1e-9);  // edges 2 mm apart, less the 0.5 mm spacing
+  // Regurgitant orifice: the 2 mm strip less the footprints' mean half-width (0.32 mm) each
+  // side, over the 24 mm chord: ~32 mm^2; 10 % for the raster and the annulus slivers.
+  EXPECT_NEAR(s.value("regurgitant_orifice_area"), 24.0 * (2.0 - 2 * 0.321), 3.3);
+  // Prolapse: P2 (|x| <= 4 mm, y <= -2 mm) lifted 1.5 mm into the atrium.
+  EXPECT_NEAR(s.value("prolapse_height_P2"), 1.5, 1e-9);
+  EXPECT_NEAR(s.value("prolapse_height_A2"), 0.0, 1e-12);
+  double area_p2 = 0;  // mm^2 of P2 inside the annulus: int_{-4}^{4} (sqrt(12^2 - x^2) - 2) dx
+  for (int i = 0; i < 8000; ++i) {
+    double x = -4 + (i + 0.5) * 1e-3;
+    area_p2 += (std::sqrt(144 - x * x) - 2 + 0.32) * 1e-3;  // footprint edge at y = -2 + 0.32
+  }
+  EXPECT_NEAR(s.value("prolapse_volume_P2"), 1.5 * area_p2, 0.1 * 1.5 * area_p2);
+  // Timing: open area ~ pi (12 - 0.36)^2 mm^2, closed ~ the orifice strip; closing between
+  // the saved times 0.16 and 0.24 s, reopening between 0.56 and 0.64 s (fraction of 0.8 s).
+  double close = s.value("valve_closing_time"), open = s.value("valve_opening_time");
+  EXPECT_GT(close, 0.2);
+  EXPECT_LT(close, 0.3);
+  EXPECT_GT(open, 0.7);
+  EXPECT_LT(open, 0.8);
+  double Ao = M_PI * 11.64 * 11.64, Ac = 32.6;
+  EXPECT_NEAR(close, (0.16 + 0.08 * (Ao - 0.15 * Ao) / (Ao - Ac)) / 0.8, 0.01);
+  EXPECT_NEAR(open, (0.56 + 0.08 * (0.15 * Ao - Ac) / (Ao - Ac)) / 0.8, 0.01);
+}
+
+TEST(MetricsStage, AorticSyntheticCycle) {
+  fs::path solver = synth::fresh_dir("aortic_solver");
+  synth::Aortic a;
+  synth::write_aortic(solver, a);
+  Sheet s = run_case("aortic", aortic_case(), solver);
+  EXPECT_NEAR(s.value("peak_systole_time"), 0.1, 1e-12);
+  // Poiseuille flow Qp = 20 mL/s; the 8-spacing lattice disc holds ~2 % less (tolerance 3 %).
+  EXPECT_NEAR(s.value("flow_rate_peak_lvot"), 20.0, 0.6);
+  EXPECT_NEAR(s.value("flow_rate_peak_inlet"), 20.0, 0.6);
+  EXPECT_NEAR(s.value("flow_rate_peak_outlet"), 20.0, 0.6);
+  // Stroke volume: int Q dt = Qp * 0.15 s = 3 mL (triangle; trapezoid exact on its knots).
+  EXPECT_NEAR(s.value("flow_volume_inlet"), 3.0, 0.09);
+  // Pressure drop between z = 4 and 12 mm: Gp * 8 mm = 160 Pa, exact (linear pressure).
+  const double dp_peak = 2.0e4 * 8e-3 / vsph::units::kMmHg;
+  EXPECT_NEAR(s.value("pressure_drop_peak"), dp_peak, 1e-9);
+  // Forward flow from Q = 5 % Qp rising (t = 0.005 s) to falling (0.29 s): mean of the
+  // triangle there = 0.149625 / 0.285 = 0.525.
+  const double mean_f = 0.149625 / 0.285;
+  EXPECT_NEAR(s.value("pressure_drop_mean"), dp_peak * mean_f, 1e-9);
+  // Plug jet of radius 2 mm carrying Qp: v = Qp / (pi Rj^2) = 1.5915 m/s; EOA = pi Rj^2.
+  const double vj = 20e-6 / (M_PI * 4e-6);
+  EXPECT_NEAR(s.value("peak_jet_velocity"), vj, 1e-9);
+  EXPECT_NEAR(s.value("bernoulli_pressure_drop"), 4 * vj * vj, 1e-9);
+  // The lattice jet (49 particles of s^2 = 12.25 mm^2 vs 12.57) is 2.5 % below pi Rj^2.
+  EXPECT_NEAR(s.value("eoa_continuity"), M_PI * 0.04, 0.03 * M_PI * 0.04);
+  // Gorlin: Q_mean [mL/s] / (44.3 sqrt(dp_mean [mmHg])), with the lattice jet's Q.
+  const double q_mean = 20.0 * 12.25 / (M_PI * 4.0) * mean_f;
+  EXPECT_NEAR(s.value("eoa_gorlin"), q_mean / (44.3 * std::sqrt(dp_peak * mean_f)), 0.005);
+  // WSS: ascending 2 f(t) (TAWSS 0.375 Pa, OSI 0); arch 4 (f - 1/2): int |.| = 4 * 0.325,
+  // |int .| = 4 * 0.25 -> TAWSS 1.625 Pa, OSI (1 - 0.25 / 0.325) / 2; equal areas.
+  const double osi_arch = 0.5 * (1 - 0.25 / 0.325);
+  EXPECT_NEAR(s.value("tawss_mean"), 0.5 * (0.375 + 1.625), 1e-9);
+  EXPECT_NEAR(s.value("osi_mean"), 0.5 * osi_arch, 1e-9);
+  EXPECT_NEAR(s.value("ecap_mean"), 0.5 * osi_arch / 1.625, 1e-9);
+  EXPECT_NEAR(s.value("pswss_max"), 2.0, 1e-9);
+  EXPECT_NEAR(s.value("area_fraction_low_tawss_ascending"), 100.0, 1e-9);
+  EXPECT_NEAR(s.value("area_fraction_low_tawss_arch"), 0.0, 1e-9);
+  EXPECT_NEAR(s.value("area_fraction_low_tawss_all"), 50.0, 1e-9);
+  EXPECT_NEAR(s.value("area_fraction_high_tawss_all"), 0.0, 1e-9);
+  // No valve body in these results: the geometric orifice area is listed, not computed.
+  EXPECT_NE(s.reason("geometric_orifice_area").find("no leaflets or mechanical_valve"),
+            std::string::npos);
+}
+
+TEST(MetricsStage, BadInputsLeaveOtherMetricsComputed) {
+  fs::path solver = synth::fresh_dir("aortic_bad_solver");
+  synth::write_aortic(solver);
+  // A cycle longer than the simulated time: cycle metrics not computed, peak ones are.
+  Sheet s = run_case("long_cycle", aortic_case(R"("cycle_period": 2.0,)"), solver);
+  EXPECT_NE(s.reason("tawss_mean").find("cycle [0, 2] s is not inside the simulated time [0, 0.8] s"),
+            std::string::npos);
+  EXPECT_NE(s.reason("flow_volume_inlet").find("flow_volume_inlet: cycle"), std::string::npos);
+  EXPECT_NEAR(s.value("pswss_max"), 2.0, 1e-9);
+  EXPECT_NEAR(s.value("flow_rate_peak_lvot"), 20.0, 0.6);
+  // A plane that cuts no fluid.
+  s = run_case("far_plane", aortic_case("", R"(, {"name": "far", "centre": [0, 0, 100],
+      "normal": [0, 0, 1], "radius": 4})"), solver);
+  EXPECT_NE(s.reason("flow_rate_peak_far").find("plane far cuts no fluid"), std::string::npos);
+  EXPECT_NEAR(s.value("pressure_drop_peak"), 2.0e4 * 8e-3 / vsph::units::kMmHg, 1e-9);
+  // Results without the wall shear field.
+  fs::path nowss = synth::fresh_dir("aortic_nowss_solver");
+  synth::Aortic a;
+  a.with_wss = false;
+  synth::write_aortic(nowss, a);
+  s = run_case("no_wss", aortic_case(), nowss);
+  EXPECT_NE(s.reason("tawss_mean").find("body wall has no field wss"), std::string::npos);
+  EXPECT_NEAR(s.value("eoa_continuity"), M_PI * 0.04, 0.03 * M_PI * 0.04);
+  // Mitral results without contact fields: coaptation not computed, stresses are.
+  fs::path nocontact = synth::fresh_dir("mitral_nocontact_solver");
+  synth::Mitral m;
+  m.with_contact = false;
+  synth::write_mitral(nocontact, m);
+  s = run_case("no_contact", R"({"id": "x", "scenario": "mitral_structural"})", nocontact);
+  EXPECT_NE(s.reason("coaptation_area").find("neither contact_pressure nor contact"),
+            std::string::npos);
+  EXPECT_NEAR(s.value("max_principal_stress_mean_A2"), 40.0, 1e-9);
+}
+
+TEST(MetricsStage, NothingComputableFailsWithoutOutput) {
+  // Results with a fluid body only and no step scalars, read as a mitral case: nothing at all
+  // can be computed, so the stage fails and leaves no metrics folder.
+  fs::path solver = synth::fresh_dir("nothing_solver");
+  {
+    auto w = vsph::ResultsWriter::create(solver / "results.h5");
+    for (double t : {0.0, 0.8}) {
+      vsph::ParticleSet set;
+      set.add_body("fluid", "fluid", 2).add("position", 3, "m");
+      w.append(t, set);
+    }
+  }
+  synth::write_solver_manifest(solver);
+  run_case("nothing", R"({"id": "x", "scenario": "mitral_structural"})", solver, 1);
+}
