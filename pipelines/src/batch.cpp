@@ -96,7 +96,8 @@ std::string cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
   fs::path exe = stage_executable(bin_dir, rep);
   if (exe.empty()) return "not made (" + rep.tool + " is not built)";
   fs::path root = fs::absolute(out_root).lexically_normal();
-  fs::path help_log = root / ".report-help.txt";
+  fs::create_directories(root / "logs");
+  fs::path help_log = root / "logs" / "report-help.txt";
   ChildResult help = run_child({exe.string(), "--help"}, help_log);
   std::string text;
   {
@@ -106,26 +107,23 @@ std::string cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
   fs::remove(help_log);
   if (!help.ok() || text.find("--cohort") == std::string::npos)
     return "not made (" + rep.tool + " offers no --cohort mode)";
-  std::vector<std::string> argv{exe.string(), "--cohort"};
   int n = 0;
   for (const auto& c : cases) {
     if (c.case_dir.empty()) continue;
     auto m = Manifest::read(c.case_dir / rep.name);
-    if (!m || m->status != "ok") continue;
-    argv.push_back("--in");
-    argv.push_back(c.case_dir.string());
-    ++n;
+    if (m && m->status == "ok") ++n;
   }
   if (n == 0) return "not made (no case has a finished report)";
+  // valvesph-report --cohort OUT --out OUT/cohort: every case folder under OUT.
   fs::path out = root / "cohort";
-  argv.push_back("--out");
-  argv.push_back(out.string());
-  ChildResult r = run_child(argv, root / "cohort.log");
+  std::vector<std::string> argv{exe.string(), "--cohort", root.string(), "--out", out.string()};
+  const fs::path log = root / "logs" / "cohort.log";
+  ChildResult r = run_child(argv, log);
   if (!r.ok()) {
     report("cohort: FAILED: " + r.error);
-    return "FAILED: " + r.error + " (log: " + (root / "cohort.log").string() + ")";
+    return "FAILED: " + r.error + " (log: " + log.string() + ")";
   }
-  return std::to_string(n) + " cases -> " + out.string();
+  return out.string() + "/ (" + std::to_string(n) + " of this cohort's cases have a report)";
 }
 
 }  // namespace vsph::pipe

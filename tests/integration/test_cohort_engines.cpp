@@ -93,6 +93,8 @@ TEST(CohortEngines, SnakemakeGivesTheSameOutputsAsBatch) {
       ASSERT_FALSE(ra.is_null()) << c << "/" << s.name;
       EXPECT_EQ(ra, rb) << c << "/" << s.name;
     }
+  EXPECT_EQ(read_text(a / "cohort/cohort_long.csv"), read_text(b / "cohort/cohort_long.csv"));
+  EXPECT_NE(read_text(b / "cohort/cohort_long.csv").find("mitral_phantom_small,"), std::string::npos);
   // Snakemake's folders satisfy the stages' skip rule: a batch over them reruns nothing.
   r = e.batch(b);
   EXPECT_NE(r.out.find("3 cases: 0 done, 3 skipped, 0 failed"), std::string::npos) << r.out;

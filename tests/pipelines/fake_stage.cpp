@@ -3,6 +3,7 @@
 // manifest, skip rule, staging folder; its output is a digest of its configuration and the
 // contents of its inputs, so two runs with the same inputs give byte-identical outputs.
 // The fake solver steps through a checkpoint in ctx.scratch and resumes from it.
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -29,6 +30,37 @@ std::string digest(const StageContext& ctx) {
       if (rel != "log.txt") text += rel + sha;
   }
   return sha256_string(text);
+}
+
+// Declares every key of `raw` that `schema` does not declare, with the type it has, so the fake
+// stage also accepts the real stages' parameters (as in the examples) and records them.
+void accept_rest(Schema& schema, const json& raw) {
+  if (!raw.is_object()) return;
+  for (auto it = raw.begin(); it != raw.end(); ++it) {
+    const std::string& k = it.key();
+    const json& v = it.value();
+    if (schema.find(k)) continue;
+    if (v.is_boolean()) {
+      schema.boolean(k, false, "accepted");
+    } else if (v.is_number_integer()) {
+      schema.integer(k, 0, std::nullopt, std::nullopt, "accepted");
+    } else if (v.is_number()) {
+      schema.number(k, "1", 0, std::nullopt, std::nullopt, "accepted");
+    } else if (v.is_string()) {
+      schema.string(k, "", "accepted");
+    } else if (v.is_object()) {
+      auto sub = Schema::make("accepted");
+      accept_rest(*sub, v);
+      schema.section(k, sub, "accepted");
+    } else if (v.is_array() && !v.empty() && v[0].is_object()) {
+      auto item = Schema::make("accepted");
+      for (const auto& e : v) accept_rest(*item, e);
+      schema.section_list(k, item, "accepted");
+    } else if (v.is_array()) {
+      schema.numbers(k, "1", {}, std::nullopt, std::nullopt, "accepted");
+    }
+    schema.optional();
+  }
 }
 
 void check_fail(const StageContext& ctx, const std::string& section) {
@@ -58,7 +90,7 @@ void solve(StageContext& ctx) {
   std::ofstream(ctx.out / "results.txt") << state << "\n";
 }
 
-StageSpec spec_for(const std::string& tool) {
+StageSpec spec_for(const std::string& tool, const json& case_raw) {
   StageSpec s;
   s.tool = tool;
   s.purpose = "fake stage for the pipeline tests";
@@ -71,7 +103,7 @@ StageSpec spec_for(const std::string& tool) {
     file = "landmarks.json";
   } else if (tool == "valvesph-particles") {
     s.stage = "particles";
-    schema->number("spacing_mm", "mm", 1.0, 0.05, 10, "particle spacing");
+    schema->number("spacing_mm", "mm", 1.0, 0.01, 20, "particle spacing");
     s.min_in = s.max_in = 1;
     file = "particles.txt";
   } else if (tool == "valvesph-solve") {
@@ -87,12 +119,14 @@ StageSpec spec_for(const std::string& tool) {
     file = "metrics.json";
   } else if (tool == "valvesph-report") {
     s.stage = "report";
+    s.purpose += "; cohort tables: valvesph-report --cohort DIR --out DIR/cohort";
     schema->string("title", "", "report title");
     s.min_in = s.max_in = 4;
     file = "report.html";
   } else {
     VSPH_FAIL(tool << ": the fake stage does not know this name");
   }
+  if (case_raw.contains(s.stage)) accept_rest(*schema, case_raw[s.stage]);
   s.sections = {{s.stage, schema}};
   if (s.stage == "solver") {
     s.run = solve;
@@ -105,11 +139,36 @@ StageSpec spec_for(const std::string& tool) {
   return s;
 }
 
+// valvesph-report --cohort DIR --out DIR/cohort: one line per case folder with a report.
+int cohort(int argc, char** argv) {
+  VSPH_CHECK(argc == 5 && std::string(argv[1]) == "--cohort" && std::string(argv[3]) == "--out",
+             "usage: valvesph-report --cohort DIR --out DIR/cohort");
+  std::string table = "case,report_sha256\n";
+  std::vector<fs::path> dirs;
+  for (const auto& e : fs::directory_iterator(argv[2]))
+    if (fs::exists(e.path() / "report/report.html")) dirs.push_back(e.path());
+  std::sort(dirs.begin(), dirs.end());
+  for (const auto& d : dirs)
+    table += d.filename().string() + "," + sha256_file(d / "report/report.html") + "\n";
+  fs::create_directories(argv[4]);
+  write_file_atomic(fs::path(argv[4]) / "cohort_long.csv", table);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    return run_stage(argc, argv, spec_for(fs::path(argv[0]).filename().string()));
+    if (argc > 1 && std::string(argv[1]) == "--cohort") return cohort(argc, argv);
+    // The case file is read here only to accept its extra keys; run_stage validates it.
+    json raw;
+    for (int i = 1; i + 1 < argc; ++i)
+      if (std::string(argv[i]) == "--case" && fs::is_regular_file(argv[i + 1]))
+        try {
+          raw = read_json_file(argv[i + 1]);
+        } catch (const Error&) {
+        }
+    return run_stage(argc, argv, spec_for(fs::path(argv[0]).filename().string(), raw));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: error: %s\n", argv[0], e.what());
     return 1;

@@ -17,7 +17,7 @@ struct Cohort {
       : dir(fresh_dir(name)), bin(fake_bin(dir, absent)), out(dir / "out"), csv(dir / "c.csv") {
     write_case(dir, "p01");
     write_case(dir, "p02", {}, "aortic_fsi");
-    write_case(dir, "p03", {{"particles", {{"spacing_mm", 0.01}}}});  // below the minimum
+    write_case(dir, "p03", {{"particles", {{"spacing_mm", 0.001}}}});  // below the minimum
     std::ofstream(csv) << "case\np01.json\np02.json\np03.json\n";
   }
   ~Cohort() { fs::remove_all(dir); }

@@ -117,11 +117,21 @@ TEST(Cli, BatchSummaryAndExitCode) {
   Shell r = cli("batch " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out") + " --jobs 2");
   EXPECT_EQ(r.rc, 1) << r.out;
   EXPECT_NE(r.out.find("2 cases: 1 done, 0 skipped, 1 failed"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("cohort tables: not made (valvesph-report offers no --cohort mode)"),
+  EXPECT_NE(r.out.find("cohort tables: " + (cli.dir / "out/cohort").string() +
+                       "/ (1 of this cohort's cases have a report)"),
             std::string::npos)
       << r.out;
+  EXPECT_EQ(read_text(cli.dir / "out/cohort/cohort_long.csv").find("p02"), std::string::npos);
   write_case(cli.dir, "p02");
   r = cli("batch " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out") + " --jobs 2");
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("2 cases: 1 done, 1 skipped, 0 failed"), std::string::npos) << r.out;
+  EXPECT_NE(read_text(cli.dir / "out/cohort/cohort_long.csv").find("p02,"), std::string::npos);
+  // Without the report stage's cohort mode the batch says so.
+  r = cli("batch " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out") + " --to metrics");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(r.out.find("cohort tables"), std::string::npos) << r.out;
+  r = cli("cohort " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out"));
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("(2 of this cohort's cases have a report)"), std::string::npos) << r.out;
 }
