@@ -1,1 +1,3 @@
 valvesph_add_test(NAME test_phantom LABEL unit SOURCES test_phantom.cpp LIBS valvesph_phantom)
+valvesph_add_test(NAME test_seg_real_data LABEL validation SOURCES test_seg_real_data.cpp
+                  LIBS valvesph_segmentation TIMEOUT 120)

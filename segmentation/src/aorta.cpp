@@ -1,0 +1,205 @@
+#include "valvesph/segmentation/aorta.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <map>
+#include <cmath>
+#include <numbers>
+
+#include "valvesph/core/check.hpp"
+
+namespace vsph::seg {
+
+namespace {
+
+Vector3d tri_normal(const TriMesh& m, int t) {
+  const auto& f = m.tris[t];
+  Vector3d n = (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
+  return n.norm() > 0 ? Vector3d(n.normalized()) : Vector3d::Zero();
+}
+
+std::vector<std::vector<int>> triangle_neighbours(const TriMesh& m) {
+  std::map<std::pair<int, int>, std::vector<int>> by_edge;
+  for (size_t t = 0; t < m.tris.size(); ++t)
+    for (int e = 0; e < 3; ++e) {
+      int a = m.tris[t][e], b = m.tris[t][(e + 1) % 3];
+      by_edge[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(t));
+    }
+  std::vector<std::vector<int>> adj(m.tris.size());
+  for (const auto& [e, ts] : by_edge)
+    for (int a : ts)
+      for (int b : ts)
+        if (a != b) adj[a].push_back(b);
+  return adj;
+}
+
+// Nearest triangle crossed by the ray p + s d, s > 0 (Moller and Trumbore 1997, J Graphics
+// Tools 2:21, ray-triangle intersection); -1 if none.
+int first_hit(const TriMesh& m, const Vector3d& p, const Vector3d& d) {
+  int best = -1;
+  double best_s = 1e300;
+  for (size_t t = 0; t < m.tris.size(); ++t) {
+    const auto& f = m.tris[t];
+    Vector3d e1 = m.points[f[1]] - m.points[f[0]], e2 = m.points[f[2]] - m.points[f[0]];
+    Vector3d q = d.cross(e2);
+    double det = e1.dot(q);
+    if (std::abs(det) < 1e-14) continue;
+    Vector3d r = p - m.points[f[0]];
+    double u = r.dot(q) / det;
+    if (u < 0 || u > 1) continue;
+    Vector3d w = r.cross(e1);
+    double v = d.dot(w) / det;
+    if (v < 0 || u + v > 1) continue;
+    double s = e2.dot(w) / det;
+    if (s > 0 && s < best_s) best_s = s, best = static_cast<int>(t);
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<OpeningSpec> openings_at_image_border(const LabelGrid& g, int32_t label) {
+  struct Patch {
+    Vector3d centre, normal;
+    size_t n;
+  };
+  std::vector<Patch> patches;
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      const int fixed = side ? g.size[a] - 1 : 0;
+      const int nb = g.size[b], ncc = g.size[c];
+      auto at = [&](int u, int v) {
+        Eigen::Vector3i ijk;
+        ijk[a] = fixed, ijk[b] = u, ijk[c] = v;
+        return g.index(ijk.x(), ijk.y(), ijk.z());
+      };
+      std::vector<char> seen(static_cast<size_t>(nb) * ncc, 0);
+      for (int v0 = 0; v0 < ncc; ++v0)
+        for (int u0 = 0; u0 < nb; ++u0) {
+          if (seen[u0 + static_cast<size_t>(nb) * v0] || g.labels[at(u0, v0)] != label) continue;
+          // 4-connected patch on this face.
+          std::vector<std::pair<int, int>> stack{{u0, v0}};
+          seen[u0 + static_cast<size_t>(nb) * v0] = 1;
+          Vector3d sum = Vector3d::Zero();
+          size_t n = 0;
+          while (!stack.empty()) {
+            auto [u, v] = stack.back();
+            stack.pop_back();
+            sum += g.world(at(u, v));
+            ++n;
+            const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+            for (int k = 0; k < 4; ++k) {
+              int uu = u + du[k], vv = v + dv[k];
+              if (uu < 0 || vv < 0 || uu >= nb || vv >= ncc) continue;
+              size_t s = uu + static_cast<size_t>(nb) * vv;
+              if (seen[s] || g.labels[at(uu, vv)] != label) continue;
+              seen[s] = 1;
+              stack.push_back({uu, vv});
+            }
+          }
+          if (n < 4) continue;  // a few stray voxels are not an opening
+          Vector3d normal = g.direction.col(a) * (side ? 1.0 : -1.0);
+          // The surface closes half a voxel beyond the last voxel centre.
+          patches.push_back({sum / double(n) + 0.5 * g.spacing[a] * normal, normal, n});
+        }
+    }
+  std::sort(patches.begin(), patches.end(), [](auto& x, auto& y) { return x.n > y.n; });
+  std::vector<OpeningSpec> out;
+  for (size_t i = 0; i < patches.size(); ++i)
+    out.push_back({i == 0 ? "inlet" : "outlet_" + std::to_string(i), i == 0 ? "inlet" : "outlet",
+                   patches[i].centre, patches[i].normal});
+  return out;
+}
+
+std::vector<Opening> measure_openings(TriMesh& lumen, const std::vector<OpeningSpec>& specs,
+                                      double probe_mm, const std::string& source) {
+  InsideTest test(lumen);
+  const auto adj = triangle_neighbours(lumen);
+  std::vector<int>& tag = lumen.cell_data["opening_id"];
+  tag.assign(lumen.tris.size(), -1);
+  std::vector<Opening> out;
+  for (size_t k = 0; k < specs.size(); ++k) {
+    const OpeningSpec& s = specs[k];
+    VSPH_CHECK(s.normal.norm() > 0, source << ": opening '" << s.name << "': zero normal");
+    Vector3d n = s.normal.normalized();
+    bool in_minus = test.inside(s.centre - probe_mm * n), in_plus = test.inside(s.centre + probe_mm * n);
+    VSPH_CHECK(in_minus != in_plus, source << ": opening '" << s.name << "': centre "
+                                          << s.centre.transpose()
+                                          << " mm is not on a lumen opening (check the centre, normal and unit)");
+    if (in_plus) n = -n;  // n now points out of the lumen
+    const Vector3d p0 = s.centre - probe_mm * n;
+    auto loops = plane_section(lumen, p0, n);
+    VSPH_CHECK(!loops.empty(), source << ": opening '" << s.name << "': no lumen cross-section");
+    double best = 1e300, area = 0;
+    Vector3d centroid = p0;
+    for (const auto& l : loops) {
+      Vector3d c;
+      double a = loop_area(l, n, &c);
+      // The loop around the opening's centre: nearest centroid among loops around p0.
+      double d = (c - p0).norm();
+      if (d < best) best = d, area = a, centroid = c;
+    }
+    Opening o{s.name, s.kind, centroid + (s.centre - centroid).dot(n) * n, n, area,
+              std::sqrt(4 * area / std::numbers::pi)};
+    // Cap: the flat patch the ray from inside along the normal first hits, grown across
+    // edges while the triangle normals stay within 15 degrees of it.
+    int hit = first_hit(lumen, p0, n);
+    if (hit >= 0) {
+      const Vector3d n0 = tri_normal(lumen, hit);
+      std::vector<int> stack{hit};
+      tag[hit] = static_cast<int>(k);
+      while (!stack.empty()) {
+        int t = stack.back();
+        stack.pop_back();
+        for (int u : adj[t])
+          if (tag[u] < 0 && tri_normal(lumen, u).dot(n0) > std::cos(15.0 * std::numbers::pi / 180)) {
+            tag[u] = static_cast<int>(k);
+            stack.push_back(u);
+          }
+      }
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+json opening_json(const Opening& o) {
+  return {{"name", o.name},
+          {"kind", o.kind},
+          {"centre", {o.centre.x(), o.centre.y(), o.centre.z()}},
+          {"normal", {o.normal.x(), o.normal.y(), o.normal.z()}},
+          {"area_mm2", o.area_mm2},
+          {"diameter_mm", o.diameter_mm}};
+}
+
+json lumen_measurements(const TriMesh& lumen, const std::vector<Opening>& openings) {
+  auto m = [](double v, const char* unit, const char* def) {
+    return json{{"value", v}, {"unit", unit}, {"definition", def}};
+  };
+  double cap = 0;
+  auto it = lumen.cell_data.find("opening_id");
+  for (size_t t = 0; t < lumen.tris.size(); ++t)
+    if (it != lumen.cell_data.end() && it->second[t] >= 0) cap += triangle_area(lumen, t);
+  const double total = surface_area(lumen);
+  json M = {{"lumen_volume", m(signed_volume(lumen), "mm3", "volume enclosed by the closed lumen surface")},
+            {"lumen_surface_area", m(total, "mm2", "area of the closed lumen surface, caps included")},
+            {"wall_area", m(total - cap, "mm2", "lumen surface area less the opening caps")},
+            {"opening_count", m(static_cast<double>(openings.size()), "1", "inlets and outlets")}};
+  for (const auto& o : openings) {
+    M["opening_" + o.name + "_diameter"] = m(o.diameter_mm, "mm", "equivalent diameter sqrt(4 A / pi) of the opening");
+    M["opening_" + o.name + "_area"] = m(o.area_mm2, "mm2", "lumen cross-section area at the opening");
+  }
+  return M;
+}
+
+void check_aorta_size(const TriMesh& lumen, const std::string& source, const std::string& unit) {
+  auto b = bounds(lumen);
+  const double extent = (b.col(1) - b.col(0)).maxCoeff();
+  // Adult and paediatric aortic segments span a few cm to about a metre.
+  VSPH_CHECK(extent >= 20 && extent <= 1000,
+             source << ": the lumen is " << extent << " mm long, implausible for an aorta (20-1000 mm)"
+                    << (unit.empty() ? "" : "; is its unit really '" + unit + "'?"));
+}
+
+}  // namespace vsph::seg
