@@ -53,17 +53,30 @@ Orifice orifice_at(const Run& run, size_t k, double spacing) {
       if (flags[i] & kFlagAnnulus) o.ring.push_back(x[i]);
     }
   }
+  std::optional<Plane> housing;
   if (run.data.has_body("mechanical_valve")) {
     ParticleSet set = run.data.step(k, {"position"});
-    for (const Vec3& p : vec3s(set.body("mechanical_valve").at("position"))) o.obstacles.push_back(p);
+    const Body& mv = set.body("mechanical_valve");
+    for (const Vec3& p : vec3s(mv.at("position"))) o.obstacles.push_back(p);
+    // The valve's own plane: housing centre, axis and diameter (particles-stage attributes).
+    const json& a = mv.attributes;
+    if (a.contains("centre") && a.contains("axis") && a.contains("diameter")) {
+      Plane h;
+      h.name = "mechanical_valve";
+      h.centre = Vec3(a["centre"][0].get<double>(), a["centre"][1].get<double>(), a["centre"][2].get<double>());
+      h.normal = Vec3(a["axis"][0].get<double>(), a["axis"][1].get<double>(), a["axis"][2].get<double>()).normalized();
+      h.radius = 0.5 * a["diameter"].get<double>();
+      housing = h;
+    }
   }
   VSPH_CHECK(!o.obstacles.empty(), "results have no leaflets or mechanical_valve body");
-  if (s.valve_plane) {
-    o.frame = PlaneFrame::make(s.valve_plane->centre, s.valve_plane->normal);
-    o.raster.emplace(PlaneRaster::disc(o.frame, s.valve_plane->radius, cell));
+  if (s.valve_plane || housing) {
+    const Plane& vp = s.valve_plane ? *s.valve_plane : *housing;
+    o.frame = PlaneFrame::make(vp.centre, vp.normal);
+    o.raster.emplace(PlaneRaster::disc(o.frame, vp.radius, cell));
   } else {
-    VSPH_CHECK(o.ring.size() >= 3, "no annulus-flagged leaflet particles and no "
-                                   "metrics.valve_plane declared");
+    VSPH_CHECK(o.ring.size() >= 3, "no annulus-flagged leaflet particles, no mechanical valve "
+                                   "housing and no metrics.valve_plane declared");
     Vec3 orient = run.geometry.valve_axis.value_or(Vec3::UnitZ());
     o.frame = fit_plane(o.ring, orient);
     o.raster.emplace(o.frame, ordered_ring(o.frame, o.ring), cell);
@@ -337,7 +350,8 @@ void coaptation_metrics(Run& run) {
     CoaptationParams p;
     p.spacing = spacing;
     p.coaptation_radius = run.settings.coaptation_radius;
-    p.contact_distance = run.settings.contact_distance.value_or(spacing);
+    p.contact_distance = run.settings.contact_distance.value_or(
+        run.geometry.contact_distance > 0 ? run.geometry.contact_distance : spacing);
     CoaptationResult r = coaptation(s, axis, centre, p);
     std::vector<Metric> out{at(expected[0], r.contact_area * 1e6, t),
                             at(expected[1], r.coapted_length * 1e3, t),

@@ -38,7 +38,7 @@ std::shared_ptr<Schema> metrics_schema() {
   s->number("coaptation_radius", "mm", 1.0, 0.0, 20.0, "a free-edge particle is coapted when a "
             "contact particle lies this close");
   s->number("contact_distance", "mm", 0.0, 0.0, 20.0, "centre distance of two touching leaflets; "
-            "default: the particle spacing").optional();
+            "default: the particles stage's contact_distance, else the spacing").optional();
   s->number("footprint_factor", "", 0.71, 0.5, 2.0, "radius of a particle's projected footprint "
             "in spacings (0.71 closes a square lattice)");
   s->number("raster_cell", "mm", 0.0, 1e-3, 10.0, "cell of the area raster; default: spacing / 4")
@@ -158,6 +158,8 @@ void take(Geometry& g, const json& a, bool mm) {
   if (!a.is_object()) return;
   if (g.spacing <= 0 && a.contains("spacing") && a["spacing"].is_number())
     g.spacing = a["spacing"].get<double>() * (mm ? 1e-3 : 1.0);
+  if (g.contact_distance <= 0 && a.contains("contact_distance") && a["contact_distance"].is_number())
+    g.contact_distance = a["contact_distance"].get<double>() * (mm ? 1e-3 : 1.0);
   if (!g.valve_axis)
     if (auto v = json_vec3(a, "valve_axis", 1.0); v && v->norm() > 0) g.valve_axis = v->normalized();
   if (!g.annulus_centre) g.annulus_centre = json_vec3(a, "annulus_centre", mm ? 1e-3 : 1.0);

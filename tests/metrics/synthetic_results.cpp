@@ -210,8 +210,23 @@ void write_aortic(const fs::path& dir, const Aortic& a) {
         for (size_t i = 0; i < nw; ++i)
           tau[3 * i + 2] = wreg[i] == vsph::kRegionAscending ? a.tau_asc * f : a.tau_arch * (f - 0.5);
       }
+      json sc{{"transvalvular_pressure", G * 8e-3}};
+      if (a.mechanical) {
+        std::vector<double> mx;
+        for (int q = 0; q < 160; ++q) {
+          double ph = 2 * M_PI * q / 160;
+          mx.insert(mx.end(), {R * std::cos(ph), R * std::sin(ph), 5e-3});
+        }
+        for (double yh : {-1.5e-3, 1.5e-3})
+          for (int i = -6; i <= 6; ++i)
+            for (int k = 0; k < 5; ++k) mx.insert(mx.end(), {i * s, yh, 5e-3 + k * s});
+        Body& mb = set.add_body("mechanical_valve", "rigid_body", mx.size() / 3);
+        mb.add("position", 3, "m").real = mx;
+        mb.attributes = {{"centre", {0, 0, 5e-3}}, {"axis", {0, 0, 1}}, {"diameter", 2 * R}};
+        sc["valve_angle_deg"] = {30 + 55 * f, 30 + 55 * f};
+      }
       w.append(t, set);
-      scalars.push_back({{"transvalvular_pressure", G * 8e-3}});
+      scalars.push_back(sc);
     }
   }
   write_scalars(file, scalars);

@@ -34,6 +34,10 @@ struct Aortic {
   double Rj = 2e-3;                         // plug jet radius on z in [7, 9] mm
   double tau_asc = 2.0, tau_arch = 4.0;     // WSS scales (Pa); ascending z < 8 mm, arch above
   bool with_wss = true;
+  // Optional bileaflet mechanical valve at z = 5 mm (housing ring of 160 particles at radius R,
+  // two vertical plates at y = +-1.5 mm over |x| <= 3 mm, 5 particles high), and the step
+  // scalar valve_angle_deg = 30 + 55 Q/Qp for both leaflets.
+  bool mechanical = false;
 };
 
 /// Writes SOLVER_DIR/results.h5 of an aortic cycle on uneven times: Poiseuille flow with

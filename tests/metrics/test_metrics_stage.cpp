@@ -166,6 +166,33 @@ TEST(MetricsStage, AorticSyntheticCycle) {
             std::string::npos);
 }
 
+TEST(MetricsStage, MechanicalValveOrificeAndAngle) {
+  fs::path solver = synth::fresh_dir("mechanical_solver");
+  synth::Aortic a;
+  a.mechanical = true;
+  synth::write_aortic(solver, a);
+  Sheet s = run_case("mechanical", aortic_case(), solver);
+  // valve_angle_deg = 30 + 55 Q/Qp: 85 degrees at peak flow, for both leaflets.
+  const json& ang = s.get("valve_opening_angle_max");
+  ASSERT_TRUE(ang["value"].is_array());
+  EXPECT_NEAR(ang["value"][0].get<double>(), 85.0, 1e-9);
+  EXPECT_NEAR(ang["value"][1].get<double>(), 85.0, 1e-9);
+  // Geometric orifice of the housing disc (R = 4 mm): minus the housing ring's footprint
+  // band (discs of r = 0.355 mm every 0.157 mm: mean half-width h(r, d) inside) and the two
+  // vertical plates projected as lines of 13 discs 0.5 mm apart (6 mm + 2 r long).
+  auto h = [](double r, double d) {
+    double q = d / 2;
+    return (q * std::sqrt(r * r - q * q) + r * r * std::asin(q / r)) / d;
+  };
+  const double r = 0.355, R = 4.0;
+  double band = 2 * M_PI * R * h(r, 2 * M_PI * R / 160);
+  double plates = 2 * (6.0 * 2 * h(r, 0.5) + M_PI * r * r);
+  double goa = (M_PI * R * R - band - plates) / 100;  // cm^2
+  EXPECT_NEAR(s.value("geometric_orifice_area"), goa, 0.05 * goa);
+  // The synthetic plates never move: no opening crossing, reported as such.
+  EXPECT_NE(s.reason("valve_opening_time").find("never rises above 5 %"), std::string::npos);
+}
+
 TEST(MetricsStage, BadInputsLeaveOtherMetricsComputed) {
   fs::path solver = synth::fresh_dir("aortic_bad_solver");
   synth::write_aortic(solver);

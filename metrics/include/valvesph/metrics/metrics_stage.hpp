@@ -28,7 +28,7 @@ struct Settings {
   std::optional<double> peak_systole_time;
   double contact_threshold = 50e3;
   double coaptation_radius = 1e-3;
-  std::optional<double> contact_distance;  // default: the particle spacing
+  std::optional<double> contact_distance;  // default: the particles stage's, else spacing
   double footprint_factor = 0.71;
   std::optional<double> raster_cell;  // default: spacing / 4
   double closed_fraction = 0.05;
@@ -46,6 +46,7 @@ struct Settings {
 /// Geometry known from the results or the earlier stages' files (SI).
 struct Geometry {
   double spacing = 0;
+  double contact_distance = 0;         // touching distance of two solids (0: unknown)
   std::optional<Vec3> valve_axis;      // atrium -> ventricle (mitral), ventricle -> aorta
   std::optional<Vec3> annulus_centre;
   json openings = json::array();       // [{name, kind, centre, normal, radius}] SI
