@@ -5,4 +5,6 @@ add_library(valvesph_structure
   src/hourglass_ganzenmueller.cpp src/surface_normals.cpp src/contact_wang.cpp
   src/chordae_springs.cpp src/pressure_load.cpp src/solid_stepper.cpp)
 target_include_directories(valvesph_structure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(valvesph_structure PUBLIC valvesph_core Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(valvesph_structure PUBLIC valvesph_solver valvesph_core Eigen3::Eigen
+                      OpenMP::OpenMP_CXX)
+target_compile_options(valvesph_structure PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -1,10 +1,12 @@
-# Leaflet mechanics tests. The library is normally added by solver/CMakeLists.txt; before the
-# solver engine exists it is added from here so these tests still build.
+# Leaflet mechanics tests (library valvesph_structure, added by solver/CMakeLists.txt).
 if(NOT TARGET valvesph_structure)
-  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../solver/structure
-                   ${CMAKE_BINARY_DIR}/solver/structure)
+  return()
 endif()
 
 valvesph_add_test(NAME test_structure LABEL unit
   SOURCES test_neo_hookean.cpp test_point_grid.cpp test_tlsph.cpp
   LIBS valvesph_structure)
+
+valvesph_add_test(NAME test_structure_validation LABEL validation
+  SOURCES test_cantilever_plate.cpp test_block_collision.cpp
+  LIBS valvesph_structure TIMEOUT 600)

@@ -26,7 +26,7 @@ constexpr double kDp = 1e-3;
 SolidBody block(WendlandC2& k) {
   SolidBody b;
   add_box(b, Vec3::Zero(), 6, 5, 4, kDp, 1100.0);
-  k.h = 1.3 * kDp;
+  k = WendlandC2(1.3 * kDp);
   build_reference(b, k);
   return b;
 }

@@ -1,13 +1,14 @@
 #include "valvesph/structure/artificial_viscosity_monaghan.hpp"
 
+#include "valvesph/solver/parallel.hpp"
+
 namespace vsph::structure {
 
 void add_artificial_viscosity(SolidBody& body, const ArtificialViscosity& av) {
   if (av.alpha <= 0.0 && av.beta <= 0.0) return;
   const long n = long(body.size());
   const double eps = 0.01 * av.h * av.h;
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+  solver::parallel_for(0, size_t(n), [&](size_t i) {
     Vec3 f = Vec3::Zero();
     for (int32_t k = body.offset[i]; k < body.offset[i + 1]; ++k) {
       const RefPair& p = body.pairs[k];
@@ -20,7 +21,7 @@ void add_artificial_viscosity(SolidBody& body, const ArtificialViscosity& av) {
       f -= body.volume[p.j] * Pi * (body.cofactor[i] * p.g_ij - body.cofactor[p.j] * p.g_ji);
     }
     body.force[i] += body.volume[i] * f;
-  }
+  });
 }
 
 }  // namespace vsph::structure

@@ -1,12 +1,13 @@
 #include "valvesph/structure/hourglass_ganzenmueller.hpp"
 
+#include "valvesph/solver/parallel.hpp"
+
 namespace vsph::structure {
 
 void add_hourglass_control(SolidBody& body, double alpha, double youngs_modulus) {
   if (alpha <= 0.0) return;
   const long n = long(body.size());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+  solver::parallel_for(0, size_t(n), [&](size_t i) {
     Vec3 f = Vec3::Zero();
     for (int32_t k = body.offset[i]; k < body.offset[i + 1]; ++k) {
       const RefPair& p = body.pairs[k];
@@ -21,7 +22,7 @@ void add_hourglass_control(SolidBody& body, double alpha, double youngs_modulus)
            p.X.squaredNorm() * e;
     }
     body.force[i] += body.volume[i] * f;
-  }
+  });
 }
 
 }  // namespace vsph::structure

@@ -8,12 +8,15 @@
 #include "valvesph/structure/tlsph_deformation.hpp"
 #include "valvesph/structure/tlsph_stress_force.hpp"
 
+#include "valvesph/solver/parallel.hpp"
+
 namespace vsph::structure {
 
 void SolidModel::configure() {
   material.validate();
   VSPH_CHECK(kernel.h > 0.0, "smoothing length must be > 0, got " << kernel.h);
   VSPH_CHECK(cfl > 0.0 && cfl <= 1.0, "cfl must be in (0, 1], got " << cfl);
+  VSPH_CHECK(kernel.alpha > 0.0, "kernel not constructed (use WendlandC2(h))");
   viscosity.h = kernel.h;
   viscosity.c = material.sound_speed();
   viscosity.rho0 = material.density;
@@ -41,11 +44,10 @@ void step(SolidBody& body, const SolidModel& model, const StepHooks& hooks, doub
   if (hooks.external) hooks.external(body, t);
 
   const double keep = 1.0 / (1.0 + model.damping * dt);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    if (body.fixed[i]) continue;
+  solver::parallel_for(0, size_t(n), [&](size_t i) {
+    if (body.fixed[i]) return;
     body.v[i] = keep * (body.v[i] + dt / body.mass[i] * body.force[i]);
-  }
+  });
   if (hooks.prescribe) {
     hooks.prescribe(body, t + dt);
   } else {
@@ -59,11 +61,10 @@ void step(SolidBody& body, const SolidModel& model, const StepHooks& hooks, doub
                                 obs, anchors);
     if (obs && hooks.obstacle_reaction) hooks.obstacle_reaction(body, *obs);
   }
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    if (body.fixed[i] && hooks.prescribe) continue;  // prescribe() placed it already
+  solver::parallel_for(0, size_t(n), [&](size_t i) {
+    if (body.fixed[i] && hooks.prescribe) return;  // prescribe() placed it already
     body.x[i] += dt * body.v[i];
-  }
+  });
 }
 
 }  // namespace vsph::structure

@@ -26,8 +26,8 @@ void build_reference(SolidBody& body, const WendlandC2& kernel,
         p.j = j;
         p.shift = s;
         p.X = body.X[j] + s - body.X[i];
-        p.w = kernel.value(p.X.norm());
-        p.g_ij = kernel.gradient(-p.X);  // grad_i W(X_i - X_j)
+        p.w = kernel.w(p.X.norm());
+        p.g_ij = kernel_gradient(kernel, -p.X);  // grad_i W(X_i - X_j)
         lists[i].push_back(p);
       });
     }

@@ -1,11 +1,12 @@
 #include "valvesph/structure/tlsph_stress_force.hpp"
 
+#include "valvesph/solver/parallel.hpp"
+
 namespace vsph::structure {
 
 void add_stress_force(SolidBody& body) {
   const long n = long(body.size());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+  solver::parallel_for(0, size_t(n), [&](size_t i) {
     Vec3 f = Vec3::Zero();
     for (int32_t k = body.offset[i]; k < body.offset[i + 1]; ++k) {
       const RefPair& p = body.pairs[k];
@@ -13,7 +14,7 @@ void add_stress_force(SolidBody& body) {
       f += body.volume[p.j] * (body.P[i] * p.g_ij - body.P[p.j] * p.g_ji);
     }
     body.force[i] += body.volume[i] * f;
-  }
+  });
 }
 
 }  // namespace vsph::structure
