@@ -1,12 +1,13 @@
 // The one translation unit that includes VTK: surface readers/writers and the label surface.
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkCleanPolyData.h>
 #include <vtkDiscreteFlyingEdges3D.h>
 #include <vtkDoubleArray.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
 #include <vtkOBJReader.h>
-#include <vtkCellData.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -51,6 +52,20 @@ TriMesh to_mesh(vtkPolyData* pd) {
   const vtkIdType* ids;
   while (polys->GetNextCell(n, ids))
     if (n == 3) m.tris.push_back({static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2])});
+  // Single-component fields travel along: point fields as double, cell fields as int.
+  for (int a = 0; a < pd->GetPointData()->GetNumberOfArrays(); ++a) {
+    vtkDataArray* arr = pd->GetPointData()->GetArray(a);
+    if (!arr || !arr->GetName() || arr->GetNumberOfComponents() != 1) continue;
+    auto& v = m.point_data[arr->GetName()];
+    for (vtkIdType i = 0; i < arr->GetNumberOfTuples(); ++i) v.push_back(arr->GetTuple1(i));
+  }
+  if (pd->GetNumberOfPolys() == pd->GetNumberOfCells())
+    for (int a = 0; a < pd->GetCellData()->GetNumberOfArrays(); ++a) {
+      vtkDataArray* arr = pd->GetCellData()->GetArray(a);
+      if (!arr || !arr->GetName() || arr->GetNumberOfComponents() != 1) continue;
+      auto& v = m.cell_data[arr->GetName()];
+      for (vtkIdType i = 0; i < arr->GetNumberOfTuples(); ++i) v.push_back(static_cast<int>(arr->GetTuple1(i)));
+    }
   return m;
 }
 

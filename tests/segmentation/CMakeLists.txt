@@ -1,3 +1,7 @@
 valvesph_add_test(NAME test_phantom LABEL unit SOURCES test_phantom.cpp LIBS valvesph_phantom)
 valvesph_add_test(NAME test_seg_real_data LABEL validation SOURCES test_seg_real_data.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
+valvesph_add_test(NAME test_segment_stage LABEL integration SOURCES test_segment_stage.cpp
+                  LIBS valvesph_segmentation TIMEOUT 120)
+valvesph_add_test(NAME test_segment_real_cases LABEL integration SOURCES test_segment_real_cases.cpp
+                  LIBS valvesph_segmentation TIMEOUT 120)

@@ -40,3 +40,27 @@ TEST(SegRealData, MraAortaLabelSurfaceMatchesVmtk) {
   EXPECT_LT(d_vmtk, 0.5);
   EXPECT_NEAR(v_ours / v_vmtk, 1.0, 0.03);
 }
+
+// The papillary-tip rule checked on the second patient (annulus ring + real tip points). The
+// commissures and axis come from the ring alone; which commissure is anterolateral is not
+// knowable from a bare ring, so the better of the two pairings is scored. Bound: 15 mm, about
+// half the annulus-tip distance; the rule is a population average (see papillary.cpp).
+TEST(SegRealData, PapillaryRuleOnSecondPatient) {
+  NEED(shared("mitral/mitral_normal_1_annulus_mm.csv"));
+  auto ring = read_points_csv(shared("mitral/mitral_normal_1_annulus_mm.csv"));
+  auto real = cluster_two(read_points_csv(shared("mitral/mitral_normal_1_papillary_mm.csv")));
+  AnnulusOnlyLandmarks L = annulus_only_landmarks(ring);
+  // The axis found from the saddle must point to the ventricle, where the real tips are.
+  EXPECT_GT(L.axis_frame.height(real[0]), 10.0);
+  EXPECT_GT(L.axis_frame.height(real[1]), 10.0);
+  auto est = estimate_papillary_tips(L.axis_frame, L.commissure_a, L.commissure_b, L.posterior_dir, PapillaryRule{});
+  double d00 = (est[0] - real[0]).norm(), d11 = (est[1] - real[1]).norm();
+  double d01 = (est[0] - real[1]).norm(), d10 = (est[1] - real[0]).norm();
+  double e0 = d00, e1 = d11;
+  if (d01 + d10 < d00 + d11) e0 = d01, e1 = d10;
+  std::cout << "papillary rule, second patient: tip errors " << e0 << " mm and " << e1
+            << " mm; real tips " << L.axis_frame.height(real[0]) << " and "
+            << L.axis_frame.height(real[1]) << " mm below the annulus plane\n";
+  EXPECT_LT(e0, 15.0);
+  EXPECT_LT(e1, 15.0);
+}

@@ -1,0 +1,95 @@
+// The example cases on the shared real data, run through valvesph-segment.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "seg_test_util.hpp"
+#include "valvesph/segmentation/label_grid.hpp"
+#include "valvesph/segmentation/mesh.hpp"
+#include "valvesph/segmentation/vtk_io.hpp"
+
+using namespace segtest;
+using Eigen::Vector3d;
+
+namespace {
+Vector3d v3(const json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+double value(const json& m, const std::string& k) { return m.at(k).at("value").get<double>(); }
+
+// The example case with its shared-data path made absolute (tests may run from anywhere).
+json example(const std::string& name, const std::string& key, const std::string& rel) {
+  json c = read_json(fs::path(VALVESPH_SOURCE_DIR) / "examples" / name / "case.json");
+  c["inputs"][key] = shared(rel).string();
+  return c;
+}
+}  // namespace
+
+// 3D-TEE valve 008, segmented closed: plausible values (issue: annulus diameters 20-60 mm,
+// annular height 3-15 mm, leaflet areas 3-20 cm^2), mid-surfaces inside their labels, two
+// commissures, six scallops with area.
+TEST(SegmentRealCases, Mitral008PlausibleMeasurements) {
+  if (!fs::exists(shared("mitral/mv_3dtee_008_gt.nii.gz"))) GTEST_SKIP() << "shared data absent";
+  fs::path d = tmp_dir("m008");
+  auto r = run_segment(example("mitral_008", "label_map", "mitral/mv_3dtee_008_gt.nii.gz"), d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  json M = read_json(d / "out" / "measurements.json");
+  for (auto& [k, v] : M.items()) std::cout << "  008 " << k << " = " << v["value"] << " " << v["unit"].get<std::string>() << "\n";
+  for (const char* k : {"annulus_ap_diameter", "annulus_commissural_width"}) {
+    EXPECT_GT(value(M, k), 20.0) << k;
+    EXPECT_LT(value(M, k), 60.0) << k;
+  }
+  EXPECT_GT(value(M, "annular_height"), 3.0);
+  EXPECT_LT(value(M, "annular_height"), 15.0);
+  for (const char* k : {"anterior_leaflet_area", "posterior_leaflet_area"}) {
+    EXPECT_GT(value(M, k), 300.0) << k;
+    EXPECT_LT(value(M, k), 2000.0) << k;
+  }
+  for (const char* s : {"A1", "A2", "A3", "P1", "P2", "P3"}) EXPECT_GT(value(M, std::string("scallop_") + s + "_area"), 10.0) << s;
+  json L = read_json(d / "out" / "landmarks.json");
+  EXPECT_EQ(L["phase"], "closed");
+  Vector3d al = v3(L["commissures"]["anterolateral"]), pm = v3(L["commissures"]["posteromedial"]);
+  EXPECT_GT((al - pm).norm(), 20.0);
+  // Mid-surface nodes inside their own label (annulus nodes excepted: they sit on label 1).
+  auto g = vsph::seg::read_label_map(shared("mitral/mv_3dtee_008_gt.nii.gz"));
+  for (auto [file, label] : {std::pair{"anterior_leaflet.vtp", 2}, std::pair{"posterior_leaflet.vtp", 3}}) {
+    vsph::seg::TriMesh m = vsph::seg::read_surface(d / "out" / "structures" / file);
+    size_t in = 0, n = 0;
+    for (const auto& p : m.points) {
+      int l = g.label_at(p);
+      if (l == 1) continue;
+      in += l == label;
+      ++n;
+    }
+    std::cout << "  008 " << file << ": " << 100.0 * in / n << " % of mid-surface nodes inside label " << label << "\n";
+    EXPECT_GT(double(in) / n, 0.85) << file;  // labels are 3-5 voxels thick; smoothing may graze the edge
+    std::set<int> regions(m.cell_data["region"].begin(), m.cell_data["region"].end());
+    EXPECT_EQ(regions.size(), 3u) << file;
+  }
+}
+
+// The 5-outlet arch (STL in cm): 6 openings read from the case, normals out of the lumen,
+// enclosed volume equal to a ray-parity voxel count of the same surface at 0.25 mm (error of
+// the count ~ area * h / 10 here, well under 1 %; tolerance 1 %).
+TEST(SegmentRealCases, AorticArchOpeningsAndVolume) {
+  if (!fs::exists(shared("aorta/aortic_arch_5outlets_cm.stl"))) GTEST_SKIP() << "shared data absent";
+  fs::path d = tmp_dir("arch");
+  auto r = run_segment(example("aortic_arch", "surface", "aorta/aortic_arch_5outlets_cm.stl"), d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  json L = read_json(d / "out" / "landmarks.json");
+  ASSERT_EQ(L["openings"].size(), 6u);
+  vsph::seg::TriMesh lumen = vsph::seg::read_surface(d / "out" / "structures" / "lumen.vtp");
+  ASSERT_TRUE(vsph::seg::is_closed(lumen));
+  vsph::seg::InsideTest inside(lumen);
+  for (const auto& o : L["openings"]) {
+    Vector3d c = v3(o["centre"]), n = v3(o["normal"]);
+    EXPECT_NEAR(n.norm(), 1.0, 1e-9);
+    EXPECT_TRUE(inside.inside(c - 2.0 * n)) << o["name"];
+    EXPECT_FALSE(inside.inside(c + 2.0 * n)) << o["name"];
+    EXPECT_GT(o["diameter_mm"].get<double>(), 3.0);
+  }
+  const double v = vsph::seg::signed_volume(lumen), vv = vsph::seg::voxelised_volume(lumen, 0.25);
+  std::cout << "  arch volume: divergence theorem " << v << " mm3, voxel count " << vv << " mm3\n";
+  EXPECT_NEAR(v / vv, 1.0, 0.01);
+  json M = read_json(d / "out" / "measurements.json");
+  EXPECT_NEAR(value(M, "lumen_volume"), v, 1e-6 * v);
+}

@@ -1,0 +1,100 @@
+// valvesph-segment end to end on the built-in phantoms: what it measures equals what the
+// phantom was asked for within one voxel (the criterion), and the outputs follow
+// docs/contracts.md "segmentation/".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "seg_test_util.hpp"
+#include "valvesph/phantom/phantoms.hpp"
+#include "valvesph/segmentation/label_grid.hpp"
+#include "valvesph/segmentation/mesh.hpp"
+#include "valvesph/segmentation/vtk_io.hpp"
+
+using namespace segtest;
+using Eigen::Vector3d;
+
+namespace {
+Vector3d v3(const json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+double value(const json& m, const std::string& k) { return m.at(k).at("value").get<double>(); }
+}  // namespace
+
+TEST(SegmentStage, MitralPhantomMeasuredEqualsRequested) {
+  json params = {{"annulus_ap_mm", 34.0}, {"annulus_cw_mm", 42.0}, {"saddle_height_mm", 8.0},
+                 {"anterior_length_mm", 22.0}, {"posterior_length_mm", 15.0}};
+  json kase = {{"id", "mp"}, {"scenario", "mitral_structural"},
+               {"inputs", {{"phantom", "mitral"}, {"phantom_mitral", params}}}};
+  fs::path d = tmp_dir("mitral_phantom");
+  auto r = run_segment(kase, d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const double vox = 0.5;  // phantom default voxel
+  json M = read_json(d / "out" / "measurements.json");
+  EXPECT_NEAR(value(M, "annulus_ap_diameter"), 34.0, vox);
+  EXPECT_NEAR(value(M, "annulus_commissural_width"), 42.0, vox);
+  EXPECT_NEAR(value(M, "annular_height"), 8.0, vox);
+  EXPECT_NEAR(value(M, "anterior_leaflet_length"), 22.0, 2 * vox);  // the leaflet starts off the annulus tube
+  EXPECT_NEAR(value(M, "posterior_leaflet_length"), 15.0, 2 * vox);
+  EXPECT_NEAR(value(M, "anterior_leaflet_segmented_thickness"), 2.0, vox);
+  for (const char* k : {"annulus_circumference", "annulus_area_3d", "annulus_area_2d", "sphericity_index",
+                        "anterior_leaflet_area", "posterior_leaflet_area"})
+    EXPECT_GT(value(M, k), 0) << k;
+  EXPECT_GE(value(M, "annulus_area_3d"), value(M, "annulus_area_2d"));
+
+  json L = read_json(d / "out" / "landmarks.json");
+  EXPECT_EQ(L["units"], "mm");
+  EXPECT_EQ(L["frame"], "LPS");
+  EXPECT_EQ(L["phase"], "open");
+  // Phantom: axis -z (atrium +z), anterolateral commissure at +x, horn at -y.
+  EXPECT_GT(-v3(L["valve_axis"]).z(), 0.999);
+  EXPECT_NEAR((v3(L["commissures"]["anterolateral"]) - Vector3d(21, 0, -4)).norm(), 0, 2 * vox);
+  EXPECT_NEAR((v3(L["commissures"]["posteromedial"]) - Vector3d(-21, 0, -4)).norm(), 0, 2 * vox);
+  EXPECT_LT(v3(L["saddle_horn"]).y(), -10.0);
+  EXPECT_EQ(L["papillary_source"], "landmark_file");
+  EXPECT_GT(L["annulus"].size(), 24u);
+  EXPECT_GT(L["free_edges"]["anterior"].size(), 10u);
+
+  // Mid-surfaces: open, inside their labels, all six scallops present.
+  auto ph = vsph::phantom::make_mitral(vsph::phantom::mitral_schema()->load(params, "p"));
+  for (auto [file, label] : {std::pair{"anterior_leaflet.vtp", 2}, std::pair{"posterior_leaflet.vtp", 3}}) {
+    vsph::seg::TriMesh m = vsph::seg::read_surface(d / "out" / "structures" / file);
+    EXPECT_GT(vsph::seg::edge_stats(m).boundary, 0u) << file;
+    size_t in = 0;
+    for (const auto& p : m.points) {
+      Vector3d c = (p - ph.volume.origin_mm) / ph.volume.spacing_mm;
+      int i = std::lround(c.x()), j = std::lround(c.y()), k = std::lround(c.z());
+      in += ph.volume.labels[ph.volume.index(i, j, k)] == label || ph.volume.labels[ph.volume.index(i, j, k)] == 1;
+    }
+    EXPECT_GT(double(in) / m.points.size(), 0.9) << file;
+  }
+  EXPECT_TRUE(fs::exists(d / "out" / "structures" / "annulus.vtp"));
+  for (const char* s : {"A1", "A2", "A3", "P1", "P2", "P3"}) EXPECT_GT(value(M, std::string("scallop_") + s + "_area"), 20.0) << s;
+  EXPECT_TRUE(fs::exists(d / "out" / "manifest.json"));
+}
+
+TEST(SegmentStage, AortaPhantomOpeningsAndVolume) {
+  json kase = {{"id", "ap"}, {"scenario", "aortic_fsi"}, {"inputs", {{"phantom", "aorta"}}}};
+  fs::path d = tmp_dir("aorta_phantom");
+  auto r = run_segment(kase, d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  auto ph = vsph::phantom::make_aorta(vsph::phantom::aorta_schema()->load(json::object(), "p"));
+  json L = read_json(d / "out" / "landmarks.json");
+  ASSERT_EQ(L["openings"].size(), ph.landmarks["openings"].size());
+  const double vox = 1.0;
+  for (size_t i = 0; i < L["openings"].size(); ++i) {
+    const json &o = L["openings"][i], &want = ph.landmarks["openings"][i];
+    EXPECT_EQ(o["name"], want["name"]);
+    EXPECT_NEAR(o["diameter_mm"].get<double>(), want["diameter"].get<double>(), vox) << o["name"];
+    EXPECT_GT(v3(o["normal"]).dot(v3(want["normal"])), 0.99) << o["name"];
+    EXPECT_LT((v3(o["centre"]) - v3(want["centre"])).norm(), vox) << o["name"];
+  }
+  vsph::seg::TriMesh lumen = vsph::seg::read_surface(d / "out" / "structures" / "lumen.vtp");
+  EXPECT_TRUE(vsph::seg::is_closed(lumen));
+  // Enclosed volume against the phantom's voxel count: within one voxel layer over the wall.
+  const double v_surf = vsph::seg::signed_volume(lumen);
+  const double v_vox = ph.volume.count(1) * std::pow(ph.volume.spacing_mm, 3);
+  EXPECT_NEAR(v_surf, v_vox, 0.5 * vox * vsph::seg::surface_area(lumen));
+  EXPECT_NEAR(v_surf / v_vox, 1.0, 0.02);
+  json M = read_json(d / "out" / "measurements.json");
+  EXPECT_LT(value(M, "wall_area"), value(M, "lumen_surface_area"));
+}
