@@ -36,8 +36,10 @@ std::vector<PlaneSeries> all_planes(const Run& run) {
   for (const json& o : run.geometry.openings) {
     PlaneSeries p;
     p.plane.name = o["name"].get<std::string>();
-    Vec3 c(o["centre"][0].get<double>(), o["centre"][1].get<double>(), o["centre"][2].get<double>());
-    Vec3 n(o["normal"][0].get<double>(), o["normal"][1].get<double>(), o["normal"][2].get<double>());
+    Vec3 c(o["centre"][0].get<double>(), o["centre"][1].get<double>(),
+           o["centre"][2].get<double>());
+    Vec3 n(o["normal"][0].get<double>(), o["normal"][1].get<double>(),
+           o["normal"][2].get<double>());
     // Openings' normals point out of the lumen: sample inside; inflow counts positive at inlets.
     p.plane.centre = c - run.settings.opening_offset * n;
     p.plane.normal = o["kind"] == "inlet" ? Vec3(-n) : n;
@@ -78,14 +80,15 @@ void flow_metrics(Run& run) {
   const double slab = run.settings.slab_factor * run.geometry.spacing;
   if (fluid_error.empty()) {
     for (size_t k = 0; k < times.size(); ++k) {
-      ParticleSet set = run.data.step(k, {"position", "velocity", "volume", "mass", "density",
-                                          "pressure"});
+      ParticleSet set =
+          run.data.step(k, {"position", "velocity", "volume", "mass", "density", "pressure"});
       const Body& b = set.body("fluid");
       std::vector<double> vol;
       if (b.has("volume")) {
         vol = b.at("volume").real;
       } else {
-        for (size_t i = 0; i < b.count; ++i) vol.push_back(b.at("mass").real[i] / b.at("density").real[i]);
+        for (size_t i = 0; i < b.count; ++i)
+          vol.push_back(b.at("mass").real[i] / b.at("density").real[i]);
       }
       for (PlaneSeries& p : planes) {
         if (!p.error.empty()) continue;
@@ -96,7 +99,8 @@ void flow_metrics(Run& run) {
           p.pressure.push_back(s.pressure);
           p.vmax.push_back(s.max_velocity);
           run.curves.set("flow_" + p.plane.name, "mL/s", k, s.flow * 1e6);
-          if (has_p) run.curves.set("pressure_" + p.plane.name, "mmHg", k, s.pressure / units::kMmHg);
+          if (has_p)
+            run.curves.set("pressure_" + p.plane.name, "mmHg", k, s.pressure / units::kMmHg);
         } catch (const Error& e) {
           p.error = std::string(e.what()) + " at t = " + std::to_string(times[k]) + " s";
         }
@@ -107,11 +111,13 @@ void flow_metrics(Run& run) {
   for (PlaneSeries& p : planes) {
     const std::string& n = p.plane.name;
     Metric peak = declare("flow_rate_peak_" + n, "flow", "mL/s",
-                          "largest flow rate through " + n + " in the cycle (along its normal; "
-                          "into the lumen at an inlet)");
+                          "largest flow rate through " + n +
+                              " in the cycle (along its normal; "
+                              "into the lumen at an inlet)");
     Metric vol = declare("flow_volume_" + n, "flow", "mL",
-                         "time integral of the flow rate through " + n + " over the cycle "
-                         "(trapezoid on the saved times)");
+                         "time integral of the flow rate through " + n +
+                             " over the cycle "
+                             "(trapezoid on the saved times)");
     std::string err = !fluid_error.empty() ? fluid_error : p.error;
     if (!err.empty()) {
       run.sheet.fail({peak, vol}, err);
@@ -127,7 +133,8 @@ void flow_metrics(Run& run) {
     run.sheet.attempt({vol}, [&] {
       auto w = run.require_cycle();
       std::vector<Node> nodes = window_nodes(times, w.first, w.second);
-      return std::vector<Metric>{over(vol, trapezoid(node_times(nodes), at_nodes(nodes, p.flow)) * 1e6, w)};
+      return std::vector<Metric>{
+          over(vol, trapezoid(node_times(nodes), at_nodes(nodes, p.flow)) * 1e6, w)};
     });
   }
 
@@ -192,7 +199,8 @@ void flow_metrics(Run& run) {
     need(vc, "vena_contracta (or downstream)", false);
     VSPH_CHECK(run.peak_step, "peak systole is unknown");
     size_t k = *run.peak_step;
-    VSPH_CHECK(vc->vmax[k] > 0, "no forward velocity on plane " << vc->plane.name << " at peak systole");
+    VSPH_CHECK(vc->vmax[k] > 0,
+               "no forward velocity on plane " << vc->plane.name << " at peak systole");
     // Continuity: EOA = Q / v_vc (Baumgartner et al. 2009, EAE/ASE recommendations).
     return std::vector<Metric>{at(eoa_c, vc->flow[k] / vc->vmax[k] * 1e4, times[k])};
   });
@@ -216,7 +224,8 @@ void flow_metrics(Run& run) {
     std::vector<Metric> out{over(dp_mean, dpm, {f0, f1})};
     VSPH_CHECK(dpm > 0, "mean pressure drop " << dpm << " mmHg is not positive (Gorlin)");
     // Gorlin & Gorlin 1951: EOA [cm^2] = Q [mL/s] / (C sqrt(dp [mmHg])).
-    out.push_back(over(eoa_g, qm * 1e6 / (run.settings.gorlin_constant * std::sqrt(dpm)), {f0, f1}));
+    out.push_back(
+        over(eoa_g, qm * 1e6 / (run.settings.gorlin_constant * std::sqrt(dpm)), {f0, f1}));
     return out;
   });
 

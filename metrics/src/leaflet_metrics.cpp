@@ -1,5 +1,6 @@
 // Peak systole, orifice area over time, leaflet stresses and coaptation / prolapse.
 #include <cmath>
+#include <map>
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/units.hpp"
@@ -20,8 +21,10 @@ Metric at(Metric m, json value, double t) {
 }
 
 double require_spacing(const Run& run, const std::string& what) {
-  VSPH_CHECK(run.geometry.spacing > 0, "no particle spacing in the results, particles.h5 or "
-                                       "landmarks (needed for " << what << ")");
+  VSPH_CHECK(run.geometry.spacing > 0,
+             "no particle spacing in the results, particles.h5 or "
+             "landmarks (needed for "
+                 << what << ")");
   return run.geometry.spacing;
 }
 
@@ -63,8 +66,11 @@ Orifice orifice_at(const Run& run, size_t k, double spacing) {
     if (a.contains("centre") && a.contains("axis") && a.contains("diameter")) {
       Plane h;
       h.name = "mechanical_valve";
-      h.centre = Vec3(a["centre"][0].get<double>(), a["centre"][1].get<double>(), a["centre"][2].get<double>());
-      h.normal = Vec3(a["axis"][0].get<double>(), a["axis"][1].get<double>(), a["axis"][2].get<double>()).normalized();
+      h.centre = Vec3(a["centre"][0].get<double>(), a["centre"][1].get<double>(),
+                      a["centre"][2].get<double>());
+      h.normal =
+          Vec3(a["axis"][0].get<double>(), a["axis"][1].get<double>(), a["axis"][2].get<double>())
+              .normalized();
       h.radius = 0.5 * a["diameter"].get<double>();
       housing = h;
     }
@@ -75,8 +81,9 @@ Orifice orifice_at(const Run& run, size_t k, double spacing) {
     o.frame = PlaneFrame::make(vp.centre, vp.normal);
     o.raster.emplace(PlaneRaster::disc(o.frame, vp.radius, cell));
   } else {
-    VSPH_CHECK(o.ring.size() >= 3, "no annulus-flagged leaflet particles, no mechanical valve "
-                                   "housing and no metrics.valve_plane declared");
+    VSPH_CHECK(o.ring.size() >= 3,
+               "no annulus-flagged leaflet particles, no mechanical valve "
+               "housing and no metrics.valve_plane declared");
     Vec3 orient = run.geometry.valve_axis.value_or(Vec3::UnitZ());
     o.frame = fit_plane(o.ring, orient);
     o.raster.emplace(o.frame, ordered_ring(o.frame, o.ring), cell);
@@ -104,8 +111,8 @@ void peak_systole_metrics(Run& run) {
     run.sheet.add(at(m_t, times[k], times[k]));
     if (!run.data.has_scalar("transvalvular_pressure")) return;
     m_p.definition = "transvalvular pressure at the declared peak systole (step scalars)";
-    run.sheet.add(at(m_p, run.data.scalar_series("transvalvular_pressure")[k] / units::kMmHg,
-                     times[k]));
+    run.sheet.add(
+        at(m_p, run.data.scalar_series("transvalvular_pressure")[k] / units::kMmHg, times[k]));
     return;
   }
   run.sheet.attempt({m_t, m_p}, [&] {
@@ -123,18 +130,20 @@ void peak_systole_metrics(Run& run) {
 
 void orifice_metrics(Run& run) {
   const bool mitral = run.scenario == "mitral_structural";
-  const std::string cycle_def = " the orifice area (annulus interior not covered by the "
-                                "projected leaflets)";
+  const std::string cycle_def =
+      " the orifice area (annulus interior not covered by the "
+      "projected leaflets)";
   auto m_max = declare("orifice_area_max", "timing", "mm^2",
                        "largest geometric orifice area (annulus interior not covered by the "
                        "projected leaflets) in the cycle");
   auto m_open = declare("valve_opening_time", "timing", "1", "");
   auto m_close = declare("valve_closing_time", "timing", "1", "");
-  const std::string pct = std::to_string(static_cast<int>(std::round(100 * run.settings.closed_fraction)));
+  const std::string pct =
+      std::to_string(static_cast<int>(std::round(100 * run.settings.closed_fraction)));
   m_open.definition = "first time, as a fraction of the cycle, that" + cycle_def + " rises above " +
                       pct + " % of its cycle maximum";
-  m_close.definition = "first time, as a fraction of the cycle, that" + cycle_def + " falls below " +
-                       pct + " % of its cycle maximum";
+  m_close.definition = "first time, as a fraction of the cycle, that" + cycle_def +
+                       " falls below " + pct + " % of its cycle maximum";
   auto m_peak = mitral ? declare("regurgitant_orifice_area", "coaptation", "mm^2",
                                  "annulus interior not covered by the leaflets projected on the "
                                  "annulus plane at peak systole")
@@ -179,8 +188,9 @@ void orifice_metrics(Run& run) {
         out.push_back(m);
       } else {
         m.status = "not_computed";
-        m.reason = m.name + ": the orifice area never " + (rising ? "rises above " : "falls below ") +
-                   pct + " % of its maximum in the cycle";
+        m.reason = m.name + ": the orifice area never " +
+                   (rising ? "rises above " : "falls below ") + pct +
+                   " % of its maximum in the cycle";
         out.push_back(m);
       }
     }
@@ -189,6 +199,34 @@ void orifice_metrics(Run& run) {
 }
 
 namespace {
+
+// Per-particle maximum principal and von Mises Cauchy stress; with both the solver's sigma
+// and F, P, sigma is used and the largest relative difference to P F^T / J is returned.
+double particle_stresses(const Body& b, bool has_sigma, bool has_fp, std::vector<double>& s1,
+                         std::vector<double>& svm) {
+  s1.assign(b.count, 0.0);
+  svm.assign(b.count, 0.0);
+  double check = 0.0;
+  for (size_t i = 0; i < b.count; ++i) {
+    Mat3 sigma;
+    if (has_fp) {
+      Mat3 F = mat3_row_major(&b.at("deformation_gradient").real[9 * i]);
+      Mat3 P = mat3_row_major(&b.at("first_piola").real[9 * i]);
+      sigma = cauchy_from_first_piola(F, P);
+      if (has_sigma) {
+        Mat3 stored = mat3_row_major(&b.at("cauchy_stress").real[9 * i]);
+        double scale = std::max(stored.norm(), sigma.norm());
+        if (scale > 0) check = std::max(check, (stored - sigma).norm() / scale);
+        sigma = stored;
+      }
+    } else {
+      sigma = mat3_row_major(&b.at("cauchy_stress").real[9 * i]);
+    }
+    s1[i] = principal_stresses(sigma)(0);
+    svm[i] = von_mises(sigma);
+  }
+  return check;
+}
 
 std::string scope_name(const Run& run, int leaflet) {
   if (run.scenario == "mitral_structural") return leaflet == 0 ? "anterior" : "posterior";
@@ -202,9 +240,9 @@ void leaflet_stress_metrics(Run& run) {
   std::vector<Metric> expected;
   for (const auto& q : quantities)
     for (const char* st : {"mean", "median", "p95", "max"})
-      expected.push_back(declare(q + "_" + st + "_all", "leaflet_stress", "kPa",
-                                 std::string(st) + " over all leaflet particles of the " + q +
-                                     " at peak systole"));
+      expected.push_back(declare(
+          q + "_" + st + "_all", "leaflet_stress", "kPa",
+          std::string(st) + " over all leaflet particles of the " + q + " at peak systole"));
   run.sheet.attempt(expected, [&] {
     size_t k = require_peak(run);
     const double t = run.data.times()[k];
@@ -215,25 +253,17 @@ void leaflet_stress_metrics(Run& run) {
       run.data.require("leaflets", {"deformation_gradient", "first_piola"}, "leaflet stress");
     ParticleSet set = run.data.step(k);
     const Body& b = set.body("leaflets");
-    std::vector<double> s1(b.count), svm(b.count);
-    double check = 0.0;
-    for (size_t i = 0; i < b.count; ++i) {
-      Mat3 sigma;
-      if (has_fp) {
-        Mat3 F = mat3_row_major(&b.at("deformation_gradient").real[9 * i]);
-        Mat3 P = mat3_row_major(&b.at("first_piola").real[9 * i]);
-        sigma = cauchy_from_first_piola(F, P);
-        if (has_sigma) {
-          Mat3 stored = mat3_row_major(&b.at("cauchy_stress").real[9 * i]);
-          double scale = std::max(stored.norm(), sigma.norm());
-          if (scale > 0) check = std::max(check, (stored - sigma).norm() / scale);
-          sigma = stored;
-        }
-      } else {
-        sigma = mat3_row_major(&b.at("cauchy_stress").real[9 * i]);
-      }
-      s1[i] = principal_stresses(sigma)(0);
-      svm[i] = von_mises(sigma);
+    std::vector<double> s1, svm;
+    double check = particle_stresses(b, has_sigma, has_fp, s1, svm);
+    // Curves over the cycle: mean and largest maximum principal stress per saved step.
+    for (size_t j = 0; j < run.data.steps(); ++j) {
+      ParticleSet sj = run.data.step(j, {"deformation_gradient", "first_piola", "cauchy_stress"});
+      std::vector<double> a, v;
+      particle_stresses(sj.body("leaflets"), has_sigma, has_fp, a, v);
+      if (a.empty()) continue;
+      Summary su = summarize(a);
+      run.curves.set("max_principal_stress_mean", "kPa", j, su.mean / 1e3);
+      run.curves.set("max_principal_stress_max", "kPa", j, su.max / 1e3);
     }
     std::vector<int> lid = ints_or_zero(b, "leaflet_id"), region = ints_or_zero(b, "region");
     std::vector<Vec3> x = vec3s(b.at("position"));
@@ -261,16 +291,16 @@ void leaflet_stress_metrics(Run& run) {
         const std::pair<const char*, double> st[] = {
             {"mean", su.mean}, {"median", su.median}, {"p95", su.p95}, {"max", su.max}};
         for (const auto& [sn, val] : st)
-          out.push_back(at(declare(q + "_" + sn + "_" + scope, "leaflet_stress", "kPa",
-                                   std::string(sn) + " over " + who + " of the " + label +
-                                       " at peak systole"),
-                           val / 1e3, t));
+          out.push_back(at(
+              declare(q + "_" + sn + "_" + scope, "leaflet_stress", "kPa",
+                      std::string(sn) + " over " + who + " of the " + label + " at peak systole"),
+              val / 1e3, t));
         if (scope == "all") {
           size_t imax = idx[su.argmax];
-          Metric loc = at(declare(q + "_max_location", "leaflet_stress", "mm",
-                                  "position of the particle with the largest " + label +
-                                      " at peak systole"),
-                          {x[imax].x() * 1e3, x[imax].y() * 1e3, x[imax].z() * 1e3}, t);
+          Metric loc =
+              at(declare(q + "_max_location", "leaflet_stress", "mm",
+                         "position of the particle with the largest " + label + " at peak systole"),
+                 {x[imax].x() * 1e3, x[imax].y() * 1e3, x[imax].z() * 1e3}, t);
           loc.region = region_name(region[imax]);
           out.push_back(loc);
         }
@@ -287,7 +317,8 @@ void leaflet_stress_metrics(Run& run) {
     fb.add("von_mises_stress", 1, "Pa").real = svm;
     fb.add("leaflet_id", 1, "1", true).ints.assign(lid.begin(), lid.end());
     fb.add("region", 1, "1", true).ints.assign(region.begin(), region.end());
-    if (b.has("contact_pressure")) fb.add("contact_pressure", 1, "Pa").real = reals(b.at("contact_pressure"));
+    if (b.has("contact_pressure"))
+      fb.add("contact_pressure", 1, "Pa").real = reals(b.at("contact_pressure"));
     fb.attributes = {{"time", t}};
     return out;
   });
@@ -296,15 +327,20 @@ void leaflet_stress_metrics(Run& run) {
 void coaptation_metrics(Run& run) {
   const std::string g = "coaptation";
   std::vector<Metric> expected{
-      declare("coaptation_area", g, "mm^2", "anterior-leaflet mid-surface area in contact "
+      declare("coaptation_area", g, "mm^2",
+              "anterior-leaflet mid-surface area in contact "
               "(contact pressure above the threshold, or contact flag) at peak systole"),
-      declare("coaptation_length", g, "mm", "free-edge length coapted (mean of the two "
+      declare("coaptation_length", g, "mm",
+              "free-edge length coapted (mean of the two "
               "leaflets) at peak systole"),
-      declare("coaptation_height", g, "mm", "extent of the contact region along the valve axis "
+      declare("coaptation_height", g, "mm",
+              "extent of the contact region along the valve axis "
               "at peak systole"),
-      declare("non_coaptation_length", g, "mm", "free-edge length not coapted (mean of the two "
+      declare("non_coaptation_length", g, "mm",
+              "free-edge length not coapted (mean of the two "
               "leaflets) at peak systole"),
-      declare("max_gap", g, "mm", "largest distance from a non-coapted free-edge particle to the "
+      declare("max_gap", g, "mm",
+              "largest distance from a non-coapted free-edge particle to the "
               "other leaflet, less the contact distance, at peak systole")};
   run.sheet.attempt(expected, [&] {
     size_t k = require_peak(run);
@@ -353,11 +389,10 @@ void coaptation_metrics(Run& run) {
     p.contact_distance = run.settings.contact_distance.value_or(
         run.geometry.contact_distance > 0 ? run.geometry.contact_distance : spacing);
     CoaptationResult r = coaptation(s, axis, centre, p);
-    std::vector<Metric> out{at(expected[0], r.contact_area * 1e6, t),
-                            at(expected[1], r.coapted_length * 1e3, t),
-                            at(expected[2], r.height * 1e3, t),
-                            at(expected[3], r.uncoapted_length * 1e3, t),
-                            at(expected[4], r.max_gap * 1e3, t)};
+    std::vector<Metric> out{
+        at(expected[0], r.contact_area * 1e6, t), at(expected[1], r.coapted_length * 1e3, t),
+        at(expected[2], r.height * 1e3, t), at(expected[3], r.uncoapted_length * 1e3, t),
+        at(expected[4], r.max_gap * 1e3, t)};
     if (has_p)
       out.push_back(at(declare("max_contact_pressure", g, "kPa",
                                "largest leaflet contact pressure at peak systole"),
@@ -379,8 +414,9 @@ void coaptation_metrics(Run& run) {
     size_t k = require_peak(run);
     const double t = run.data.times()[k];
     double spacing = require_spacing(run, "prolapse");
-    VSPH_CHECK(run.geometry.valve_axis, "no valve_axis (atrium to ventricle) in the results, "
-                                        "particles or landmarks, and none declared");
+    VSPH_CHECK(run.geometry.valve_axis,
+               "no valve_axis (atrium to ventricle) in the results, "
+               "particles or landmarks, and none declared");
     run.data.require("leaflets", {"position", "flags", "region"}, "prolapse");
     ParticleSet set = run.data.step(k, {"position", "flags", "region"});
     const Body& b = set.body("leaflets");
@@ -414,7 +450,8 @@ void coaptation_metrics(Run& run) {
       }
       out.push_back(at(prolapse[m], h * 1e3, t));
       out.push_back(at(prolapse[m + 1],
-                       raster.volume_beyond(pts, run.settings.footprint_factor * spacing) * 1e9, t));
+                       raster.volume_beyond(pts, run.settings.footprint_factor * spacing) * 1e9,
+                       t));
     }
     return out;
   });

@@ -16,7 +16,8 @@ namespace vsph::metrics {
 std::shared_ptr<Schema> metrics_schema() {
   auto plane = Schema::make("a cross-section plane (disc) through the lumen");
   plane->string("name", "", "name used in metric and curve names").required();
-  plane->string("role", "flow", "flow: flow rate only; upstream/downstream: pressure drop ends; "
+  plane->string("role", "flow",
+                "flow: flow rate only; upstream/downstream: pressure drop ends; "
                 "vena_contracta: jet velocity and continuity EOA",
                 {"flow", "upstream", "downstream", "vena_contracta"});
   plane->numbers("centre", "mm", {}, {}, {}, "disc centre (patient frame)").required();
@@ -28,36 +29,53 @@ std::shared_ptr<Schema> metrics_schema() {
   vplane->number("radius", "mm", 0, 0.01, 1000, "disc radius (annulus)").required();
 
   auto s = Schema::make("metrics stage: results -> metrics.json, curves.csv, fields.h5");
-  s->number("cycle_start", "s", 0.0, 0.0, {}, "start of the cardiac cycle the time-integrated "
+  s->number("cycle_start", "s", 0.0, 0.0, {},
+            "start of the cardiac cycle the time-integrated "
             "metrics cover");
   s->number("cycle_period", "s", 0.8, 1e-3, 100.0, "length of the cardiac cycle");
-  s->number("peak_systole_time", "s", 0.0, 0.0, {}, "peak systole; default: the time of the "
-            "largest step scalar transvalvular_pressure").optional();
-  s->number("contact_pressure_threshold", "kPa", 50.0, 0.0, {}, "contact pressure counted as "
+  s->number("peak_systole_time", "s", 0.0, 0.0, {},
+            "peak systole; default: the time of the "
+            "largest step scalar transvalvular_pressure")
+      .optional();
+  s->number("contact_pressure_threshold", "kPa", 50.0, 0.0, {},
+            "contact pressure counted as "
             "coaptation (Rim et al. 2014: 50 kPa)");
-  s->number("coaptation_radius", "mm", 1.0, 0.0, 20.0, "a free-edge particle is coapted when a "
+  s->number("coaptation_radius", "mm", 1.0, 0.0, 20.0,
+            "a free-edge particle is coapted when a "
             "contact particle lies this close");
-  s->number("contact_distance", "mm", 0.0, 0.0, 20.0, "centre distance of two touching leaflets; "
-            "default: the particles stage's contact_distance, else the spacing").optional();
-  s->number("footprint_factor", "", 0.71, 0.5, 2.0, "radius of a particle's projected footprint "
+  s->number("contact_distance", "mm", 0.0, 0.0, 20.0,
+            "centre distance of two touching leaflets; "
+            "default: the particles stage's contact_distance, else the spacing")
+      .optional();
+  s->number("footprint_factor", "", 0.71, 0.5, 2.0,
+            "radius of a particle's projected footprint "
             "in spacings (0.71 closes a square lattice)");
   s->number("raster_cell", "mm", 0.0, 1e-3, 10.0, "cell of the area raster; default: spacing / 4")
       .optional();
-  s->number("closed_area_fraction", "", 0.05, 1e-4, 0.9, "valve counted closed below this share "
+  s->number("closed_area_fraction", "", 0.05, 1e-4, 0.9,
+            "valve counted closed below this share "
             "of the cycle's largest orifice area");
-  s->number("slab_spacings", "", 2.0, 0.5, 20.0, "thickness of a plane's sampling slab in "
+  s->number("slab_spacings", "", 2.0, 0.5, 20.0,
+            "thickness of a plane's sampling slab in "
             "particle spacings");
-  s->number("opening_offset", "mm", 3.0, 0.0, 100.0, "openings are sampled this far inside the "
+  s->number("opening_offset", "mm", 3.0, 0.0, 100.0,
+            "openings are sampled this far inside the "
             "lumen");
   s->number("tawss_low", "Pa", 0.4, 0.0, {}, "low-TAWSS threshold");
   s->number("tawss_high", "Pa", 2.5, 0.0, {}, "high-TAWSS threshold");
   s->number("ecap_high", "", 1.38, 0.0, {}, "high-ECAP threshold in 1/Pa");
-  s->number("gorlin_constant", "", 44.3, 1.0, 100.0, "Gorlin constant; default 44.3 for "
-            "aortic_fsi, 37.7 for mitral_structural").optional();
-  s->numbers("valve_axis", "", {}, {}, {}, "valve axis (atrium to ventricle, or ventricle to "
-             "aorta); default: from results, particles or landmarks").optional();
-  s->section("valve_plane", vplane, "valve plane disc; default: the annulus-flagged leaflet "
-             "particles").optional();
+  s->number("gorlin_constant", "", 44.3, 1.0, 100.0,
+            "Gorlin constant; default 44.3 for "
+            "aortic_fsi, 37.7 for mitral_structural")
+      .optional();
+  s->numbers("valve_axis", "", {}, {}, {},
+             "valve axis (atrium to ventricle, or ventricle to "
+             "aorta); default: from results, particles or landmarks")
+      .optional();
+  s->section("valve_plane", vplane,
+             "valve plane disc; default: the annulus-flagged leaflet "
+             "particles")
+      .optional();
   s->section_list("planes", plane, "cross-section planes for flow, pressure drop and EOA");
   return s;
 }
@@ -94,9 +112,9 @@ Settings Settings::from(const Config& c, const std::string& scenario) {
   s.tawss_high = c.si("tawss_high");
   s.ecap_high = c.number("ecap_high");
   // Gorlin & Gorlin 1951: 44.3 for the aortic valve, 37.7 (44.3 x 0.85) for the mitral valve.
-  s.gorlin_constant = c.has("gorlin_constant") ? c.number("gorlin_constant")
+  s.gorlin_constant = c.has("gorlin_constant")          ? c.number("gorlin_constant")
                       : scenario == "mitral_structural" ? 37.7
-                                                         : 44.3;
+                                                        : 44.3;
   const std::string p = c.path();
   if (c.has("valve_axis")) s.valve_axis = unit_of(c.numbers("valve_axis"), p + ".valve_axis");
   if (c.has("valve_plane")) {
@@ -140,13 +158,19 @@ json normalised_openings(const json& list, bool mm) {
     auto n = json_vec3(o, "normal", 1.0);
     if (!c || !n || !o.contains("name")) continue;
     double r = 0;
-    if (o.contains("radius")) r = o["radius"].get<double>() * L;
-    else if (o.contains("diameter")) r = 0.5 * o["diameter"].get<double>() * L;
-    else if (o.contains("diameter_mm")) r = 0.5e-3 * o["diameter_mm"].get<double>();
-    else if (o.contains("area")) r = std::sqrt(o["area"].get<double>() * L * L / M_PI);
-    else if (o.contains("area_mm2")) r = std::sqrt(o["area_mm2"].get<double>() * 1e-6 / M_PI);
+    if (o.contains("radius"))
+      r = o["radius"].get<double>() * L;
+    else if (o.contains("diameter"))
+      r = 0.5 * o["diameter"].get<double>() * L;
+    else if (o.contains("diameter_mm"))
+      r = 0.5e-3 * o["diameter_mm"].get<double>();
+    else if (o.contains("area"))
+      r = std::sqrt(o["area"].get<double>() * L * L / M_PI);
+    else if (o.contains("area_mm2"))
+      r = std::sqrt(o["area_mm2"].get<double>() * 1e-6 / M_PI);
     if (r <= 0) continue;
-    out.push_back({{"name", o["name"]}, {"kind", o.value("kind", "outlet")},
+    out.push_back({{"name", o["name"]},
+                   {"kind", o.value("kind", "outlet")},
                    {"centre", {c->x(), c->y(), c->z()}},
                    {"normal", {n->normalized().x(), n->normalized().y(), n->normalized().z()}},
                    {"radius", r}});
@@ -158,10 +182,12 @@ void take(Geometry& g, const json& a, bool mm) {
   if (!a.is_object()) return;
   if (g.spacing <= 0 && a.contains("spacing") && a["spacing"].is_number())
     g.spacing = a["spacing"].get<double>() * (mm ? 1e-3 : 1.0);
-  if (g.contact_distance <= 0 && a.contains("contact_distance") && a["contact_distance"].is_number())
+  if (g.contact_distance <= 0 && a.contains("contact_distance") &&
+      a["contact_distance"].is_number())
     g.contact_distance = a["contact_distance"].get<double>() * (mm ? 1e-3 : 1.0);
   if (!g.valve_axis)
-    if (auto v = json_vec3(a, "valve_axis", 1.0); v && v->norm() > 0) g.valve_axis = v->normalized();
+    if (auto v = json_vec3(a, "valve_axis", 1.0); v && v->norm() > 0)
+      g.valve_axis = v->normalized();
   if (!g.annulus_centre) g.annulus_centre = json_vec3(a, "annulus_centre", mm ? 1e-3 : 1.0);
   if (g.openings.empty() && a.contains("openings"))
     g.openings = normalised_openings(a["openings"], mm);
@@ -239,9 +265,9 @@ void run_metrics(StageContext& ctx) {
     flow_metrics(run);
     wall_shear_metrics(run);
   }
-  VSPH_CHECK(sheet.ok_count() > 0,
-             "metrics: no metric could be computed from " << data.file().string() << " ("
-                                                          << sheet.all().front().reason << ")");
+  VSPH_CHECK(sheet.ok_count() > 0, "metrics: no metric could be computed from "
+                                       << data.file().string() << " (" << sheet.all().front().reason
+                                       << ")");
   write_file_atomic(ctx.out / "metrics.json", sheet.to_json(ctx.kase.id, scenario).dump(1) + "\n");
   curves.write(ctx.out / "curves.csv");
   if (!fields.bodies.empty()) {

@@ -117,7 +117,8 @@ void PlaneRaster::for_cells_within(const Vec2& c, double r, F&& f) const {
 
 double PlaneRaster::open_area(const std::vector<Vec3>& points, double r) const {
   std::vector<char> covered(inside_.size(), 0);
-  for (const Vec3& p : points) for_cells_within(frame_.project(p), r, [&](size_t k) { covered[k] = 1; });
+  for (const Vec3& p : points)
+    for_cells_within(frame_.project(p), r, [&](size_t k) { covered[k] = 1; });
   size_t open = 0;
   for (size_t k = 0; k < inside_.size(); ++k) open += inside_[k] && !covered[k];
   return static_cast<double>(open) * cell_ * cell_;

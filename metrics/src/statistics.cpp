@@ -35,8 +35,8 @@ Summary summarize(const std::vector<double>& values) {
 }
 
 double weighted_mean(const std::vector<double>& v, const std::vector<double>& w) {
-  VSPH_CHECK(v.size() == w.size(), "weighted mean: " << v.size() << " values, " << w.size()
-                                                     << " weights");
+  VSPH_CHECK(v.size() == w.size(),
+             "weighted mean: " << v.size() << " values, " << w.size() << " weights");
   double sw = 0.0, swv = 0.0;
   for (size_t i = 0; i < v.size(); ++i) {
     sw += w[i];

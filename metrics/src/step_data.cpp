@@ -62,18 +62,19 @@ bool ResultsData::has_field(const std::string& body, const std::string& field) c
 
 void ResultsData::require(const std::string& body, const std::vector<std::string>& fields,
                           const std::string& what) const {
-  VSPH_CHECK(has_body(body), file_.filename().string() << " has no body " << body
-                                                       << " (needed for " << what << ")");
+  VSPH_CHECK(has_body(body), file_.filename().string()
+                                 << " has no body " << body << " (needed for " << what << ")");
   for (const std::string& f : fields)
-    VSPH_CHECK(has_field(body, f), file_.filename().string() << ": body " << body
-                                                             << " has no field " << f
-                                                             << " (needed for " << what << ")");
+    VSPH_CHECK(has_field(body, f), file_.filename().string()
+                                       << ": body " << body << " has no field " << f
+                                       << " (needed for " << what << ")");
 }
 
 std::vector<Vec3> vec3s(const Field& f) {
   VSPH_CHECK(f.components == 3 && !f.integer, "field " << f.name << " is not a real 3-vector");
   std::vector<Vec3> v(f.count());
-  for (size_t i = 0; i < v.size(); ++i) v[i] = Vec3(f.real[3 * i], f.real[3 * i + 1], f.real[3 * i + 2]);
+  for (size_t i = 0; i < v.size(); ++i)
+    v[i] = Vec3(f.real[3 * i], f.real[3 * i + 1], f.real[3 * i + 2]);
   return v;
 }
 

@@ -44,8 +44,8 @@ std::vector<double> at_nodes(const std::vector<Node>& nodes, const std::vector<d
 }
 
 double trapezoid(const std::vector<double>& t, const std::vector<double>& v) {
-  VSPH_CHECK(t.size() == v.size(), "trapezoid: " << t.size() << " times, " << v.size()
-                                                 << " values");
+  VSPH_CHECK(t.size() == v.size(),
+             "trapezoid: " << t.size() << " times, " << v.size() << " values");
   double s = 0.0;
   for (size_t i = 0; i + 1 < t.size(); ++i) s += (t[i + 1] - t[i]) * 0.5 * (v[i] + v[i + 1]);
   return s;
@@ -60,8 +60,7 @@ std::vector<double> node_times(const std::vector<Node>& nodes) {
 std::optional<double> first_crossing(const std::vector<double>& t, const std::vector<double>& v,
                                      double level, bool rising) {
   for (size_t i = 0; i + 1 < t.size(); ++i) {
-    bool cross = rising ? (v[i] < level && v[i + 1] >= level)
-                        : (v[i] > level && v[i + 1] <= level);
+    bool cross = rising ? (v[i] < level && v[i + 1] >= level) : (v[i] > level && v[i + 1] <= level);
     if (cross) return t[i] + (level - v[i]) / (v[i + 1] - v[i]) * (t[i + 1] - t[i]);
   }
   return std::nullopt;

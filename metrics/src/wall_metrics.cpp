@@ -25,27 +25,37 @@ Metric with(Metric m, json value, std::optional<double> t,
 void wall_shear_metrics(Run& run) {
   const std::string g = "wall_shear";
   const auto& times = run.data.times();
-  Metric ps_max = declare("pswss_max", g, "Pa", "largest wall shear stress magnitude over the "
+  Metric ps_max = declare("pswss_max", g, "Pa",
+                          "largest wall shear stress magnitude over the "
                           "wall at peak systole");
-  Metric ps_mean = declare("pswss_mean", g, "Pa", "area-weighted mean wall shear stress "
+  Metric ps_mean = declare("pswss_mean", g, "Pa",
+                           "area-weighted mean wall shear stress "
                            "magnitude at peak systole");
   std::vector<Metric> cyc{
-      declare("tawss_mean", g, "Pa", "area-weighted mean of TAWSS = (1/T) int |wss| dt over the "
+      declare("tawss_mean", g, "Pa",
+              "area-weighted mean of TAWSS = (1/T) int |wss| dt over the "
               "cycle (trapezoid on the saved times)"),
-      declare("osi_mean", g, "1", "area-weighted mean of OSI = (1 - |int wss dt| / int |wss| dt) "
+      declare("osi_mean", g, "1",
+              "area-weighted mean of OSI = (1 - |int wss dt| / int |wss| dt) "
               "/ 2 over the cycle"),
       declare("ecap_mean", g, "1/Pa", "area-weighted mean of ECAP = OSI / TAWSS over the cycle"),
       declare("rrt_mean", g, "1/Pa", "area-weighted mean of RRT = 1 / ((1 - 2 OSI) TAWSS)")};
   const Settings& s = run.settings;
-  auto pct = [](double x) { std::ostringstream o; o << x; return o.str(); };
+  auto pct = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
   auto fractions = [&](const std::string& scope) {
-    return std::vector<Metric>{
-        declare("area_fraction_low_tawss_" + scope, g, "%", "share of the " + scope +
-                " wall area with TAWSS below " + pct(s.tawss_low) + " Pa"),
-        declare("area_fraction_high_tawss_" + scope, g, "%", "share of the " + scope +
-                " wall area with TAWSS above " + pct(s.tawss_high) + " Pa"),
-        declare("area_fraction_high_ecap_" + scope, g, "%", "share of the " + scope +
-                " wall area with ECAP above " + pct(s.ecap_high) + " 1/Pa")};
+    return std::vector<Metric>{declare("area_fraction_low_tawss_" + scope, g, "%",
+                                       "share of the " + scope + " wall area with TAWSS below " +
+                                           pct(s.tawss_low) + " Pa"),
+                               declare("area_fraction_high_tawss_" + scope, g, "%",
+                                       "share of the " + scope + " wall area with TAWSS above " +
+                                           pct(s.tawss_high) + " Pa"),
+                               declare("area_fraction_high_ecap_" + scope, g, "%",
+                                       "share of the " + scope + " wall area with ECAP above " +
+                                           pct(s.ecap_high) + " 1/Pa")};
   };
   std::string err;
   try {
@@ -60,8 +70,8 @@ void wall_shear_metrics(Run& run) {
     run.sheet.fail(all, err);
     return;
   }
-  ParticleSet first = run.data.step(run.peak_step.value_or(0),
-                                    {"position", "volume", "layer", "region", "wss"});
+  ParticleSet first =
+      run.data.step(run.peak_step.value_or(0), {"position", "volume", "layer", "region", "wss"});
   const Body& wb = first.body("wall");
   std::vector<int> layer = ints_or_zero(wb, "layer"), region = ints_or_zero(wb, "region");
   // Area weights: wall particles facing the lumen (layer 0), each weighted by its volume.
@@ -77,7 +87,8 @@ void wall_shear_metrics(Run& run) {
     double t = times[*run.peak_step], mx = 0;
     for (size_t i = 0; i < wb.count; ++i)
       if (w[i] > 0) mx = std::max(mx, mag[i]);
-    return std::vector<Metric>{with(ps_max, mx, t, {}), with(ps_mean, weighted_mean(mag, w), t, {})};
+    return std::vector<Metric>{with(ps_max, mx, t, {}),
+                               with(ps_mean, weighted_mean(mag, w), t, {})};
   });
   std::vector<Metric> expected = cyc;
   for (auto& m : fractions("all")) expected.push_back(m);

@@ -17,7 +17,8 @@ using vsph::json;
 using vsph::ParticleSet;
 
 fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("vsph_metrics_" + name + "_" + std::to_string(::getpid()));
+  fs::path d =
+      fs::temp_directory_path() / ("vsph_metrics_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -44,7 +45,7 @@ void write_scalars(const fs::path& file, const std::vector<json>& scalars) {
 }
 
 struct Particle {
-  double x, y, z;     // closed (flat) position
+  double x, y, z;  // closed (flat) position
   int leaflet, region, flags;
 };
 
@@ -111,7 +112,8 @@ void write_mitral(const fs::path& dir, const Mitral& m) {
           py = Ra * std::sin(phi);
           pz = Ra - rho;
         }
-        if (closed && p.region == vsph::kRegionP2 && std::abs(p.y) >= 2e-3 - 1e-12) pz = -m.prolapse;
+        if (closed && p.region == vsph::kRegionP2 && std::abs(p.y) >= 2e-3 - 1e-12)
+          pz = -m.prolapse;
         double X[3] = {px, py, pz}, R[3] = {p.x, p.y, p.z};
         for (int c = 0; c < 3; ++c) {
           x[3 * i + c] = X[c];
@@ -138,7 +140,8 @@ void write_mitral(const fs::path& dir, const Mitral& m) {
                          : 0.0;
       }
       w.append(t, set);
-      scalars.push_back({{"transvalvular_pressure", 120 * vsph::units::kMmHg * std::sin(M_PI * t / 0.8)}});
+      scalars.push_back(
+          {{"transvalvular_pressure", 120 * vsph::units::kMmHg * std::sin(M_PI * t / 0.8)}});
     }
   }
   write_scalars(file, scalars);
@@ -153,14 +156,20 @@ double triangle(double t) {
 
 void write_aortic(const fs::path& dir, const Aortic& a) {
   const double s = a.s, R = a.R, L = a.L;
-  const std::vector<double> times{0.0,  0.025, 0.05, 0.075, 0.1,  0.15, 0.2,  0.25, 0.3,
-                                  0.35, 0.4,   0.5,  0.6,   0.7,  0.8};
+  const std::vector<double> times{0.0, 0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.25,
+                                  0.3, 0.35,  0.4,  0.5,   0.6, 0.7,  0.8};
   std::vector<json> scalars;
   fs::path file = dir / "results.h5";
-  json openings = json::array({{{"name", "inlet"}, {"kind", "inlet"}, {"centre", {0, 0, 0}},
-                                {"normal", {0, 0, -1}}, {"radius", R}},
-                               {{"name", "outlet"}, {"kind", "outlet"}, {"centre", {0, 0, L}},
-                                {"normal", {0, 0, 1}}, {"radius", R}}});
+  json openings = json::array({{{"name", "inlet"},
+                                {"kind", "inlet"},
+                                {"centre", {0, 0, 0}},
+                                {"normal", {0, 0, -1}},
+                                {"radius", R}},
+                               {{"name", "outlet"},
+                                {"kind", "outlet"},
+                                {"centre", {0, 0, L}},
+                                {"normal", {0, 0, 1}},
+                                {"radius", R}}});
   // Fluid lattice and wall ring (one layer facing the lumen at r = R + s / 2).
   std::vector<double> fx, wx;
   std::vector<int> wreg;
@@ -208,7 +217,8 @@ void write_aortic(const fs::path& dir, const Aortic& a) {
       if (a.with_wss) {
         auto& tau = wb.add("wss", 3, "Pa").real;
         for (size_t i = 0; i < nw; ++i)
-          tau[3 * i + 2] = wreg[i] == vsph::kRegionAscending ? a.tau_asc * f : a.tau_arch * (f - 0.5);
+          tau[3 * i + 2] =
+              wreg[i] == vsph::kRegionAscending ? a.tau_asc * f : a.tau_arch * (f - 0.5);
       }
       json sc{{"transvalvular_pressure", G * 8e-3}};
       if (a.mechanical) {

@@ -13,12 +13,12 @@ fs::path fresh_dir(const std::string& name);
 
 /// Geometry of the mitral case (SI).
 struct Mitral {
-  double s = 0.5e-3;          // spacing
-  double Ra = 12e-3;          // annulus radius (plane z = 0, valve axis +z)
-  double gap = 2e-3;          // closed: strip |y| < gap / 2 stays open
-  double prolapse = 1.5e-3;   // P2 (|y| >= 2 mm) rises this far to -z (atrium) when closed
-  double contact_x = 5e-3;    // contact (80 kPa) on |x| <= this, |y| <= 1.5 mm, when closed
-  bool with_contact = true;   // write contact_pressure
+  double s = 0.5e-3;         // spacing
+  double Ra = 12e-3;         // annulus radius (plane z = 0, valve axis +z)
+  double gap = 2e-3;         // closed: strip |y| < gap / 2 stays open
+  double prolapse = 1.5e-3;  // P2 (|y| >= 2 mm) rises this far to -z (atrium) when closed
+  double contact_x = 5e-3;   // contact (80 kPa) on |x| <= this, |y| <= 1.5 mm, when closed
+  bool with_contact = true;  // write contact_pressure
 };
 
 /// Writes SOLVER_DIR/results.h5 of a mitral cycle: 11 steps over [0, 0.8] s, open before
@@ -29,10 +29,10 @@ void write_mitral(const fs::path& solver_dir, const Mitral& m = {});
 /// Geometry and waveforms of the aortic case (SI).
 struct Aortic {
   double s = 0.5e-3, R = 4e-3, L = 16e-3;  // straight tube along z, inlet z = 0, outlet z = L
-  double Qp = 20e-6;                        // peak flow (m^3/s) at 0.1 s, triangle to 0.3 s
-  double Gp = 2.0e4;                        // peak pressure gradient (Pa/m)
-  double Rj = 2e-3;                         // plug jet radius on z in [7, 9] mm
-  double tau_asc = 2.0, tau_arch = 4.0;     // WSS scales (Pa); ascending z < 8 mm, arch above
+  double Qp = 20e-6;                       // peak flow (m^3/s) at 0.1 s, triangle to 0.3 s
+  double Gp = 2.0e4;                       // peak pressure gradient (Pa/m)
+  double Rj = 2e-3;                        // plug jet radius on z in [7, 9] mm
+  double tau_asc = 2.0, tau_arch = 4.0;    // WSS scales (Pa); ascending z < 8 mm, arch above
   bool with_wss = true;
   // Optional bileaflet mechanical valve at z = 5 mm (housing ring of 160 particles at radius R,
   // two vertical plates at y = +-1.5 mm over |x| <= 3 mm, 5 particles high), and the step

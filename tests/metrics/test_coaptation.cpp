@@ -62,8 +62,8 @@ TEST(Coaptation, FullyCoaptedAndNoFreeEdge) {
   Sheets sh;
   sh.Ic = 40;  // touching everywhere
   sh.g = 0;
-  CoaptationResult r = coaptation(sh.snap(), Vec3::UnitZ(), Vec3(10e-3, -100e-3, 0),
-                                  {sh.s, 0.25e-3, sh.s});
+  CoaptationResult r =
+      coaptation(sh.snap(), Vec3::UnitZ(), Vec3(10e-3, -100e-3, 0), {sh.s, 0.25e-3, sh.s});
   EXPECT_NEAR(r.uncoapted_length, 0.0, 1e-15);
   EXPECT_NEAR(r.coapted_length, 40 * sh.s, 1e-12);
   EXPECT_EQ(r.max_gap, 0.0);

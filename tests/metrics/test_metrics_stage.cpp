@@ -17,8 +17,9 @@ namespace fs = std::filesystem;
 namespace {
 
 int run_metrics_stage(const fs::path& case_file, const fs::path& in, const fs::path& out) {
-  std::vector<std::string> args{"valvesph-metrics", "--case", case_file.string(), "--in",
-                                in.string(), "--out", out.string(), "--log-level", "error"};
+  std::vector<std::string> args{
+      "valvesph-metrics", "--case", case_file.string(), "--in", in.string(), "--out", out.string(),
+      "--log-level",      "error"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   return vsph::run_stage(static_cast<int>(argv.size()), argv.data(),
@@ -53,8 +54,10 @@ Sheet run_case(const std::string& name, const std::string& case_json, const fs::
   int rc = run_metrics_stage(d / "case.json", solver, d / "metrics");
   EXPECT_EQ(rc, expect_rc);
   Sheet s;
-  if (rc == 0) s.j = vsph::read_json_file((d / "metrics" / "metrics.json").string());
-  else EXPECT_FALSE(fs::exists(d / "metrics" / "metrics.json"));
+  if (rc == 0)
+    s.j = vsph::read_json_file((d / "metrics" / "metrics.json").string());
+  else
+    EXPECT_FALSE(fs::exists(d / "metrics" / "metrics.json"));
   return s;
 }
 
@@ -80,7 +83,8 @@ TEST(MetricsStage, MitralSyntheticCycle) {
   synth::Mitral m;
   synth::write_mitral(solver, m);
   Sheet s = run_case("mitral", R"({"id": "synth_mitral", "scenario": "mitral_structural",
-    "metrics": {"closed_area_fraction": 0.15}})", solver);
+    "metrics": {"closed_area_fraction": 0.15}})",
+                     solver);
   EXPECT_NEAR(s.value("peak_systole_time"), 0.4, 1e-12);
   EXPECT_NEAR(s.value("peak_transvalvular_pressure"), 120.0, 1e-9);
   // Uniaxial sigma_xx = 20 r kPa per region r (P1 = 4 ... P3 = 6): principal = von Mises.
@@ -198,14 +202,16 @@ TEST(MetricsStage, BadInputsLeaveOtherMetricsComputed) {
   synth::write_aortic(solver);
   // A cycle longer than the simulated time: cycle metrics not computed, peak ones are.
   Sheet s = run_case("long_cycle", aortic_case(R"("cycle_period": 2.0,)"), solver);
-  EXPECT_NE(s.reason("tawss_mean").find("cycle [0, 2] s is not inside the simulated time [0, 0.8] s"),
-            std::string::npos);
+  EXPECT_NE(
+      s.reason("tawss_mean").find("cycle [0, 2] s is not inside the simulated time [0, 0.8] s"),
+      std::string::npos);
   EXPECT_NE(s.reason("flow_volume_inlet").find("flow_volume_inlet: cycle"), std::string::npos);
   EXPECT_NEAR(s.value("pswss_max"), 2.0, 1e-9);
   EXPECT_NEAR(s.value("flow_rate_peak_lvot"), 20.0, 0.6);
   // A plane that cuts no fluid.
   s = run_case("far_plane", aortic_case("", R"(, {"name": "far", "centre": [0, 0, 100],
-      "normal": [0, 0, 1], "radius": 4})"), solver);
+      "normal": [0, 0, 1], "radius": 4})"),
+               solver);
   EXPECT_NE(s.reason("flow_rate_peak_far").find("plane far cuts no fluid"), std::string::npos);
   EXPECT_NEAR(s.value("pressure_drop_peak"), 2.0e4 * 8e-3 / vsph::units::kMmHg, 1e-9);
   // Results without the wall shear field.

@@ -60,8 +60,8 @@ TEST(PlaneFlux, PlugJetEffectiveOrificeArea) {
   // Jet of radius 3 mm at 1.5 m/s in a still 10 mm pipe: EOA = Q / v_max = pi Rj^2.
   const double R = 10e-3, Rj = 3e-3, s = 0.2e-3;
   Lattice f = pipe(R, 4e-3, s, 1.5, 0.0, Rj);
-  PlaneSample j = sample_plane({"vc", Vec3(0, 0, 2e-3), Vec3::UnitZ(), R}, 2 * s, f.x, f.u, f.vol,
-                               nullptr);
+  PlaneSample j =
+      sample_plane({"vc", Vec3(0, 0, 2e-3), Vec3::UnitZ(), R}, 2 * s, f.x, f.u, f.vol, nullptr);
   const double eoa = j.flow / j.max_velocity;
   EXPECT_NEAR(eoa, M_PI * Rj * Rj, 0.02 * M_PI * Rj * Rj);  // lattice disc of 15 spacings: 2 %
 }

@@ -49,8 +49,8 @@ TEST(Stress, CauchyFromFirstPiolaNeoHookean) {
   const double J = F.determinant();
   Mat3 Finv_t = F.inverse().transpose();
   Mat3 P = mu * (F - Finv_t) + lambda * std::log(J) * Finv_t;
-  Mat3 expected = mu / J * (F * F.transpose() - Mat3::Identity()) +
-                  lambda / J * std::log(J) * Mat3::Identity();
+  Mat3 expected =
+      mu / J * (F * F.transpose() - Mat3::Identity()) + lambda / J * std::log(J) * Mat3::Identity();
   Mat3 sigma = cauchy_from_first_piola(F, P);
   EXPECT_LT((sigma - expected).norm(), 1e-6 * expected.norm());
   EXPECT_LT((sigma - sigma.transpose()).norm(), 1e-6 * expected.norm());  // symmetric

@@ -12,8 +12,8 @@ namespace vsph::metrics {
 
 struct Metric {
   std::string name, group, unit, definition;
-  json value;                           // number, list or null
-  std::optional<double> time;           // s, the instant it refers to
+  json value;                                       // number, list or null
+  std::optional<double> time;                       // s, the instant it refers to
   std::optional<std::pair<double, double>> window;  // s, the cycle it integrates over
   std::string status = "ok";
   std::string reason;

@@ -46,10 +46,10 @@ struct Settings {
 /// Geometry known from the results or the earlier stages' files (SI).
 struct Geometry {
   double spacing = 0;
-  double contact_distance = 0;         // touching distance of two solids (0: unknown)
-  std::optional<Vec3> valve_axis;      // atrium -> ventricle (mitral), ventricle -> aorta
+  double contact_distance = 0;     // touching distance of two solids (0: unknown)
+  std::optional<Vec3> valve_axis;  // atrium -> ventricle (mitral), ventricle -> aorta
   std::optional<Vec3> annulus_centre;
-  json openings = json::array();       // [{name, kind, centre, normal, radius}] SI
+  json openings = json::array();  // [{name, kind, centre, normal, radius}] SI
 };
 
 /// Everything a metrics module needs.
@@ -60,9 +60,9 @@ struct Run {
   std::string scenario;
   MetricSheet& sheet;
   Curves& curves;
-  ParticleSet& fields;  // per-particle output fields (fields.h5)
+  ParticleSet& fields;                             // per-particle output fields (fields.h5)
   std::optional<std::pair<double, double>> cycle;  // the cycle when inside the simulated time
-  std::string cycle_error;                          // why not, otherwise
+  std::string cycle_error;                         // why not, otherwise
   std::optional<size_t> peak_step;
   /// The cycle window or a throw naming why there is none.
   std::pair<double, double> require_cycle() const;

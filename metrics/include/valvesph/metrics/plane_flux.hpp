@@ -16,10 +16,10 @@ struct Plane {
 };
 
 struct PlaneSample {
-  size_t count = 0;        // fluid particles in the slab
-  double flow = 0;         // m^3/s along the normal
-  double pressure = 0;     // Pa, volume-weighted mean over the slab
-  double max_velocity = 0; // m/s, largest velocity component along the normal in the slab
+  size_t count = 0;         // fluid particles in the slab
+  double flow = 0;          // m^3/s along the normal
+  double pressure = 0;      // Pa, volume-weighted mean over the slab
+  double max_velocity = 0;  // m/s, largest velocity component along the normal in the slab
 };
 
 /// Samples the plane: Q = (1/delta) sum_slab V_i (u_i . n) (volume flux through a slab of
