@@ -1,0 +1,87 @@
+// The structural mitral valve of the mitral SPH paper (sect. 2.3-2.4): TL-SPH leaflets with a
+// fixed (or dilating) annulus, chordae springs to moving papillary tips, the transvalvular
+// pressure on the ventricular face, contact between leaflets, within a leaflet and (optionally,
+// Rim et al. 2014) between leaflets and chordae; pathologies as case options.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "valvesph/core/particles.hpp"
+#include "valvesph/structure/chordae_springs.hpp"
+#include "valvesph/structure/solid_stepper.hpp"
+#include "valvesph/structure/waveforms.hpp"
+
+namespace vsph::structure {
+
+struct MitralOptions {
+  NeoHookean material;
+  double h_over_dp = 1.3;        // smoothing length / spacing (if particles.h5 gives none)
+  double cfl = 0.3;
+  double viscosity_alpha = 1.0;  // Monaghan alpha of eq. 2's Pi
+  double hourglass = 0.0;        // Ganzenmueller alpha
+  double damping = 0.0;          // 1/s, mass-proportional (tissue/blood damping stand-in)
+  double mass_scaling = 1.0;     // density x this (>= 1): larger dt, slower inertia
+  double contact_distance_dp = 1.0;  // delta_c / spacing
+  double friction = 0.05;
+  bool leaflet_contact = true, self_contact = true, chordae_contact = true;
+  double chord_stiffness = 0.0;  // N/m; > 0 overrides particles.h5
+  double chord_slack = 0.0;      // p; > 0 overrides particles.h5
+  std::string pathology = "healthy";  // healthy, primary_mr, traumatic_mr, secondary_mr
+  std::vector<int> affected_regions{kRegionP1, kRegionP2};
+  double stiffness_reduction = 0.2;  // primary MR: K x (1 - this) on the affected chords
+  double annulus_dilation = 1.3;     // secondary MR: annulus radius factor
+  double papillary_apical = 5e-3;    // secondary MR: tips moved towards the apex (m)
+  double papillary_lateral = 3e-3;   // secondary MR: tips moved away from the axis (m)
+  double pathology_ramp = 0.05;      // s over which annulus/tips move to the diseased state
+  double pressure_ramp = 0.02;       // s over which the pressure is ramped from zero
+  double start_time = 0.0;           // time in the cycle of the segmented phase (s)
+  Waveform pressure = default_transvalvular_pressure(0.8);
+  Waveform papillary = default_papillary_motion(0.8);
+};
+
+class MitralModel {
+ public:
+  /// Builds the model from particles.h5's bodies `leaflets` and `chordae`; throws naming the
+  /// body, field or value on bad input.
+  MitralModel(const ParticleSet& particles, const MitralOptions& options);
+
+  /// Advances one stable step; returns its size.
+  double advance();
+  double time() const { return t_; }
+  double dt_limit() const;
+  const SolidBody& leaflets() const { return body_; }
+  const std::vector<Chord>& chords() const { return chords_; }
+  const std::vector<double>& chord_tension() const { return tension_; }
+  const StepState& step_state() const { return state_; }
+  std::vector<Vec3> papillary_tips(double t) const;
+  double transvalvular_pressure(double t) const;
+  double spacing() const { return dp_; }
+  const SolidModel& solid() const { return model_; }
+  /// results.h5 snapshot (docs/contracts.md) and its step scalars.
+  ParticleSet snapshot() const;
+  json scalars() const;
+
+ private:
+  void prescribe_annulus(SolidBody& b, double t) const;
+  void build_obstacles();
+  double ramp(double t, double duration) const;
+
+  MitralOptions opt_;
+  SolidModel model_;
+  SolidBody body_;
+  std::vector<Chord> chords_;
+  std::vector<double> tension_;
+  std::vector<Vec3> tips0_;        // papillary tips at the segmented phase
+  std::vector<Vec3> tip_shift_;    // secondary MR displacement of each tip (fully ramped)
+  Vec3 axis_ = Vec3::UnitZ(), centre_ = Vec3::Zero();  // valve axis (atrium -> ventricle)
+  double dp_ = 0.0, t_ = 0.0, t0_ = 0.0;
+  std::vector<int32_t> leaflet_id_, region_, flags_;
+  // chordae particles for leaflet-to-chordae contact
+  ContactObstacles obstacles_;
+  std::vector<int32_t> obstacle_chord_, obstacle_anchor_;
+  std::vector<double> obstacle_s_;
+  StepState state_;
+};
+
+}  // namespace vsph::structure

@@ -1,0 +1,24 @@
+// The mitral_structural scenario of valvesph-solve: the `structure` subsection of the case's
+// solver section, and the run that turns particles.h5 into results.h5 (docs/contracts.md).
+#pragma once
+#include <memory>
+
+#include "valvesph/core/config.hpp"
+#include "valvesph/core/stage.hpp"
+#include "valvesph/structure/mitral_model.hpp"
+
+namespace vsph::structure {
+
+/// Declared parameters of solver.structure (lengths mm, pressures mmHg, moduli MPa).
+std::shared_ptr<Schema> schema();
+
+/// Model options from a resolved solver.structure section; `phase` ("open"/"closed") of the
+/// segmentation sets the default start of the cycle; CSV paths resolve against `kase`.
+MitralOptions options_from_config(const Config& structure, const std::string& phase,
+                                  const Case* kase = nullptr);
+
+/// Runs one mitral_structural simulation: reads <in_dirs[0]>/particles.h5, writes
+/// ctx.out/results.h5 + results.xdmf, fills ctx.summary.
+void run(StageContext& ctx, const Config& structure);
+
+}  // namespace vsph::structure

@@ -1,0 +1,336 @@
+#include "valvesph/structure/mitral_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/structure/pressure_load.hpp"
+#include "valvesph/structure/surface_normals.hpp"
+#include "valvesph/structure/tlsph_reference.hpp"
+
+namespace vsph::structure {
+namespace {
+
+Vec3 vec3(const json& j, const std::string& what) {
+  VSPH_CHECK(j.is_array() && j.size() == 3, "particles.h5: attribute " << what
+                                                << " must be [x, y, z]");
+  return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+}
+
+const Field& need(const Body& b, const std::string& name) {
+  VSPH_CHECK(b.has(name), "particles.h5: body " << b.name << " lacks field " << name);
+  return b.at(name);
+}
+
+}  // namespace
+
+MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) : opt_(options) {
+  VSPH_CHECK(set.has("leaflets"), "particles.h5: no body 'leaflets'");
+  VSPH_CHECK(set.has("chordae"), "particles.h5: no body 'chordae'");
+  VSPH_CHECK(opt_.mass_scaling >= 1.0, "mass_scaling must be >= 1, got " << opt_.mass_scaling);
+  const json& at = set.attributes;
+  VSPH_CHECK(at.contains("spacing") && at["spacing"].is_number() && at["spacing"] > 0,
+             "particles.h5: root attribute spacing (m) missing or not > 0");
+  dp_ = at["spacing"].get<double>();
+  const double h = at.contains("smoothing_length") && at["smoothing_length"].is_number()
+                       ? at["smoothing_length"].get<double>()
+                       : opt_.h_over_dp * dp_;
+  if (at.contains("valve_axis")) axis_ = vec3(at["valve_axis"], "valve_axis").normalized();
+  if (at.contains("annulus_centre")) centre_ = vec3(at["annulus_centre"], "annulus_centre");
+
+  // material, kernel, contact
+  model_.material = opt_.material;
+  model_.material.density *= opt_.mass_scaling;
+  model_.kernel = WendlandC2(h);
+  model_.cfl = opt_.cfl;
+  model_.viscosity.alpha = opt_.viscosity_alpha;
+  model_.hourglass = opt_.hourglass;
+  model_.damping = opt_.damping;
+  model_.contact_on = opt_.leaflet_contact || opt_.self_contact || opt_.chordae_contact;
+  model_.contact.distance = opt_.contact_distance_dp * dp_;
+  model_.contact.friction = opt_.friction;
+  model_.contact.between_bodies = opt_.leaflet_contact;
+  model_.contact.self_contact = opt_.self_contact;
+  model_.contact.exclusion = model_.kernel.support();
+  model_.configure();
+
+  // leaflet particles: each leaflet its own TL body (coapting leaflets are not glued)
+  const Body& L = set.body("leaflets");
+  const Field& pos = need(L, "position");
+  const Field& ref = L.has("reference_position") ? L.at("reference_position") : pos;
+  const Field& vol = need(L, "volume");
+  const Field& flg = need(L, "flags");
+  const size_t n = L.count;
+  VSPH_CHECK(n > 0, "particles.h5: body leaflets is empty");
+  leaflet_id_.assign(n, 0);
+  region_.assign(n, 0);
+  flags_ = flg.ints;
+  if (L.has("leaflet_id")) leaflet_id_ = L.at("leaflet_id").ints;
+  if (L.has("region")) region_ = L.at("region").ints;
+  size_t loaded = 0, fixed = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 X(ref.real[3 * i], ref.real[3 * i + 1], ref.real[3 * i + 2]);
+    const double V = vol.real[i];
+    VSPH_CHECK(V > 0.0 && X.allFinite(), "particles.h5: leaflets particle " << i
+                                             << " has volume " << V << " or a bad position");
+    const bool is_fixed = flags_[i] & (kFlagFixed | kFlagAnnulus);
+    body_.add(X, V, model_.material.density * V, leaflet_id_[i], is_fixed, leaflet_id_[i]);
+    body_.x[i] = Vec3(pos.real[3 * i], pos.real[3 * i + 1], pos.real[3 * i + 2]);
+    body_.loaded[i] = (flags_[i] & kFlagVentricular) ? 1 : 0;
+    body_.area0[i] = V / dp_;
+    loaded += body_.loaded[i];
+    fixed += is_fixed;
+  }
+  VSPH_CHECK(fixed > 0, "particles.h5: no leaflets particle is flagged fixed/annulus");
+  VSPH_CHECK(loaded > 0, "particles.h5: no leaflets particle is flagged ventricular");
+  build_reference(body_, model_.kernel);
+  estimate_reference_normals(body_);
+  // a loaded particle without a surface normal takes the particle stage's normal
+  if (L.has("normal")) {
+    const Field& nf = L.at("normal");
+    for (size_t i = 0; i < n; ++i)
+      if (body_.loaded[i] && body_.normal0[i].isZero())
+        body_.normal0[i] = Vec3(nf.real[3 * i], nf.real[3 * i + 1], nf.real[3 * i + 2]);
+  }
+  // the leaflets must start apart by at least the contact distance (issue 6, segmented phase)
+  {
+    double closest = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < n; ++i)
+      for (size_t k = i + 1; k < n; ++k)
+        if (leaflet_id_[i] != leaflet_id_[k])
+          closest = std::min(closest, (body_.X[i] - body_.X[k]).norm());
+    VSPH_CHECK(closest >= 0.999 * model_.contact.distance || !std::isfinite(closest),
+               "particles.h5: anterior and posterior leaflet particles are "
+                   << closest * 1e3 << " mm apart, below the contact distance "
+                   << model_.contact.distance * 1e3 << " mm (separate them or lower "
+                   << "solver.structure.contact_distance)");
+  }
+
+  // chordae
+  const Body& C = set.body("chordae");
+  const Field& tip = need(C, "papillary_tip");
+  const Field& pid = need(C, "papillary_id");
+  const Field& anc = need(C, "anchor");
+  std::vector<Vec3> sum(2, Vec3::Zero());
+  std::vector<int> cnt(2, 0);
+  for (size_t c = 0; c < C.count; ++c) {
+    Chord ch;
+    ch.anchor = anc.ints[c];
+    ch.papillary = pid.ints[c];
+    VSPH_CHECK(ch.anchor >= 0 && size_t(ch.anchor) < n,
+               "particles.h5: chordae " << c << ": anchor " << ch.anchor << " out of range");
+    VSPH_CHECK(ch.papillary == 0 || ch.papillary == 1,
+               "particles.h5: chordae " << c << ": papillary_id " << ch.papillary);
+    const Vec3 T(tip.real[3 * c], tip.real[3 * c + 1], tip.real[3 * c + 2]);
+    sum[ch.papillary] += T;
+    ++cnt[ch.papillary];
+    ch.tip_offset = T;  // made relative to the tip below
+    ch.rest_length = C.has("rest_length") ? C.at("rest_length").real[c] : 0.0;
+    if (!(ch.rest_length > 0.0)) ch.rest_length = (body_.X[ch.anchor] - T).norm();
+    ch.stiffness = opt_.chord_stiffness > 0.0 ? opt_.chord_stiffness
+                   : C.has("stiffness")       ? C.at("stiffness").real[c]
+                                              : 0.0;
+    ch.slack = opt_.chord_slack > 0.0 ? opt_.chord_slack
+               : C.has("slack")       ? C.at("slack").real[c]
+                                      : 1.0;
+    ch.region = C.has("region") ? C.at("region").ints[c] : region_[ch.anchor];
+    VSPH_CHECK(ch.stiffness > 0.0, "chordae " << c << ": stiffness not > 0 (set "
+                                              << "solver.structure.chord_stiffness)");
+    VSPH_CHECK(ch.slack > 0.0, "chordae " << c << ": slack not > 0");
+    const bool affected = std::find(opt_.affected_regions.begin(), opt_.affected_regions.end(),
+                                    ch.region) != opt_.affected_regions.end();
+    // mitral SPH paper sect. 2.4: P1-P2 chords -20 % stiffness (primary) or ruptured (traumatic)
+    if (affected && opt_.pathology == "primary_mr") ch.stiffness *= 1.0 - opt_.stiffness_reduction;
+    if (affected && opt_.pathology == "traumatic_mr") ch.stiffness = 0.0;
+    chords_.push_back(ch);
+  }
+  tips0_.resize(2);
+  const bool tips_attr = at.contains("papillary_tips") && at["papillary_tips"].is_array() &&
+                         at["papillary_tips"].size() == 2;
+  for (int p = 0; p < 2; ++p)
+    tips0_[p] = tips_attr ? vec3(at["papillary_tips"][p], "papillary_tips")
+                : cnt[p]  ? Vec3(sum[p] / cnt[p])
+                          : centre_;
+  for (Chord& ch : chords_) ch.tip_offset -= tips0_[ch.papillary];
+  // secondary MR: tips apical (along the axis) and lateral (away from the axis)
+  tip_shift_.assign(2, Vec3::Zero());
+  if (opt_.pathology == "secondary_mr")
+    for (int p = 0; p < 2; ++p) {
+      Vec3 rad = tips0_[p] - centre_;
+      rad -= rad.dot(axis_) * axis_;
+      rad = rad.norm() > 0 ? Vec3(rad.normalized()) : Vec3::Zero();
+      tip_shift_[p] = opt_.papillary_apical * axis_ + opt_.papillary_lateral * rad;
+    }
+  opt_.pressure.validate("transvalvular pressure waveform");
+  opt_.papillary.validate("papillary motion waveform");
+  t_ = t0_ = opt_.start_time;
+  if (opt_.chordae_contact) build_obstacles();
+}
+
+double MitralModel::ramp(double t, double duration) const {
+  if (duration <= 0.0) return 1.0;
+  const double a = std::clamp((t - t0_) / duration, 0.0, 1.0);
+  return 0.5 - 0.5 * std::cos(M_PI * a);
+}
+
+double MitralModel::transvalvular_pressure(double t) const {
+  return ramp(t, opt_.pressure_ramp) * opt_.pressure(t);
+}
+
+std::vector<Vec3> MitralModel::papillary_tips(double t) const {
+  std::vector<Vec3> tips(2);
+  const double r = ramp(t, opt_.pathology_ramp);
+  // prescribed papillary motion along the valve axis, towards the annulus (-axis)
+  for (int p = 0; p < 2; ++p) tips[p] = tips0_[p] - opt_.papillary(t) * axis_ + r * tip_shift_[p];
+  return tips;
+}
+
+void MitralModel::prescribe_annulus(SolidBody& b, double t) const {
+  const double f =
+      opt_.pathology == "secondary_mr" ? 1.0 + (opt_.annulus_dilation - 1.0) * ramp(t, opt_.pathology_ramp)
+                                       : 1.0;
+  const double dt = t - t_;
+  for (size_t i = 0; i < b.size(); ++i) {
+    if (!b.fixed[i]) continue;
+    const Vec3 d = b.X[i] - centre_;
+    const Vec3 along = d.dot(axis_) * axis_;
+    const Vec3 x = centre_ + along + f * (d - along);
+    b.v[i] = dt > 0 ? Vec3((x - b.x[i]) / dt) : Vec3::Zero();
+    b.x[i] = x;
+  }
+}
+
+void MitralModel::build_obstacles() {
+  // points every spacing along each chord, their place s (0 tip, 1 anchor) kept fixed
+  for (size_t c = 0; c < chords_.size(); ++c) {
+    if (chords_[c].stiffness <= 0.0) continue;  // a ruptured chord is gone
+    const double L = chords_[c].rest_length;
+    const int m = std::max(1, int(L / dp_));
+    for (int k = 1; k < m; ++k) {
+      obstacle_chord_.push_back(int32_t(c));
+      obstacle_anchor_.push_back(chords_[c].anchor);
+      obstacle_s_.push_back(double(k) / m);
+    }
+  }
+  const size_t no = obstacle_s_.size();
+  obstacles_.x.assign(no, Vec3::Zero());
+  obstacles_.v.assign(no, Vec3::Zero());
+  obstacles_.mass.assign(no, 0.0);
+  obstacles_.group.assign(obstacle_chord_.begin(), obstacle_chord_.end());
+}
+
+double MitralModel::dt_limit() const {
+  double dt = model_.stable_dt(max_speed(body_));
+  // a chord spring on its anchor mass: omega dt < 2, kept at 0.2 of that
+  for (const Chord& ch : chords_)
+    if (ch.stiffness > 0.0)
+      dt = std::min(dt, 0.4 * std::sqrt(body_.mass[ch.anchor] / ch.stiffness));
+  return dt;
+}
+
+double MitralModel::advance() {
+  const double dt = dt_limit();
+  const std::vector<Vec3> tips = papillary_tips(t_);
+  StepHooks hooks;
+  hooks.external = [&](SolidBody& b, double t) {
+    add_pressure_load(b, transvalvular_pressure(t));
+    add_chordae_forces(b, chords_, tips, tension_);
+  };
+  hooks.prescribe = [&](SolidBody& b, double t_next) { prescribe_annulus(b, t_next); };
+  if (opt_.chordae_contact && !obstacle_s_.empty()) {
+    hooks.obstacles = [&](const SolidBody& b, double) {
+      for (size_t o = 0; o < obstacle_s_.size(); ++o) {
+        const Chord& ch = chords_[obstacle_chord_[o]];
+        const double s = obstacle_s_[o];
+        const Vec3 tip = tips[ch.papillary] + ch.tip_offset;
+        obstacles_.x[o] = tip + s * (b.x[ch.anchor] - tip);
+        obstacles_.v[o] = s * b.v[ch.anchor];  // the tip moves slowly; its speed is dropped
+        // massless straight chord pinned at the tip: effective mass m_anchor / s^2 at s
+        obstacles_.mass[o] = b.mass[ch.anchor] / (s * s);
+      }
+      return &obstacles_;
+    };
+    hooks.obstacle_anchor = [&]() { return &obstacle_anchor_; };
+    hooks.obstacle_reaction = [&](SolidBody& b, const ContactObstacles& o) {
+      // lever rule: a fraction s of the impulse at s reaches the anchor, the rest the tip
+      for (size_t k = 0; k < o.size(); ++k) {
+        const int32_t a = chords_[obstacle_chord_[k]].anchor;
+        if (!b.fixed[a]) b.v[a] += obstacle_s_[k] * o.impulse[k] / b.mass[a];
+      }
+    };
+  }
+  step(body_, model_, hooks, t_, dt, state_);
+  t_ += dt;
+  return dt;
+}
+
+ParticleSet MitralModel::snapshot() const {
+  ParticleSet s;
+  const size_t n = body_.size();
+  Body& L = s.add_body("leaflets", "elastic_solid", n);
+  L.add("position", 3, "m");
+  L.add("velocity", 3, "m/s");
+  L.add("deformation_gradient", 9, "1");
+  L.add("first_piola", 9, "Pa");
+  L.add("cauchy_stress", 9, "Pa");
+  L.add("contact", 1, "1", true);
+  L.add("contact_pressure", 1, "Pa");
+  L.add("leaflet_id", 1, "1", true);
+  L.add("region", 1, "1", true);
+  L.add("flags", 1, "1", true);
+  Field& x = L.at("position");
+  Field& v = L.at("velocity");
+  Field& F = L.at("deformation_gradient");
+  Field& P = L.at("first_piola");
+  Field& S = L.at("cauchy_stress");
+  Field& c = L.at("contact");
+  Field& cp = L.at("contact_pressure");
+  Field& lid = L.at("leaflet_id");
+  Field& reg = L.at("region");
+  Field& fl = L.at("flags");
+  for (size_t i = 0; i < n; ++i) {
+    const Mat3 sig = body_.P[i] * body_.F[i].transpose() / body_.F[i].determinant();
+    for (int a = 0; a < 3; ++a) {
+      x.real[3 * i + a] = body_.x[i][a];
+      v.real[3 * i + a] = body_.v[i][a];
+      for (int b = 0; b < 3; ++b) {
+        F.real[9 * i + 3 * a + b] = body_.F[i](a, b);
+        P.real[9 * i + 3 * a + b] = body_.P[i](a, b);
+        S.real[9 * i + 3 * a + b] = sig(a, b);
+      }
+    }
+    c.ints[i] = state_.contact.empty() ? 0 : state_.contact[i];
+    cp.real[i] = state_.contact_pressure.empty() ? 0.0 : state_.contact_pressure[i];
+    lid.ints[i] = leaflet_id_[i];
+    reg.ints[i] = region_[i];
+    fl.ints[i] = flags_[i];
+  }
+  Body& C = s.add_body("chordae", "chord", chords_.size());
+  C.add("force", 1, "N");
+  C.add("papillary_tip", 3, "m");
+  C.add("anchor", 1, "1", true);
+  Field& f = C.at("force");
+  Field& tp = C.at("papillary_tip");
+  Field& an = C.at("anchor");
+  const std::vector<Vec3> tips = papillary_tips(t_);
+  for (size_t k = 0; k < chords_.size(); ++k) {
+    f.real[k] = tension_.empty() ? 0.0 : tension_[k];
+    const Vec3 T = tips[chords_[k].papillary] + chords_[k].tip_offset;
+    for (int a = 0; a < 3; ++a) tp.real[3 * k + a] = T[a];
+    an.ints[k] = chords_[k].anchor;
+  }
+  return s;
+}
+
+json MitralModel::scalars() const {
+  const std::vector<Vec3> tips = papillary_tips(t_);
+  return {{"transvalvular_pressure", transvalvular_pressure(t_)},
+          {"papillary_tips", {{tips[0].x(), tips[0].y(), tips[0].z()},
+                              {tips[1].x(), tips[1].y(), tips[1].z()}}},
+          {"contact_pairs", state_.stats.pairs},
+          {"kinetic_energy", body_.kinetic_energy() / opt_.mass_scaling},
+          {"max_speed", max_speed(body_)}};
+}
+
+}  // namespace vsph::structure

@@ -1,0 +1,177 @@
+#include "valvesph/structure/scenario.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/core/h5.hpp"
+#include "valvesph/core/log.hpp"
+#include "valvesph/core/results.hpp"
+#include "valvesph/solver/parallel.hpp"
+
+namespace vsph::structure {
+
+std::shared_ptr<Schema> schema() {
+  auto s = Schema::make("leaflet mechanics (total-Lagrangian SPH, contact, chordae)");
+  s->number("youngs_modulus", "MPa", 1.5, 1e-3, 1e3, "leaflet Young's modulus (neo-Hookean)")
+      .number("poisson_ratio", "1", 0.49, 0.0, 0.4999, "leaflet Poisson ratio")
+      .number("density", "kg/m^3", 1100.0, 100.0, 1e5, "leaflet density")
+      .number("h_over_dp", "1", 1.3, 1.0, 2.5,
+              "smoothing length / spacing when particles.h5 declares none")
+      .number("cfl", "1", 0.3, 0.01, 1.0, "dt = cfl h / (solid sound speed + max speed)")
+      .number("viscosity_alpha", "1", 1.0, 0.0, 10.0, "artificial viscosity alpha (eq. 2)")
+      .number("hourglass", "1", 0.0, 0.0, 100.0, "hourglass control alpha (0: off)")
+      .number("damping", "Hz", 0.0, 0.0, 1e5, "mass-proportional damping rate")
+      .number("mass_scaling", "1", 1.0, 1.0, 1e4,
+              "density factor for the time step only (>1 speeds up, adds inertia)")
+      .number("contact_distance", "1", 1.0, 0.1, 3.0, "contact distance / particle spacing")
+      .number("friction", "1", 0.05, 0.0, 2.0, "Coulomb friction coefficient of contact")
+      .boolean("leaflet_contact", true, "contact between the two leaflets")
+      .boolean("self_contact", true, "contact within one leaflet")
+      .boolean("chordae_contact", true, "contact between leaflets and chordae (Rim et al. 2014)")
+      .number("chord_stiffness", "N/m", 0.0, 0.0, 1e6, "chord K; 0 takes particles.h5's")
+      .number("chord_slack", "1", 0.0, 0.0, 2.0, "chord onset factor p; 0 takes particles.h5's")
+      .string("pathology", "healthy", "valve condition",
+              {"healthy", "primary_mr", "traumatic_mr", "secondary_mr"})
+      .numbers("affected_regions", "1", {4, 5}, 1, 6,
+               "region tags (A1..A3 = 1..3, P1..P3 = 4..6) of the diseased chords")
+      .number("stiffness_reduction", "1", 0.2, 0.0, 1.0, "primary MR: relative loss of K")
+      .number("annulus_dilation", "1", 1.3, 1.0, 2.0, "secondary MR: annulus radius factor")
+      .number("papillary_apical", "mm", 5.0, 0.0, 30.0, "secondary MR: tips moved apically")
+      .number("papillary_lateral", "mm", 3.0, 0.0, 30.0, "secondary MR: tips moved laterally")
+      .number("pathology_ramp", "s", 0.05, 0.0, 1.0, "time to reach the diseased geometry")
+      .number("cycle_period", "s", 0.8, 0.2, 3.0, "cardiac cycle length")
+      .number("cycles", "1", 1.0, 0.001, 10.0, "cycles to simulate")
+      .number("duration", "s", 0.0, 0.0, 30.0, "simulated time; > 0 overrides cycles")
+      .number("start_fraction", "1", -1.0, -1.0, 1.0,
+              "cycle fraction of the segmented phase; -1: 0 if open, 0.3 if closed")
+      .number("peak_pressure", "mmHg", 110.0, 0.0, 300.0, "peak LV - LA pressure (default curve)")
+      .number("pressure_ramp", "s", 0.02, 0.0, 1.0, "pressure ramped from zero over this time")
+      .string("pressure_csv", "", "CSV time_s, LV-LA pressure (replaces the default curve)")
+      .string("pressure_csv_unit", "mmHg", "unit of the pressure CSV values", {"mmHg", "Pa", "kPa"})
+      .number("papillary_amplitude", "mm", 3.0, 0.0, 20.0,
+              "systolic tip motion towards the annulus (default curve)")
+      .string("papillary_csv", "", "CSV time_s, tip displacement towards the annulus (mm)")
+      .number("output_interval", "s", 0.01, 1e-6, 1.0, "time between results.h5 steps");
+  return s;
+}
+
+MitralOptions options_from_config(const Config& c, const std::string& phase, const Case* kase) {
+  MitralOptions o;
+  o.material = {c.si("youngs_modulus"), c.number("poisson_ratio"), c.si("density")};
+  o.h_over_dp = c.number("h_over_dp");
+  o.cfl = c.number("cfl");
+  o.viscosity_alpha = c.number("viscosity_alpha");
+  o.hourglass = c.number("hourglass");
+  o.damping = c.si("damping");
+  o.mass_scaling = c.number("mass_scaling");
+  o.contact_distance_dp = c.number("contact_distance");
+  o.friction = c.number("friction");
+  o.leaflet_contact = c.boolean("leaflet_contact");
+  o.self_contact = c.boolean("self_contact");
+  o.chordae_contact = c.boolean("chordae_contact");
+  o.chord_stiffness = c.si("chord_stiffness");
+  o.chord_slack = c.number("chord_slack");
+  o.pathology = c.string("pathology");
+  o.affected_regions.clear();
+  for (double r : c.numbers("affected_regions")) o.affected_regions.push_back(int(r));
+  o.stiffness_reduction = c.number("stiffness_reduction");
+  o.annulus_dilation = c.number("annulus_dilation");
+  o.papillary_apical = c.si("papillary_apical");
+  o.papillary_lateral = c.si("papillary_lateral");
+  o.pathology_ramp = c.si("pathology_ramp");
+  o.pressure_ramp = c.si("pressure_ramp");
+  const double T = c.si("cycle_period");
+  auto path = [&](const std::string& p) { return kase ? kase->resolve(p) : fs::path(p); };
+  o.pressure = c.string("pressure_csv").empty()
+                   ? default_transvalvular_pressure(T, c.number("peak_pressure"))
+                   : read_waveform_csv(path(c.string("pressure_csv")),
+                                       c.string("pressure_csv_unit"), T);
+  o.papillary = c.string("papillary_csv").empty()
+                    ? default_papillary_motion(T, c.si("papillary_amplitude"))
+                    : read_waveform_csv(path(c.string("papillary_csv")), "mm", T);
+  double f = c.number("start_fraction");
+  if (f < 0.0) f = phase == "closed" ? 0.3 : 0.0;
+  o.start_time = f * T;
+  return o;
+}
+
+void run(StageContext& ctx, const Config& c) {
+  VSPH_CHECK(!ctx.in_dirs.empty(), "valvesph-solve: mitral_structural needs --in PARTICLES_DIR");
+  const fs::path in = ctx.in_dirs[0] / "particles.h5";
+  VSPH_CHECK(fs::exists(in), in.string() << ": not found (run valvesph-particles first)");
+  const ParticleSet particles = read_particles_file(in);
+  const std::string phase = particles.attributes.value("phase", std::string("open"));
+  const MitralOptions opt = options_from_config(c, phase, &ctx.kase);
+  MitralModel model(particles, opt);
+
+  const double T = c.si("cycle_period");
+  const double duration = c.si("duration") > 0.0 ? c.si("duration") : c.number("cycles") * T;
+  const double t_end = model.time() + duration, every = c.si("output_interval");
+  log::info() << "structure: " << model.leaflets().size() << " leaflet particles, "
+              << model.chords().size() << " chords, pathology " << opt.pathology << ", start "
+              << model.time() << " s, dt " << model.dt_limit() << " s, "
+              << solver::thread_count() << " threads";
+
+  const fs::path out = ctx.out / "results.h5";
+  std::vector<double> times;
+  std::vector<json> scalars;
+  ParticleSet layout;
+  size_t steps = 0;
+  double dt_min = 1e30, dt_max = 0.0, max_stress = 0.0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  {
+    ResultsWriter writer = ResultsWriter::create(out);
+    auto output = [&] {
+      layout = model.snapshot();
+      writer.append(model.time(), layout);
+      times.push_back(model.time());
+      scalars.push_back(model.scalars());
+    };
+    output();
+    Progress progress("solver.structure", duration, "s");
+    double next = model.time() + every;
+    while (model.time() < t_end - 1e-12) {
+      const double dt = model.advance();
+      ++steps;
+      dt_min = std::min(dt_min, dt);
+      dt_max = std::max(dt_max, dt);
+      if (model.time() >= next - 1e-12) {
+        output();
+        next += every;
+        progress.update(model.time() - (t_end - duration));
+      }
+    }
+    progress.finish();
+    writer.flush();
+  }
+  {
+    h5::Handle f = h5::open_file(out, true);
+    for (size_t k = 0; k < times.size(); ++k) {
+      h5::Handle g = h5::open_group(f.id(), step_group(k));
+      h5::set_attr(g.id(), "scalars", scalars[k].dump());
+    }
+  }
+  std::vector<XdmfFrame> frames;
+  for (size_t k = 0; k < times.size(); ++k) frames.push_back({times[k], step_group(k), &layout});
+  write_xdmf(ctx.out / "results.xdmf", "results.h5", frames, true);
+
+  for (size_t i = 0; i < model.leaflets().size(); ++i)
+    max_stress = std::max(max_stress, model.leaflets().P[i].norm());
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  ctx.summary["structure"] = {
+      {"leaflet_particles", model.leaflets().size()},
+      {"chords", model.chords().size()},
+      {"pathology", opt.pathology},
+      {"steps", steps},
+      {"dt_min_s", dt_min},
+      {"dt_max_s", dt_max},
+      {"outputs", times.size()},
+      {"wall_s", wall},
+      {"particle_steps_per_s", wall > 0 ? double(steps * model.leaflets().size()) / wall : 0.0},
+      {"threads", solver::thread_count()}};
+  log::info() << "structure: " << steps << " steps in " << wall << " s";
+}
+
+}  // namespace vsph::structure

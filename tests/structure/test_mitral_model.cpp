@@ -1,0 +1,98 @@
+// The mitral model on the synthetic valve: pathologies as case options, loading waveforms,
+// bad inputs named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "synthetic_valve.hpp"
+#include "valvesph/core/check.hpp"
+#include "valvesph/core/units.hpp"
+#include "valvesph/structure/scenario.hpp"
+
+using namespace vsph;
+using namespace vsph::structure;
+using vsph::structure::testing::make_synthetic_valve;
+using vsph::structure::testing::SyntheticValve;
+
+namespace {
+
+MitralOptions options(const json& j) {
+  return options_from_config(schema()->load(j, "solver.structure"), "open");
+}
+
+}  // namespace
+
+TEST(MitralModel, PrimaryAndTraumaticMrChangeOnlyTheP1P2Chords) {
+  const ParticleSet set = make_synthetic_valve({});
+  const MitralModel healthy(set, options({}));
+  const MitralModel primary(set, options({{"pathology", "primary_mr"}}));
+  const MitralModel traumatic(set, options({{"pathology", "traumatic_mr"}}));
+  size_t affected = 0;
+  for (size_t c = 0; c < healthy.chords().size(); ++c) {
+    const int r = healthy.chords()[c].region;
+    const double K = healthy.chords()[c].stiffness;
+    if (r == kRegionP1 || r == kRegionP2) {
+      ++affected;
+      EXPECT_NEAR(primary.chords()[c].stiffness, 0.8 * K, 1e-12);
+      EXPECT_EQ(traumatic.chords()[c].stiffness, 0.0);
+    } else {
+      EXPECT_EQ(primary.chords()[c].stiffness, K);
+      EXPECT_EQ(traumatic.chords()[c].stiffness, K);
+    }
+  }
+  EXPECT_GT(affected, 5u);
+}
+
+TEST(MitralModel, SecondaryMrDilatesAnnulusAndMovesTips) {
+  const ParticleSet set = make_synthetic_valve({});
+  MitralModel m(set, options({{"pathology", "secondary_mr"}, {"annulus_dilation", 1.2},
+                              {"pathology_ramp", 1e-4}, {"papillary_amplitude", 0.0},
+                              {"papillary_apical", 4.0}, {"papillary_lateral", 2.0},
+                              {"mass_scaling", 100.0}}));
+  const std::vector<Vec3> tips0 = m.papillary_tips(0.0);
+  while (m.time() < 2e-4) m.advance();
+  const SolidBody& b = m.leaflets();
+  for (size_t i = 0; i < b.size(); ++i)
+    if (b.fixed[i]) {
+      const double r0 = std::hypot(b.X[i].x(), b.X[i].y()), r = std::hypot(b.x[i].x(), b.x[i].y());
+      EXPECT_NEAR(r / r0, 1.2, 1e-9);
+      EXPECT_NEAR(b.x[i].z(), b.X[i].z(), 1e-12);
+    }
+  const std::vector<Vec3> tips = m.papillary_tips(m.time());
+  EXPECT_NEAR(tips[0].z() - tips0[0].z(), 4e-3, 1e-9);            // apical (+z)
+  EXPECT_NEAR(tips[0].y() - tips0[0].y(), 2e-3, 1e-9);            // lateral (away from axis)
+  EXPECT_NEAR(tips[1].y() - tips0[1].y(), -2e-3, 1e-9);
+}
+
+TEST(MitralModel, DefaultWaveformsAndCsv) {
+  const MitralOptions o = options({});
+  const double mmhg = units::kMmHg;
+  EXPECT_LT(o.pressure(0.05), 0.0);                 // diastole: LA above LV
+  EXPECT_NEAR(o.pressure(0.32), 110 * mmhg, 1e-6);  // mid-systole peak
+  EXPECT_LT(o.pressure(0.6), 0.0);                  // reopened at 70 % of 0.8 s... (0.75)
+  EXPECT_NEAR(o.papillary(0.36), 3e-3, 1e-12);
+  const auto dir = std::filesystem::temp_directory_path() / "vsph_struct_wave";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "p.csv") << "time_s,dp_mmHg\n0,0\n0.4,100\n0.8,0\n";
+  const MitralOptions c = options({{"pressure_csv", (dir / "p.csv").string()}});
+  EXPECT_NEAR(c.pressure(0.2), 50 * mmhg, 1e-9);
+  std::ofstream(dir / "bad.csv") << "t,v\n0,0\n0.9,1\n";
+  EXPECT_THROW(options({{"pressure_csv", (dir / "bad.csv").string()}}), Error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MitralModel, BadInputsAreNamed) {
+  ParticleSet set = make_synthetic_valve({});
+  set.body("chordae").at("anchor").ints[0] = 999999;
+  try {
+    MitralModel m(set, options({}));
+    FAIL() << "accepted a bad anchor";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("anchor"), std::string::npos) << e.what();
+  }
+  ParticleSet close = make_synthetic_valve({.half_span_deg = 89.9});  // leaflets touching
+  EXPECT_THROW(MitralModel(close, options({})), Error);
+  EXPECT_THROW(schema()->load(json{{"pathology", "unknown"}}, "solver.structure"), Error);
+  EXPECT_THROW(schema()->load(json{{"poisson_ratio", 0.5}}, "solver.structure"), Error);
+}
