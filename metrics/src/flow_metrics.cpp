@@ -82,19 +82,26 @@ void flow_metrics(Run& run) {
     for (size_t k = 0; k < times.size(); ++k) {
       ParticleSet set =
           run.data.step(k, {"position", "velocity", "volume", "mass", "density", "pressure"});
-      const Body& b = set.body("fluid");
-      std::vector<double> vol;
-      if (b.has("volume")) {
-        vol = b.at("volume").real;
-      } else {
+      // The fluid with its inlet/outlet buffer particles: together they fill the lumen.
+      std::vector<double> pos, vel, vol, pre;
+      for (const char* name : {"fluid", "inlet_buffer", "outlet_buffer"}) {
+        if (!set.has(name)) continue;
+        const Body& b = set.body(name);
+        if (!b.has("position") || !b.has("velocity")) continue;
+        if (!b.has("volume") && !(b.has("mass") && b.has("density"))) continue;
+        if (has_p && !b.has("pressure")) continue;
+        pos.insert(pos.end(), b.at("position").real.begin(), b.at("position").real.end());
+        vel.insert(vel.end(), b.at("velocity").real.begin(), b.at("velocity").real.end());
         for (size_t i = 0; i < b.count; ++i)
-          vol.push_back(b.at("mass").real[i] / b.at("density").real[i]);
+          vol.push_back(b.has("volume") ? b.at("volume").real[i]
+                                        : b.at("mass").real[i] / b.at("density").real[i]);
+        if (has_p)
+          pre.insert(pre.end(), b.at("pressure").real.begin(), b.at("pressure").real.end());
       }
       for (PlaneSeries& p : planes) {
         if (!p.error.empty()) continue;
         try {
-          PlaneSample s = sample_plane(p.plane, slab, b.at("position").real, b.at("velocity").real,
-                                       vol, has_p ? &b.at("pressure").real : nullptr);
+          PlaneSample s = sample_plane(p.plane, slab, pos, vel, vol, has_p ? &pre : nullptr);
           p.flow.push_back(s.flow);
           p.pressure.push_back(s.pressure);
           p.vmax.push_back(s.max_velocity);

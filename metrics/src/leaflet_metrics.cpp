@@ -115,6 +115,28 @@ void peak_systole_metrics(Run& run) {
         at(m_p, run.data.scalar_series("transvalvular_pressure")[k] / units::kMmHg, times[k]));
     return;
   }
+  // Without a transvalvular pressure, an aortic case takes the peak of the inlet flow.
+  std::string inlet_flow;
+  for (const json& o : run.geometry.openings)
+    if (o["kind"] == "inlet" && run.data.has_scalar("flow_" + o["name"].get<std::string>()))
+      inlet_flow = "flow_" + o["name"].get<std::string>();
+  if (run.scenario == "aortic_fsi" && !run.data.has_scalar("transvalvular_pressure") &&
+      !inlet_flow.empty()) {
+    auto m_q = declare("peak_systole_time", "timing", "s",
+                       "time of the largest inlet flow (step scalar " + inlet_flow +
+                           ") in the cycle; the results have no transvalvular_pressure");
+    run.sheet.attempt({m_q}, [&] {
+      std::vector<double> q = run.data.scalar_series(inlet_flow);
+      auto [a, b] = run.search_window();
+      size_t best = times.size();
+      for (size_t k = 0; k < times.size(); ++k)
+        if (times[k] >= a && times[k] <= b && (best == times.size() || q[k] > q[best])) best = k;
+      VSPH_CHECK(best < times.size(), "no saved step inside the cycle");
+      run.peak_step = best;
+      return std::vector<Metric>{at(m_q, times[best], times[best])};
+    });
+    return;
+  }
   run.sheet.attempt({m_t, m_p}, [&] {
     std::vector<double> p = run.data.scalar_series("transvalvular_pressure");
     auto [a, b] = run.search_window();

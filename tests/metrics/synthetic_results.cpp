@@ -194,20 +194,31 @@ void write_aortic(const fs::path& dir, const Aortic& a) {
       const double umax = 2 * Q / (M_PI * R * R), vj = Q / (M_PI * a.Rj * a.Rj);
       ParticleSet set;
       set.attributes = {{"spacing", s}, {"valve_axis", {0, 0, 1}}, {"openings", openings}};
-      Body& fb = set.add_body("fluid", "fluid", nf);
-      fb.add("position", 3, "m").real = fx;
-      fb.add("velocity", 3, "m/s");
-      fb.add("pressure", 1, "Pa");
-      fb.add("volume", 1, "m^3");
-      auto& u = fb.at("velocity").real;
-      auto& p = fb.at("pressure").real;
-      auto& v = fb.at("volume").real;
-      for (size_t i = 0; i < nf; ++i) {
-        double r2 = fx[3 * i] * fx[3 * i] + fx[3 * i + 1] * fx[3 * i + 1], z = fx[3 * i + 2];
-        bool jet = z >= 7e-3 && z <= 9e-3;
-        u[3 * i + 2] = jet ? (r2 <= a.Rj * a.Rj ? vj : 0.0) : umax * (1 - r2 / (R * R));
-        p[i] = 1e4 + G * (L - z);
-        v[i] = s * s * s;
+      // Fluid particles below z = buffer_depth form the inlet buffer body.
+      std::vector<double> bx[2];
+      for (size_t i = 0; i < nf; ++i)
+        bx[fx[3 * i + 2] < a.buffer_depth ? 1 : 0].insert(
+            bx[fx[3 * i + 2] < a.buffer_depth ? 1 : 0].end(), fx.begin() + 3 * i,
+            fx.begin() + 3 * i + 3);
+      for (int part = 0; part < 2; ++part) {
+        const size_t np = bx[part].size() / 3;
+        if (part == 1 && np == 0) continue;
+        Body& fb = set.add_body(part == 0 ? "fluid" : "inlet_buffer", "fluid", np);
+        fb.add("position", 3, "m").real = bx[part];
+        fb.add("velocity", 3, "m/s");
+        fb.add("pressure", 1, "Pa");
+        fb.add("volume", 1, "m^3");
+        auto& u = fb.at("velocity").real;
+        auto& p = fb.at("pressure").real;
+        auto& v = fb.at("volume").real;
+        const std::vector<double>& x = bx[part];
+        for (size_t i = 0; i < np; ++i) {
+          double r2 = x[3 * i] * x[3 * i] + x[3 * i + 1] * x[3 * i + 1], z = x[3 * i + 2];
+          bool jet = z >= 7e-3 && z <= 9e-3;
+          u[3 * i + 2] = jet ? (r2 <= a.Rj * a.Rj ? vj : 0.0) : umax * (1 - r2 / (R * R));
+          p[i] = 1e4 + G * (L - z);
+          v[i] = s * s * s;
+        }
       }
       Body& wb = set.add_body("wall", "boundary", nw);
       wb.add("position", 3, "m").real = wx;

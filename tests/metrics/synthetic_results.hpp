@@ -38,6 +38,7 @@ struct Aortic {
   // two vertical plates at y = +-1.5 mm over |x| <= 3 mm, 5 particles high), and the step
   // scalar valve_angle_deg = 30 + 55 Q/Qp for both leaflets.
   bool mechanical = false;
+  double buffer_depth = 0;  // fluid below this z is written as body inlet_buffer
 };
 
 /// Writes SOLVER_DIR/results.h5 of an aortic cycle on uneven times: Poiseuille flow with

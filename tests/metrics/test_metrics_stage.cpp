@@ -165,6 +165,14 @@ TEST(MetricsStage, AorticSyntheticCycle) {
   EXPECT_NEAR(s.value("area_fraction_low_tawss_arch"), 0.0, 1e-9);
   EXPECT_NEAR(s.value("area_fraction_low_tawss_all"), 50.0, 1e-9);
   EXPECT_NEAR(s.value("area_fraction_high_tawss_all"), 0.0, 1e-9);
+  // A plane inside the inlet buffer zone samples the buffer particles with the fluid.
+  fs::path buffered = synth::fresh_dir("aortic_buffer_solver");
+  a.buffer_depth = 2.5e-3;
+  synth::write_aortic(buffered, a);
+  Sheet sb = run_case("aortic_buffer", aortic_case("", R"(, {"name": "root", "centre": [0, 0, 1],
+      "normal": [0, 0, 1], "radius": 4.4})"),
+                      buffered);
+  EXPECT_NEAR(sb.value("flow_rate_peak_root"), s.value("flow_rate_peak_lvot"), 1e-9);
   // No valve body in these results: the geometric orifice area is listed, not computed.
   EXPECT_NE(s.reason("geometric_orifice_area").find("no leaflets or mechanical_valve"),
             std::string::npos);
