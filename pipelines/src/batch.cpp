@@ -69,8 +69,8 @@ BatchResult run_batch(const fs::path& csv, const fs::path& out_root, const Batch
 
 std::string format_summary(const BatchResult& r) {
   std::ostringstream os;
-  os << r.cases.size() << (r.cases.size() == 1 ? " case: " : " cases: ") << r.done << " done, " << r.skipped << " skipped, "
-     << r.failed << " failed\n";
+  os << r.cases.size() << (r.cases.size() == 1 ? " case: " : " cases: ") << r.done << " done, "
+     << r.skipped << " skipped, " << r.failed << " failed\n";
   for (const auto& c : r.cases) {
     std::string name = c.case_id.empty() ? c.case_file.string() : c.case_id;
     if (c.failed()) {

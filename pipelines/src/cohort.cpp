@@ -54,8 +54,8 @@ std::vector<CohortEntry> read_cohort(const fs::path& csv_in) {
     if (column < 0) {
       for (std::size_t i = 0; i < fields.size(); ++i)
         if (fields[i] == "case") column = static_cast<int>(i);
-      VSPH_CHECK(column >= 0, f << ":" << lineno << ": the header needs a 'case' column, got '"
-                                << line << "'");
+      VSPH_CHECK(column >= 0,
+                 f << ":" << lineno << ": the header needs a 'case' column, got '" << line << "'");
       continue;
     }
     VSPH_CHECK(static_cast<int>(fields.size()) > column && !fields[column].empty(),
@@ -81,8 +81,7 @@ std::vector<CohortEntry> read_cohort(const fs::path& csv_in) {
     auto [it, fresh] = ids.emplace(e.case_id, &e);
     VSPH_CHECK(fresh, f << ":" << e.line << ": case id '" << e.case_id << "' of "
                         << e.case_file.string() << " is also the id of "
-                        << it->second->case_file.string() << " (line " << it->second->line
-                        << ")");
+                        << it->second->case_file.string() << " (line " << it->second->line << ")");
   }
   return out;
 }

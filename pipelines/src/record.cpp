@@ -39,8 +39,8 @@ std::optional<CaseRecord> CaseRecord::read(const fs::path& case_dir) {
 void CaseRecord::write(const fs::path& case_dir) const {
   json st = json::object();
   for (const auto& [name, s] : stages)
-    st[name] = {{"outcome", s.outcome}, {"error", s.error},   {"time", s.time},
-                {"wall_s", s.wall_s},   {"log", s.log},       {"case_file", s.case_file}};
+    st[name] = {{"outcome", s.outcome}, {"error", s.error}, {"time", s.time},
+                {"wall_s", s.wall_s},   {"log", s.log},     {"case_file", s.case_file}};
   json j{{"case_id", case_id}, {"case_file", case_file.string()}, {"stages", st}};
   write_file_atomic(case_dir / "pipeline.json", j.dump(2) + "\n");
 }

@@ -10,12 +10,12 @@
 #include <sstream>
 #include <thread>
 
+#include "valvesph/core/atomic.hpp"
 #include "valvesph/core/case.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/manifest.hpp"
-#include "valvesph/core/atomic.hpp"
-#include "valvesph/pipelines/record.hpp"
 #include "valvesph/pipelines/process.hpp"
+#include "valvesph/pipelines/record.hpp"
 #include "valvesph/pipelines/stages.hpp"
 
 namespace vsph::pipe {
@@ -49,11 +49,11 @@ void prepare_out_root(const fs::path& out_root) {
   VSPH_CHECK(!fs::exists(out_root) || fs::is_directory(out_root),
              out_root.string() << ": output folder exists and is not a folder");
   fs::create_directories(out_root, ec);
-  VSPH_CHECK(!ec, out_root.string() << ": cannot create the output folder (" << ec.message()
-                                    << ")");
-  VSPH_CHECK(::access(out_root.c_str(), W_OK | X_OK) == 0,
-             out_root.string() << ": output folder is not writable (" << std::strerror(errno)
-                               << ")");
+  VSPH_CHECK(!ec, out_root.string()
+                      << ": cannot create the output folder (" << ec.message() << ")");
+  VSPH_CHECK(
+      ::access(out_root.c_str(), W_OK | X_OK) == 0,
+      out_root.string() << ": output folder is not writable (" << std::strerror(errno) << ")");
 }
 
 int threads_per_job(int total, int jobs) {
@@ -82,8 +82,7 @@ void remove_dead_staging(const fs::path& case_dir, const std::string& stage) {
     std::string n = e.path().filename().string();
     if (!n.starts_with(prefix)) continue;
     long pid = std::atol(n.c_str() + prefix.size());
-    if (pid > 0 && !process_alive(static_cast<pid_t>(pid)))
-      fs::remove_all(e.path(), ec);
+    if (pid > 0 && !process_alive(static_cast<pid_t>(pid))) fs::remove_all(e.path(), ec);
   }
 }
 
@@ -203,7 +202,8 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
       sr.outcome = so.outcome;
       sr.error.clear();
       sr.case_file = content;
-      report(tag + s.name + (r.skipped ? ": up to date, skipped" : ": ran in " + seconds(r.wall_s)));
+      report(tag + s.name +
+             (r.skipped ? ": up to date, skipped" : ": ran in " + seconds(r.wall_s)));
     } else {
       so.outcome = "failed";
       so.error = r.error;

@@ -38,8 +38,7 @@ inline fs::path copy_examples(const fs::path& dir) {
   fs::path ex = dir / "examples";
   fs::create_directories(ex);
   for (const char* d : {"cohort", "mitral_phantom", "aorta_phantom"})
-    fs::copy(fs::path(VALVESPH_SOURCE_DIR) / "examples" / d, ex / d,
-             fs::copy_options::recursive);
+    fs::copy(fs::path(VALVESPH_SOURCE_DIR) / "examples" / d, ex / d, fs::copy_options::recursive);
   return ex;
 }
 

@@ -23,14 +23,20 @@ json result_of(const fs::path& stage_dir) {
   for (const auto& [p, sha] : m->inputs)
     if (fs::path(p).filename() != "log.txt") input_hashes.push_back(sha);
   std::sort(input_hashes.begin(), input_hashes.end());
-  return {{"status", m->status},   {"tool_version", m->tool_version}, {"config", m->config},
-          {"outputs", outs},       {"inputs", input_hashes}};
+  return {{"status", m->status},
+          {"tool_version", m->tool_version},
+          {"config", m->config},
+          {"outputs", outs},
+          {"inputs", input_hashes}};
 }
 
 struct Engines {
   fs::path dir, bin, ex, csv;
   explicit Engines(const std::string& name)
-      : dir(fresh_dir(name)), bin(fake_bin(dir)), ex(copy_examples(dir)), csv(ex / "cohort/cohort.csv") {
+      : dir(fresh_dir(name)),
+        bin(fake_bin(dir)),
+        ex(copy_examples(dir)),
+        csv(ex / "cohort/cohort.csv") {
     fs::create_symlink(driver(), bin / "valvesph");
   }
   ~Engines() { fs::remove_all(dir); }
@@ -94,7 +100,8 @@ TEST(CohortEngines, SnakemakeGivesTheSameOutputsAsBatch) {
       EXPECT_EQ(ra, rb) << c << "/" << s.name;
     }
   EXPECT_EQ(read_text(a / "cohort/cohort_long.csv"), read_text(b / "cohort/cohort_long.csv"));
-  EXPECT_NE(read_text(b / "cohort/cohort_long.csv").find("mitral_phantom_small,"), std::string::npos);
+  EXPECT_NE(read_text(b / "cohort/cohort_long.csv").find("mitral_phantom_small,"),
+            std::string::npos);
   // Snakemake's folders satisfy the stages' skip rule: a batch over them reruns nothing.
   r = e.batch(b);
   EXPECT_NE(r.out.find("3 cases: 0 done, 3 skipped, 0 failed"), std::string::npos) << r.out;

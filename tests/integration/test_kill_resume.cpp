@@ -45,8 +45,8 @@ TEST(KillResume, AKilledSolverResumesAndMatches) {
   fs::path bin = fake_bin(d);
   fs::path c = write_case(d, "p01", {{"solver", {{"steps", 40}, {"step_ms", 50}}}});
   auto args = [&](const fs::path& out) {
-    return std::vector<std::string>{driver(), "--bin", bin.string(), "run", c.string(), "--out",
-                                    out.string(), "--threads", "1", "--quiet"};
+    return std::vector<std::string>{driver(), "--bin",      bin.string(), "run", c.string(),
+                                    "--out",  out.string(), "--threads",  "1",   "--quiet"};
   };
   fs::path out = d / "killed";
   pid_t pid = start(args(out));
@@ -79,6 +79,7 @@ TEST(KillResume, AKilledSolverResumesAndMatches) {
   ASSERT_EQ(sh(cmd).rc, 0);
   EXPECT_EQ(read_text(out / "p01/solver/results.txt"),
             read_text(d / "whole/p01/solver/results.txt"));
-  EXPECT_EQ(read_text(out / "p01/report/report.html"), read_text(d / "whole/p01/report/report.html"));
+  EXPECT_EQ(read_text(out / "p01/report/report.html"),
+            read_text(d / "whole/p01/report/report.html"));
   fs::remove_all(d);
 }

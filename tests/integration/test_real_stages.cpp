@@ -53,7 +53,8 @@ std::vector<std::string> ran(const fs::path& case_dir, std::size_t n) {
 
 TEST(RealStages, PhantomEndToEndAndReruns) {
   const std::size_t n = built_stages();
-  if (n == 0) GTEST_SKIP() << "valvesph-segment is not built in " << kBin << ": no real stage to run";
+  if (n == 0)
+    GTEST_SKIP() << "valvesph-segment is not built in " << kBin << ": no real stage to run";
   fs::path d = fresh_dir("real_phantom");
   fs::path ex = copy_examples(d);
   fs::path c = ex / "mitral_phantom/case.json", out = d / "out", cd = out / "mitral_phantom";

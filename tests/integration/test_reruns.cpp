@@ -33,7 +33,8 @@ TEST(Reruns, OnlyWhatDependsOnAChangeReruns) {
   EXPECT_EQ(start_of(m1["solver"]), start_of(m0["solver"]));
 
   next_second();
-  write_case(d, "p01", {{"metrics", {{"threshold_kPa", 75}}}, {"particles", {{"spacing_mm", 0.7}}}});
+  write_case(d, "p01",
+             {{"metrics", {{"threshold_kPa", 75}}}, {"particles", {{"spacing_mm", 0.7}}}});
   ASSERT_EQ(sh(run).rc, 0);
   auto m2 = manifests(out / "p01");
   EXPECT_EQ(changed(m1, m2), (V{"particles", "solver", "metrics", "report"}));

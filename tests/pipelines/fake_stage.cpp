@@ -64,7 +64,8 @@ void accept_rest(Schema& schema, const json& raw) {
 }
 
 void check_fail(const StageContext& ctx, const std::string& section) {
-  VSPH_CHECK(!ctx.section(section).boolean("fail"), section << ".fail: the case asks this stage to fail");
+  VSPH_CHECK(!ctx.section(section).boolean("fail"),
+             section << ".fail: the case asks this stage to fail");
 }
 
 // Fake solver: `steps` steps of `step_ms` each, a checkpoint after every step.
@@ -163,8 +164,7 @@ int main(int argc, char** argv) {
     // The case file is read here only to accept its extra keys; run_stage validates it.
     json raw;
     for (int i = 1; i + 1 < argc; ++i)
-      if (std::string(argv[i]) == "--case" && fs::is_regular_file(argv[i + 1]))
-        try {
+      if (std::string(argv[i]) == "--case" && fs::is_regular_file(argv[i + 1])) try {
           raw = read_json_file(argv[i + 1]);
         } catch (const Error&) {
         }

@@ -32,7 +32,8 @@ TEST(Cohort, ResolvesRowsAgainstTheCsvFolder) {
   fs::create_directories(d / "cases");
   write_case(d / "cases", "p01");
   write_case(d / "cases", "p02");
-  std::ofstream(d / "c.csv") << "# a comment\ngroup,case\n\nA,cases/p01.json\nB,\"cases/p02.json\"\n";
+  std::ofstream(d / "c.csv")
+      << "# a comment\ngroup,case\n\nA,cases/p01.json\nB,\"cases/p02.json\"\n";
   auto rows = read_cohort(d / "c.csv");
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].row, 1);

@@ -44,8 +44,8 @@ TEST(RunCase, RunsTheChainThenSkipsIt) {
   fs::path c = write_case(f.dir, "p01");
   CaseOutcome r = f.run(c);
   EXPECT_FALSE(r.failed()) << r.error;
-  EXPECT_EQ(outcomes(r), (V{"segmentation=ran", "particles=ran", "solver=ran", "metrics=ran",
-                            "report=ran"}));
+  EXPECT_EQ(outcomes(r),
+            (V{"segmentation=ran", "particles=ran", "solver=ran", "metrics=ran", "report=ran"}));
   for (const auto& s : stages()) {
     auto m = Manifest::read(f.out / "p01" / s.name);
     ASSERT_TRUE(m) << s.name;
@@ -66,7 +66,8 @@ TEST(RunCase, AChangedSectionRerunsItsStageAndEverythingAfter) {
   write_case(f.dir, "p01", {{"metrics", {{"threshold_kPa", 80}}}});
   EXPECT_EQ(outcomes(f.run(c)), (V{"segmentation=skipped", "particles=skipped", "solver=skipped",
                                    "metrics=ran", "report=ran"}));
-  write_case(f.dir, "p01", {{"metrics", {{"threshold_kPa", 80}}}, {"particles", {{"spacing_mm", 0.5}}}});
+  write_case(f.dir, "p01",
+             {{"metrics", {{"threshold_kPa", 80}}}, {"particles", {{"spacing_mm", 0.5}}}});
   EXPECT_EQ(outcomes(f.run(c)), (V{"segmentation=skipped", "particles=ran", "solver=ran",
                                    "metrics=ran", "report=ran"}));
   RunOptions o = f.opts();
@@ -102,8 +103,8 @@ TEST(RunCase, AFailingStageStopsTheChainAndIsRecorded) {
   fs::path c = write_case(f.dir, "p01", {{"solver", {{"fail", true}}}});
   CaseOutcome r = f.run(c);
   ASSERT_TRUE(r.failed());
-  EXPECT_EQ(outcomes(r), (V{"segmentation=ran", "particles=ran", "solver=failed",
-                            "metrics=not_run", "report=not_run"}));
+  EXPECT_EQ(outcomes(r), (V{"segmentation=ran", "particles=ran", "solver=failed", "metrics=not_run",
+                            "report=not_run"}));
   EXPECT_NE(r.error.find("solver.fail: the case asks this stage to fail"), std::string::npos)
       << r.error;
   EXPECT_FALSE(fs::exists(f.out / "p01/solver"));
@@ -157,7 +158,8 @@ TEST(RunCase, ResumesTheSolverFromItsScratchCheckpoint) {
   EXPECT_FALSE(fs::exists(f.out / "p01/solver.scratch"));
   EXPECT_FALSE(fs::exists(f.out / "p01/solver.partial-999999999-0"));
   bool said = false;
-  for (const auto& l : f.lines) said = said || l.find("resuming from the checkpoint") != std::string::npos;
+  for (const auto& l : f.lines)
+    said = said || l.find("resuming from the checkpoint") != std::string::npos;
   EXPECT_TRUE(said);
 }
 

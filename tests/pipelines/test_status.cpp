@@ -70,8 +70,8 @@ TEST(Status, FailedWithTheErrorAndMissingAfter) {
   fs::path c = write_case(f.dir, "p01", {{"solver", {{"fail", true}}}});
   ASSERT_TRUE(f.run(c).failed());
   CaseStatus s = case_status(f.out / "p01");
-  EXPECT_EQ(states(s), (V{"segmentation=done", "particles=done", "solver=failed",
-                          "metrics=missing", "report=missing"}));
+  EXPECT_EQ(states(s), (V{"segmentation=done", "particles=done", "solver=failed", "metrics=missing",
+                          "report=missing"}));
   EXPECT_NE(of(s, "solver").detail.find("solver.fail: the case asks this stage to fail"),
             std::string::npos);
   EXPECT_NE(of(s, "solver").detail.find("(log: logs/solver.log)"), std::string::npos);

@@ -11,10 +11,10 @@ namespace vsph::pipe {
 namespace fs = std::filesystem;
 
 struct ChildResult {
-  int exit_code = -1;      // the child's exit status; -1 when it died from a signal
-  int signal = 0;          // the signal that ended it, if any
-  bool skipped = false;    // it printed "... is up to date, skipped"
-  std::string error;       // its one-line error (or the last line it printed) on failure
+  int exit_code = -1;    // the child's exit status; -1 when it died from a signal
+  int signal = 0;        // the signal that ended it, if any
+  bool skipped = false;  // it printed "... is up to date, skipped"
+  std::string error;     // its one-line error (or the last line it printed) on failure
   double wall_s = 0.0;
   bool ok() const { return exit_code == 0; }
 };

@@ -17,8 +17,8 @@ struct StageRecord {
   std::string error;    // the stage's one-line error when failed
   std::string time;     // when the driver recorded it (ISO 8601, UTC)
   double wall_s = 0.0;
-  std::string log;      // the stage's output, relative to the case folder
-  json case_file;       // the case file as it was when the stage last succeeded (for staleness)
+  std::string log;  // the stage's output, relative to the case folder
+  json case_file;   // the case file as it was when the stage last succeeded (for staleness)
 };
 
 struct CaseRecord {

@@ -12,10 +12,10 @@ namespace vsph::pipe {
 namespace fs = std::filesystem;
 
 struct RunOptions {
-  fs::path bin_dir;            // where the stage executables are
-  std::size_t from = 0, to = 4;  // stage indices, inclusive
-  bool force = false;          // pass --force to every selected stage
-  int threads = 0;             // --threads for each stage (0: the stage's default, all cores)
+  fs::path bin_dir;                  // where the stage executables are
+  std::size_t from = 0, to = 4;      // stage indices, inclusive
+  bool force = false;                // pass --force to every selected stage
+  int threads = 0;                   // --threads for each stage (0: the stage's default, all cores)
   bool stop_at_unavailable = false;  // a stage not built ends the chain (demo); else an error
   std::function<void(const std::string&)> echo;  // stage output lines (empty: log file only)
 };
@@ -32,7 +32,7 @@ struct CaseOutcome {
   fs::path case_file;
   std::string case_id;  // empty when the case file could not be read
   fs::path case_dir;
-  std::string error;    // set when the case failed (the first failing stage's error)
+  std::string error;  // set when the case failed (the first failing stage's error)
   std::vector<StageOutcome> stages;
   bool failed() const { return !error.empty(); }
   bool any_ran() const;
