@@ -1,6 +1,7 @@
 valvesph_find_itk()
 add_subdirectory(phantom)
 valvesph_find_vtk()
+find_package(ZLIB REQUIRED)
 
 # ITK and VTK each live in one translation unit (label_io_itk.cpp, vtk_io.cpp) to keep the
 # build cheap; everything else is Eigen.
@@ -11,7 +12,7 @@ add_library(valvesph_segmentation
 target_include_directories(valvesph_segmentation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(valvesph_segmentation
   PUBLIC valvesph_core valvesph_phantom Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE ${ITK_LIBRARIES} ${VTK_LIBRARIES})
+  PRIVATE ${ITK_LIBRARIES} ${VTK_LIBRARIES} ZLIB::ZLIB)
 
 add_executable(valvesph-segment src/segment_main.cpp)
 target_link_libraries(valvesph-segment PRIVATE valvesph_segmentation)

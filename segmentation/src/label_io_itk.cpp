@@ -2,22 +2,59 @@
 #include <itkImage.h>
 #include <itkImageFileReader.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <zlib.h>
+
 #include <cmath>
+#include <vector>
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/segmentation/label_grid.hpp"
 
 namespace vsph::seg {
 
+namespace {
+
+// ITK fills a gzip stream that ends early with zeros; read it through once to catch that.
+void check_gzip_complete(const std::string& f) {
+  gzFile z = gzopen(f.c_str(), "rb");
+  VSPH_CHECK(z, f << ": cannot open compressed file");
+  std::vector<char> buf(1 << 16);
+  int n;
+  while ((n = gzread(z, buf.data(), static_cast<unsigned>(buf.size()))) > 0) {
+  }
+  int err = Z_OK;
+  const char* msg = gzerror(z, &err);
+  std::string what = msg ? msg : "";
+  gzclose(z);
+  VSPH_CHECK(n == 0 && err == Z_OK, f << ": compressed data is truncated or corrupt (" << what << ")");
+}
+
+}  // namespace
+
 LabelGrid read_label_map(const std::filesystem::path& path) {
   const std::string f = path.string();
   VSPH_CHECK(std::filesystem::is_regular_file(path), f << ": label map does not exist");
+  if (f.size() > 3 && f.compare(f.size() - 3, 3, ".gz") == 0) check_gzip_complete(f);
   using Image = itk::Image<float, 3>;
   auto reader = itk::ImageFileReader<Image>::New();
   reader->SetFileName(f);
+  // Some ITK readers (MetaIO) also print to stderr; keep the stage's one-line error contract.
+  const int saved = ::dup(2);
+  const int devnull = ::open("/dev/null", O_WRONLY);
+  if (saved >= 0 && devnull >= 0) ::dup2(devnull, 2);
+  auto restore = [&] {
+    if (saved >= 0 && devnull >= 0) ::dup2(saved, 2);
+    if (saved >= 0) ::close(saved);
+    if (devnull >= 0) ::close(devnull);
+  };
   try {
     reader->Update();
+    restore();
   } catch (const itk::ExceptionObject& e) {
+    restore();
     std::string d = e.GetDescription();
     for (char& ch : d)
       if (ch == '\n' || ch == '\r') ch = ' ';

@@ -156,6 +156,7 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     lumen = read_surface(f);
     const double s = unit == "mm" ? 1.0 : (unit == "cm" ? 10.0 : 1000.0);
     for (auto& p : lumen.points) p = to_lps(s * p, ras);
+    check_aorta_size(lumen, source, unit);
     EdgeStats es = edge_stats(lumen);
     if (in.string("surface_kind") == "closed") {
       VSPH_CHECK(es.boundary == 0 && es.non_manifold == 0,

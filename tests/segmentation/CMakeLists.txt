@@ -5,3 +5,5 @@ valvesph_add_test(NAME test_segment_stage LABEL integration SOURCES test_segment
                   LIBS valvesph_segmentation TIMEOUT 120)
 valvesph_add_test(NAME test_segment_real_cases LABEL integration SOURCES test_segment_real_cases.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
+valvesph_add_test(NAME test_segment_bad_input LABEL integration SOURCES test_segment_bad_input.cpp
+                  LIBS valvesph_segmentation TIMEOUT 120)

@@ -16,8 +16,17 @@ using json = nlohmann::json;
 
 inline fs::path shared(const std::string& rel) { return fs::path(VALVESPH_SHARED_DIR) / "data" / rel; }
 
+inline fs::path tmp_root() { return fs::temp_directory_path() / ("vsph_seg_" + std::to_string(::getpid())); }
+// Removes this process's scratch folders when the test program ends.
+inline struct TmpCleanup {
+  ~TmpCleanup() {
+    std::error_code ec;
+    fs::remove_all(tmp_root(), ec);
+  }
+} tmp_cleanup;
+
 inline fs::path tmp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("vsph_seg_" + std::to_string(::getpid())) / name;
+  fs::path d = tmp_root() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
