@@ -22,7 +22,10 @@ std::size_t built_stages() {
   while (n < stages().size() && !stage_executable(kBin, stages()[n]).empty()) ++n;
   if (n < stages().size())
     std::cout << "[ note ] " << stages()[n].tool << " is not built in " << kBin.string()
-              << ": running " << (n ? "segmentation to " + stages()[n - 1].name : "nothing")
+              << ": running "
+              << (n == 0   ? std::string("nothing")
+                  : n == 1 ? std::string("segmentation only")
+                           : "segmentation to " + stages()[n - 1].name)
               << "\n";
   return n;
 }
