@@ -1,0 +1,50 @@
+// What the report takes from the solver's results.h5: the peak-systole step, per-particle
+// maximum principal stress of the leaflets and contact, their distributions per leaflet and
+// region, and the per-step scalars (flows, pressures) recorded by the solver.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "valvesph/core/config.hpp"
+#include "valvesph/reports/svg_plot.hpp"
+
+namespace vsph::reports {
+
+namespace fs = std::filesystem;
+
+struct StepChoice {
+  size_t step = 0;
+  double time = 0.0;
+  std::string how;  // one line: which criterion chose it
+};
+
+/// Peak systole: the step with the largest recorded transvalvular pressure (step scalars);
+/// without it, the step with the largest mean leaflet maximum principal stress.
+StepChoice peak_systole_step(const fs::path& results_h5);
+
+/// Largest eigenvalue of the symmetric part of a row-major 3x3 stress tensor.
+double max_principal_stress(const double* sigma9);
+
+struct LeafletState {
+  size_t step = 0;
+  double time = 0.0;
+  std::vector<double> position;      // 3 per particle, m
+  std::vector<double> sigma1;        // maximum principal Cauchy stress, Pa
+  std::vector<int32_t> leaflet_id;   // -1 when absent
+  std::vector<int32_t> region;       // 0 when absent
+  std::vector<int32_t> contact;      // empty when the solver wrote no contact field
+  json attributes = json::object();  // the step's particle-set attributes
+};
+
+/// Reads the leaflets body at step `k`; throws if the file has no leaflets with cauchy_stress.
+LeafletState read_leaflets(const fs::path& results_h5, size_t k);
+
+/// Box summaries of sigma1 (kPa) per leaflet and per region; `scenario` names the leaflets.
+std::vector<Box> stress_by_leaflet(const LeafletState& s, const std::string& scenario);
+std::vector<Box> stress_by_region(const LeafletState& s);
+
+/// The JSON "scalars" attribute of every step (empty objects where a step has none).
+std::vector<json> step_scalars(const fs::path& results_h5, std::vector<double>* times);
+
+}  // namespace vsph::reports

@@ -1,0 +1,45 @@
+// A small SVG writer for report figures: line plots (time series, several series and cases)
+// and box plots (distributions). Output is standalone SVG text, inlined into the HTML.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace vsph::reports {
+
+struct PlotLine {
+  std::string label;
+  std::vector<double> x, y;  // NaN in y breaks the line
+  int style = 0;             // 0 solid, 1 dashed, 2 dotted (for compared cases)
+};
+
+struct LinePlot {
+  std::string title, x_label, y_label;
+  std::vector<PlotLine> lines;
+  std::vector<std::pair<double, std::string>> markers;  // vertical lines at x with a label
+};
+
+/// One box: five-number summary of a distribution and its sample count.
+struct Box {
+  std::string label;
+  double min = 0, q1 = 0, median = 0, q3 = 0, max = 0;
+  size_t n = 0;
+};
+
+struct BoxPlot {
+  std::string title, y_label;
+  std::vector<Box> boxes;
+};
+
+/// Five-number summary of `values` (sorted copy; NaN ignored); n = 0 when none are finite.
+Box summarise(const std::string& label, std::vector<double> values);
+
+/// "Nice" tick positions covering [lo, hi] (about `target` of them).
+std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+
+std::string svg_line_plot(const LinePlot& p, int width = 640, int height = 320);
+std::string svg_box_plot(const BoxPlot& p, int width = 640, int height = 320);
+
+/// Escapes &, <, >, " and ' for XML text and attributes.
+std::string xml_escape(const std::string& s);
+
+}  // namespace vsph::reports

@@ -1,0 +1,131 @@
+#include "valvesph/reports/reference_ranges.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <regex>
+#include <sstream>
+
+#include "valvesph/core/units.hpp"
+
+namespace vsph::reports {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Names of statistics that a range for a mean or single value must not grade.
+const std::regex kNotAMean("(^|_)(max|min|peak|fraction|frac|area|percent|pct|std|p[0-9]{2})(_|$)");
+
+std::vector<ReferenceRange> make_ranges(const std::string& mr) {
+  const std::string acc = "2020 ACC/AHA valvular heart disease guideline (Otto et al. 2021)";
+  std::vector<ReferenceRange> r;
+  r.push_back({"aortic valve area (EOA)",
+               "aortic_fsi",
+               "(^|_)(eoa|ava|effective_orifice_area|aortic_valve_area|valve_area)(_|$)",
+               "cm^2",
+               {{0, 1.0, "severe stenosis (< 1.0 cm^2)", true},
+                {1.0, 1.5, "moderate stenosis (1.0-1.5 cm^2)", true},
+                {1.5, 3.0, "mild reduction (1.5-3.0 cm^2)", true},
+                {3.0, 4.0 + 1e-12, "normal (3-4 cm^2)", false},
+                {4.0 + 1e-12, kInf, "above the normal native range (> 4 cm^2)", true}},
+               acc + "; ESC/EACTS 2021"});
+  r.push_back({"aortic mean pressure gradient",
+               "aortic_fsi",
+               "mean.*(gradient|pressure_drop)|(gradient|pressure_drop).*mean",
+               "mmHg",
+               {{-kInf, 5, "normal (< 5 mmHg)", false},
+                {5, 20, "elevated, mild stenosis range (5-20 mmHg)", true},
+                {20, 40, "moderate stenosis (20-39 mmHg)", true},
+                {40, kInf, "severe stenosis (>= 40 mmHg)", true}},
+               acc});
+  r.push_back({"aortic peak jet velocity",
+               "aortic_fsi",
+               "(jet.*velocity|velocity.*jet|(^|_)vmax(_|$)|peak_velocity|velocity_peak)",
+               "m/s",
+               {{0, 2.0, "normal (< 2 m/s)", false},
+                {2.0, 3.0, "mild stenosis (2.0-2.9 m/s)", true},
+                {3.0, 4.0, "moderate stenosis (3.0-3.9 m/s)", true},
+                {4.0, kInf, "severe stenosis (>= 4 m/s)", true}},
+               acc});
+  const double severe = mr == "secondary" ? 0.30 : 0.40;
+  std::ostringstream sev, mod;
+  sev << "severe " << mr << " MR (>= " << severe << " cm^2)";
+  mod << "moderate MR (0.20-" << severe << " cm^2)";
+  r.push_back({"mitral effective regurgitant orifice area (" + mr + " MR)",
+               "mitral_structural",
+               "(^|_)eroa(_|$)|regurgitant_orifice",
+               "cm^2",
+               {{0, 0.20, "none or mild MR (< 0.20 cm^2)", false},
+                {0.20, severe, mod.str(), true},
+                {severe, kInf, sev.str(), true}},
+               acc + "; ESC/EACTS 2021 (secondary MR severe from about 0.30 cm^2)"});
+  r.push_back({"time-averaged wall shear stress",
+               "aortic_fsi",
+               "(^|_)tawss|time_averaged_wall_shear",
+               "Pa",
+               {{0, 0.4, "atherogenic (< 0.4 Pa)", true},
+                {0.4, 1.5, "intermediate (0.4-1.5 Pa)", false},
+                {1.5, 2.5, "protective (1.5-2.5 Pa)", false},
+                {2.5, kInf, "above the physiological 0.4-2.5 Pa", true}},
+               "Malek, Alper & Izumo 1999 (JAMA 282); physiological range per the SPH aortic FSI "
+               "reference"});
+  r.push_back({"oscillatory shear index",
+               "aortic_fsi",
+               "(^|_)osi(_|$)|oscillatory_shear",
+               "1",
+               {{0, 0.3 + 1e-12, "undisturbed (0-0.3)", false},
+                {0.3 + 1e-12, 0.5 + 1e-12, "disturbed flow (> 0.3)", true}},
+               "He & Ku 1996 (J Biomech Eng 118); OSI is bounded by 0 and 0.5"});
+  r.push_back({"endothelial cell activation potential",
+               "aortic_fsi",
+               "(^|_)ecap(_|$)",
+               "1/Pa",
+               {{0, 1.38, "below the thrombogenic threshold (< 1.38 1/Pa)", false},
+                {1.38, kInf, "above the thrombogenic threshold (>= 1.38 1/Pa)", true}},
+               "Di Achille et al. 2014 (Proc R Soc A 470); threshold as in the SPH aortic FSI "
+               "reference"});
+  return r;
+}
+
+bool is_reciprocal_pa(const std::string& u) { return u == "1/Pa" || u == "Pa^-1"; }
+
+std::optional<double> in_unit(double v, const std::string& from, const std::string& to) {
+  if (from == to || (is_reciprocal_pa(from) && is_reciprocal_pa(to))) return v;
+  if (!units::known(from) || !units::known(to)) return std::nullopt;
+  if (units::lookup(from).dimension != units::lookup(to).dimension) return std::nullopt;
+  return units::convert(v, from, to);
+}
+
+}  // namespace
+
+const std::vector<ReferenceRange>& reference_ranges(const std::string& mr_etiology) {
+  static const std::vector<ReferenceRange> primary = make_ranges("primary");
+  static const std::vector<ReferenceRange> secondary = make_ranges("secondary");
+  return mr_etiology == "secondary" ? secondary : primary;
+}
+
+std::string describe_range(const ReferenceRange& r) {
+  std::string s;
+  for (const auto& b : r.bands) s += (s.empty() ? "" : "; ") + b.label;
+  return s;
+}
+
+std::optional<Grade> grade_metric(const Metric& m, const std::string& scenario,
+                                  const std::string& mr_etiology) {
+  if (m.status != "ok" || !m.value.is_number()) return std::nullopt;
+  std::string name = m.name;
+  std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+  for (const auto& r : reference_ranges(mr_etiology)) {
+    if (r.scenario != scenario || !std::regex_search(name, std::regex(r.name_regex))) continue;
+    bool shear = r.unit == "Pa" || r.unit == "1" || r.unit == "1/Pa";
+    if (shear && std::regex_search(name, kNotAMean)) continue;
+    auto v = in_unit(m.value.get<double>(), m.unit, r.unit);
+    if (!v || !std::isfinite(*v)) continue;
+    for (const auto& b : r.bands)
+      if (*v >= b.lo && *v < b.hi) return Grade{&r, b.label, b.flagged, describe_range(r)};
+    return Grade{&r, "outside the range the guideline defines", true, describe_range(r)};
+  }
+  return std::nullopt;
+}
+
+}  // namespace vsph::reports

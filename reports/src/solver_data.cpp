@@ -1,0 +1,131 @@
+#include "valvesph/reports/solver_data.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <map>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/core/h5.hpp"
+#include "valvesph/core/particles.hpp"
+#include "valvesph/core/results.hpp"
+
+namespace vsph::reports {
+
+double max_principal_stress(const double* s) {
+  Eigen::Matrix3d m;
+  m << s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8];
+  Eigen::Matrix3d sym = 0.5 * (m + m.transpose());
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sym, Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .maxCoeff();
+}
+
+std::vector<json> step_scalars(const fs::path& results_h5, std::vector<double>* times) {
+  ResultsReader r(results_h5);
+  if (times) *times = r.times();
+  h5::Handle f = h5::open_file(results_h5);
+  std::vector<json> out;
+  for (size_t k = 0; k < r.steps(); ++k) {
+    h5::Handle g = h5::open_group(f.id(), step_group(k));
+    json j = json::object();
+    if (h5::has_attr(g.id(), "scalars")) {
+      try {
+        j = json::parse(h5::attr_string(g.id(), "scalars"));
+      } catch (const json::exception& e) {
+        VSPH_FAIL(results_h5.string() << ": " << step_group(k) << ": scalars: invalid JSON");
+      }
+    }
+    out.push_back(j.is_object() ? j : json::object());
+  }
+  return out;
+}
+
+namespace {
+
+double mean_sigma1(const Body& b) {
+  const auto& s = b.at("cauchy_stress").real;
+  double sum = 0;
+  for (size_t i = 0; i < b.count; ++i) sum += max_principal_stress(&s[9 * i]);
+  return b.count ? sum / b.count : 0.0;
+}
+
+}  // namespace
+
+StepChoice peak_systole_step(const fs::path& results_h5) {
+  std::vector<double> times;
+  auto scalars = step_scalars(results_h5, &times);
+  VSPH_CHECK(!times.empty(), results_h5.string() << ": no output steps");
+  StepChoice c;
+  bool have = false;
+  double best = 0;
+  for (size_t k = 0; k < scalars.size(); ++k) {
+    auto it = scalars[k].find("transvalvular_pressure");
+    if (it == scalars[k].end() || !it->is_number()) continue;
+    if (!have || it->get<double>() > best) best = it->get<double>(), c.step = k, have = true;
+  }
+  if (have) {
+    c.time = times[c.step];
+    c.how = "largest transvalvular pressure recorded by the solver";
+    return c;
+  }
+  ResultsReader r(results_h5);
+  for (size_t k = 0; k < r.steps(); ++k) {
+    ParticleSet s = r.step(k, {"cauchy_stress"});
+    VSPH_CHECK(s.has("leaflets") && s.body("leaflets").has("cauchy_stress"),
+               results_h5.string() << ": " << step_group(k) << ": no leaflets/cauchy_stress");
+    double m = mean_sigma1(s.body("leaflets"));
+    if (!have || m > best) best = m, c.step = k, have = true;
+  }
+  c.time = times[c.step];
+  c.how = "largest mean leaflet maximum principal stress (no transvalvular pressure recorded)";
+  return c;
+}
+
+LeafletState read_leaflets(const fs::path& results_h5, size_t k) {
+  ResultsReader r(results_h5);
+  ParticleSet s = r.step(k, {"position", "cauchy_stress", "leaflet_id", "region", "contact"});
+  const std::string where = results_h5.string() + ": " + step_group(k);
+  VSPH_CHECK(s.has("leaflets"), where << ": no leaflets body");
+  const Body& b = s.body("leaflets");
+  VSPH_CHECK(b.has("position") && b.has("cauchy_stress"),
+             where << "/leaflets: needs position and cauchy_stress");
+  LeafletState out;
+  out.step = k;
+  out.time = r.times()[k];
+  out.attributes = s.attributes;
+  out.position = b.at("position").real;
+  const auto& sig = b.at("cauchy_stress").real;
+  for (size_t i = 0; i < b.count; ++i) out.sigma1.push_back(max_principal_stress(&sig[9 * i]));
+  out.leaflet_id =
+      b.has("leaflet_id") ? b.at("leaflet_id").ints : std::vector<int32_t>(b.count, -1);
+  out.region = b.has("region") ? b.at("region").ints : std::vector<int32_t>(b.count, 0);
+  if (b.has("contact")) out.contact = b.at("contact").ints;
+  return out;
+}
+
+std::vector<Box> stress_by_leaflet(const LeafletState& s, const std::string& scenario) {
+  std::map<int32_t, std::vector<double>> groups;
+  for (size_t i = 0; i < s.sigma1.size(); ++i) groups[s.leaflet_id[i]].push_back(s.sigma1[i] / 1e3);
+  std::vector<Box> out;
+  for (auto& [id, v] : groups) {
+    std::string name;
+    if (id < 0)
+      name = "all leaflets";
+    else if (scenario == "mitral_structural")
+      name = id == 0 ? "anterior" : id == 1 ? "posterior" : "leaflet " + std::to_string(id);
+    else
+      name = "cusp " + std::to_string(id + 1);
+    out.push_back(summarise(name, std::move(v)));
+  }
+  return out;
+}
+
+std::vector<Box> stress_by_region(const LeafletState& s) {
+  std::map<int32_t, std::vector<double>> groups;
+  for (size_t i = 0; i < s.sigma1.size(); ++i)
+    if (s.region[i] != kRegionNone) groups[s.region[i]].push_back(s.sigma1[i] / 1e3);
+  std::vector<Box> out;
+  for (auto& [tag, v] : groups) out.push_back(summarise(region_name(tag), std::move(v)));
+  return out;
+}
+
+}  // namespace vsph::reports

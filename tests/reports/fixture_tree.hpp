@@ -1,0 +1,39 @@
+// Builds small case output trees (OUT/<case_id>/<stage>/ with manifests) for the report tests:
+// a metrics folder from a fixture metrics.json (+ curves.csv), optionally a solver folder with
+// a tiny results.h5 (leaflets with stress and contact) and a metrics fields.h5 wall.
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace vsph::test {
+
+namespace fs = std::filesystem;
+
+struct TreeOptions {
+  std::string metrics_fixture;  // file name in tests/reports/fixtures
+  std::string curves_fixture;   // "" for none
+  bool solver = false;          // write solver/results.h5 (leaflets)
+  bool wall_fields = false;     // write metrics/fields.h5 (wall with tawss, osi, ecap)
+};
+
+/// The fixtures folder (metrics.json examples; the metrics stage's own when it exists).
+fs::path fixtures_dir();
+
+/// Writes OUT/<case_id>/ (case_id from the metrics fixture) and returns it.
+fs::path make_case_tree(const fs::path& out, const TreeOptions& o);
+
+/// Writes a case file for the case folder's id and scenario with a `report` section (JSON).
+fs::path write_case_file(const fs::path& case_dir, const std::string& report_json);
+
+/// A fresh empty folder under the system temp folder.
+fs::path fresh_dir(const std::string& name);
+
+/// Runs a command line, returns its exit status; output goes to `log`.
+int run(const std::string& cmd, const fs::path& log);
+
+std::string read_text(const fs::path& p);
+
+/// Removes a test's output folder unless VALVESPH_KEEP_TEST_OUTPUT is set (for inspection).
+void remove_output(const fs::path& dir);
+
+}  // namespace vsph::test

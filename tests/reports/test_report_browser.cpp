@@ -1,0 +1,110 @@
+// A real browser opens the report: headless Chromium (Debian package `chromium`, installed by
+// scripts/install_deps.sh) loads report.html offline, every <img> decodes (checked by a small
+// script in a copy of the page that writes a marker into the DOM), and a screenshot of the
+// page is not blank (pixel variance, PNG read with VTK).
+#include <gtest/gtest.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPointData.h>
+#include <vtkDataArray.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+
+#include "fixture_tree.hpp"
+#include "valvesph/reports/process.hpp"
+
+using namespace vsph::test;
+
+namespace {
+
+fs::path chromium() {
+  for (const char* n : {"chromium", "chromium-browser"})
+    if (auto p = vsph::reports::find_in_path(n); !p.empty()) return p;
+  return {};
+}
+
+std::string browser_cmd(const fs::path& exe, const fs::path& profile) {
+  return exe.string() +
+         " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+         " --disable-background-networking --disable-component-update --disable-sync"
+         " --user-data-dir=" + profile.string();
+}
+
+const char* kImageCheck =
+    "<script>window.addEventListener('load',function(){var im=document.images,ok=0,bad=[];"
+    "for(var i=0;i<im.length;i++){if(im[i].complete&&im[i].naturalWidth>0)ok++;"
+    "else bad.push(im[i].alt);}var sv=document.querySelectorAll('figure svg'),sok=0;"
+    "for(var j=0;j<sv.length;j++){var r=sv[j].getBoundingClientRect();if(r.width>0&&r.height>0)"
+    "sok++;}var d=document.createElement('div');d.id='vsph-check';d.textContent='IMAGES '+ok+"
+    "'/'+im.length+' SVG '+sok+'/'+sv.length+' FAILED['+bad.join('|')+']';"
+    "document.body.appendChild(d);});</script>";
+
+}  // namespace
+
+TEST(ReportBrowser, ChromiumLoadsEveryImageAndTheScreenshotIsNotBlank) {
+  fs::path exe = chromium();
+  if (exe.empty())
+    GTEST_SKIP() << "chromium not found in PATH: install the Debian package chromium "
+                    "(scripts/install_deps.sh does) to run the browser test";
+  fs::path out = fresh_dir("browser");
+  fs::path c = make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv", true, true});
+  fs::path cf = write_case_file(c, R"({"picture_width": 400, "picture_height": 300})");
+  int rc = run(std::string(VALVESPH_BIN_DIR) + "/valvesph-report --case " + cf.string() + " --in " +
+                   (c / "metrics").string() + " --in " + (c / "solver").string() + " --out " +
+                   (c / "report").string(),
+               out / "report_log.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "report_log.txt");
+  std::string html = read_text(c / "report" / "report.html");
+  size_t expected_images = 0;
+  for (size_t p = html.find("<img "); p != std::string::npos; p = html.find("<img ", p + 1))
+    ++expected_images;
+  bool can_render = std::getenv("DISPLAY") || !vsph::reports::find_in_path("xvfb-run").empty();
+  if (can_render) EXPECT_GE(expected_images, 6u) << "pictures were not rendered";
+
+  // 1. Every image decodes, every SVG plot has a size (the check script runs after load).
+  std::string checked = html;
+  checked.insert(checked.rfind("</body>"), kImageCheck);
+  std::ofstream(out / "check.html") << checked;
+  rc = run(browser_cmd(exe, out / "profile1") + " --virtual-time-budget=5000 --dump-dom file://" +
+               (out / "check.html").string() + " >" + (out / "dom.html").string(),
+           out / "chromium1.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "chromium1.txt");
+  std::string dom = read_text(out / "dom.html");
+  std::smatch m;
+  std::string marker_re = "IMAGES (\\d+)/(\\d+) SVG (\\d+)/(\\d+) FAILED\\[([^\\]]*)\\]";
+  ASSERT_TRUE(std::regex_search(dom, m, std::regex(marker_re))) << "no check marker in the DOM";
+  EXPECT_EQ(std::stoul(m[2]), expected_images);
+  EXPECT_EQ(m[1], m[2]) << "images that did not load: " << m[5];
+  EXPECT_GE(std::stoul(m[4]), 5u);
+  EXPECT_EQ(m[3], m[4]);
+
+  // 2. A screenshot of the page is not blank.
+  fs::path shot = out / "shot.png";
+  rc = run(browser_cmd(exe, out / "profile2") + " --window-size=1000,1600 --screenshot=" +
+               shot.string() + " file://" + (c / "report" / "report.html").string(),
+           out / "chromium2.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "chromium2.txt");
+  ASSERT_TRUE(fs::exists(shot));
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(shot.c_str());
+  reader->Update();
+  vtkDataArray* px = reader->GetOutput()->GetPointData()->GetScalars();
+  ASSERT_NE(px, nullptr);
+  int nc = px->GetNumberOfComponents();
+  double sum = 0, sum2 = 0;
+  size_t dark = 0, n = static_cast<size_t>(px->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < px->GetNumberOfTuples(); ++i) {
+    double l = 0;
+    for (int k = 0; k < std::min(nc, 3); ++k) l += px->GetComponent(i, k) / std::min(nc, 3);
+    sum += l, sum2 += l * l;
+    dark += l < 128;
+  }
+  double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  // Text, tables and plots on white: a blank page has sd 0 and no dark pixels.
+  EXPECT_GT(sd, 10.0) << "screenshot looks blank (grey-level sd " << sd << ")";
+  EXPECT_GT(static_cast<double>(dark) / n, 0.005) << "almost no dark pixels in the screenshot";
+  remove_output(out);
+}

@@ -1,0 +1,244 @@
+// Integration tests of valvesph-report on small fixture trees: structure of the report
+// (every metric of metrics.json with its unit, nothing else), missing metrics explained,
+// pictures or an explicit reason, scenario comparison, cohort CSV round trip, bad inputs.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "fixture_tree.hpp"
+#include "valvesph/core/config.hpp"
+#include "valvesph/core/manifest.hpp"
+#include "valvesph/reports/csv.hpp"
+#include "valvesph/reports/html.hpp"
+#include "valvesph/reports/process.hpp"
+
+using namespace vsph::test;
+using vsph::json;
+
+namespace {
+
+const std::string kReport = std::string(VALVESPH_BIN_DIR) + "/valvesph-report";
+
+// data-metric/data-unit pairs of the metric tables.
+std::map<std::string, std::string> shown_metrics(const std::string& html) {
+  std::map<std::string, std::string> out;
+  std::regex row("<tr class=\"metric[^\"]*\" data-metric=\"([^\"]*)\" data-unit=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), row); it != std::sregex_iterator();
+       ++it)
+    out[(*it)[1]] = (*it)[2];
+  return out;
+}
+
+bool rendering_possible() {
+  const char* d = std::getenv("DISPLAY");
+  return (d && *d) || !vsph::reports::find_in_path("xvfb-run").empty();
+}
+
+}  // namespace
+
+TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
+  fs::path out = fresh_dir("structure");
+  fs::path c = make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv", true, true});
+  fs::path cf =
+      write_case_file(c, R"({"pictures": true, "picture_width": 400, "picture_height": 300})");
+  int rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() + " --in " +
+                   (c / "solver").string() + " --out " + (c / "report").string(),
+               out / "log.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
+  std::string html = read_text(c / "report" / "report.html");
+  json mj = vsph::read_json_file((c / "metrics" / "metrics.json").string());
+  auto shown = shown_metrics(html);
+  EXPECT_EQ(shown.size(), mj["metrics"].size());
+  for (const auto& m : mj["metrics"]) {
+    auto it = shown.find(m["name"].get<std::string>());
+    ASSERT_NE(it, shown.end()) << m["name"] << " missing from the report";
+    EXPECT_EQ(it->second, vsph::reports::html_escape(m["unit"].get<std::string>()));
+  }
+  // Guideline flags: mean gradient 9.27 mmHg and OSI 0.34 are outside normal; EOA 3.43 is not.
+  EXPECT_NE(html.find("class=\"metric flag\" data-metric=\"mean_pressure_drop\""),
+            std::string::npos);
+  EXPECT_NE(html.find("class=\"metric flag\" data-metric=\"osi_mean\""), std::string::npos);
+  EXPECT_NE(html.find("class=\"metric\" data-metric=\"effective_orifice_area\""),
+            std::string::npos);
+  // Self-contained: no external references.
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  // Header, plots, stress distributions, provenance and solver health.
+  EXPECT_NE(html.find("p01_native"), std::string::npos);
+  EXPECT_NE(html.find("0123456789abcdef0123456789abcdef01234567"), std::string::npos);
+  EXPECT_NE(html.find("Orifice area over time"), std::string::npos);
+  EXPECT_NE(html.find("Flow over time"), std::string::npos);
+  EXPECT_NE(html.find("Max principal stress per region"), std::string::npos);
+  EXPECT_NE(html.find("mass_balance_error"), std::string::npos);
+  EXPECT_NE(html.find("time step reduced"), std::string::npos);
+  EXPECT_NE(html.find("peak systole"), std::string::npos);
+  EXPECT_TRUE(fs::exists(c / "report" / "figures" / "stress_by_leaflet.svg"));
+  if (rendering_possible()) {
+    EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos) << "no picture rendered";
+    EXPECT_EQ(html.find("picture-missing"), std::string::npos) << "a picture failed";
+    EXPECT_TRUE(fs::exists(c / "report" / "figures" / "wall_tawss_1.png"));
+    EXPECT_TRUE(fs::exists(c / "report" / "figures" / "coaptation_zone.png"));
+  } else {
+    EXPECT_NE(html.find("not rendered: no X display"), std::string::npos);
+  }
+  // Identical inputs: the stage is skipped.
+  rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() + " --in " +
+               (c / "solver").string() + " --out " + (c / "report").string(),
+           out / "log2.txt");
+  EXPECT_EQ(rc, 0);
+  EXPECT_NE(read_text(out / "log2.txt").find("up to date"), std::string::npos);
+  remove_output(out);
+}
+
+TEST(ReportStage, MissingMetricsAreNamedWithTheirReason) {
+  fs::path out = fresh_dir("missing");
+  fs::path c = make_case_tree(out, {"metrics_mitral_missing.json", "", false, false});
+  fs::path cf = write_case_file(c, R"({"mitral_regurgitation": "secondary"})");
+  int rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() +
+                   " --out " + (c / "report").string(),
+               out / "log.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
+  std::string html = read_text(c / "report" / "report.html");
+  EXPECT_NE(html.find("2 metric(s) were not computed"), std::string::npos);
+  EXPECT_NE(html.find("no coaptation at peak systole: the leaflets do not touch"),
+            std::string::npos);
+  EXPECT_NE(html.find("the solver folder has no contact field"), std::string::npos);
+  EXPECT_NE(html.find("the metrics stage wrote no curves.csv"), std::string::npos);
+  EXPECT_NE(html.find("Valve pictures not shown: no solver folder was given"), std::string::npos);
+  EXPECT_NE(html.find("Solver health</h3><p class=\"missing\">Not reported"), std::string::npos);
+  EXPECT_EQ(shown_metrics(html).size(), 4u);
+  remove_output(out);
+}
+
+TEST(ReportStage, ComparesScenariosSideBySide) {
+  fs::path out = fresh_dir("compare");
+  fs::path a = make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv", false, false});
+  // A second scenario of the same patient: the mechanical valve, with a larger pressure drop.
+  fs::path other = out / "other";
+  fs::path b = make_case_tree(other, {"metrics_aortic.json", "curves_aortic.csv", false, false});
+  json mj = vsph::read_json_file((b / "metrics" / "metrics.json").string());
+  mj["case_id"] = "p01_mechanical";
+  mj["metrics"][1]["value"] = 17.64;
+  fs::path bm = other / "p01_mechanical";
+  fs::rename(b, bm);
+  std::ofstream(bm / "metrics" / "metrics.json") << mj.dump();
+  fs::remove(bm / "metrics" / "manifest.json");
+  {  // refresh the manifest's output hashes
+    auto m = *vsph::Manifest::read(a / "metrics");
+    m.outputs = vsph::hash_outputs(bm / "metrics");
+    m.write(bm / "metrics");
+  }
+  fs::path cf =
+      write_case_file(a, R"({"pictures": false, "compare": [{"path": "other/p01_mechanical"}]})");
+  int rc = run(kReport + " --case " + cf.string() + " --in " + (a / "metrics").string() +
+                   " --out " + (a / "report").string(),
+               out / "log.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
+  std::string html = read_text(a / "report" / "report.html");
+  EXPECT_NE(html.find("Scenario comparison"), std::string::npos);
+  EXPECT_NE(html.find("<th>p01_mechanical</th>"), std::string::npos);
+  EXPECT_NE(html.find("17.64"), std::string::npos);
+  EXPECT_NE(html.find("p01_mechanical: orifice_area"), std::string::npos);  // overlaid curve
+  EXPECT_NE(html.find("switched off by report.pictures = false"), std::string::npos);
+  remove_output(out);
+}
+
+TEST(ReportStage, BadInputsFailWithOneLineAndNoOutput) {
+  fs::path out = fresh_dir("bad");
+  fs::path c = make_case_tree(out, {"metrics_aortic.json", "", false, false});
+  fs::path cf = write_case_file(c, R"({"mitral_regurgitation": "tertiary"})");
+  int rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() +
+                   " --out " + (c / "report").string(),
+               out / "log.txt");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(read_text(out / "log.txt").find("mitral_regurgitation"), std::string::npos);
+  EXPECT_FALSE(fs::exists(c / "report"));
+  cf = write_case_file(c, R"({"compare": [{"path": "nowhere"}]})");
+  rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() + " --out " +
+               (c / "report").string(),
+           out / "log.txt");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(read_text(out / "log.txt").find("nowhere"), std::string::npos);
+  EXPECT_FALSE(fs::exists(c / "report"));
+  remove_output(out);
+}
+
+TEST(ReportCohort, CsvTablesParseBackToTheSameValues) {
+  fs::path out = fresh_dir("cohort");
+  fs::path a = make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv", false, false});
+  fs::path m = make_case_tree(out, {"metrics_mitral_missing.json", "", false, false});
+  // p03: its metrics stage failed; p04: only its solver ran.
+  vsph::Manifest failed;
+  failed.stage = "metrics", failed.tool_version = "x", failed.status = "failed";
+  failed.config = json::object();
+  fs::create_directories(out / "p03_unfinished" / "metrics");
+  failed.write(out / "p03_unfinished" / "metrics");
+  failed.stage = "solver", failed.status = "ok";
+  fs::create_directories(out / "p04_solver_only" / "solver");
+  failed.write(out / "p04_solver_only" / "solver");
+  int rc = run(kReport + " --cohort " + out.string() + " --out " + (out / "cohort").string(),
+               out / "log.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
+  using vsph::reports::parse_csv;
+  auto longt = parse_csv(read_text(out / "cohort" / "cohort_long.csv"), "long");
+  auto wide = parse_csv(read_text(out / "cohort" / "cohort_wide.csv"), "wide");
+  auto units = parse_csv(read_text(out / "cohort" / "cohort_units.csv"), "units");
+  ASSERT_EQ(wide.size(), 3u);  // header + two cases with metrics
+  std::map<std::string, size_t> col;
+  for (size_t i = 0; i < wide[0].size(); ++i) col[wide[0][i]] = i;
+  std::map<std::string, std::string> unit_of;
+  for (size_t r = 1; r < units.size(); ++r) unit_of[units[r][0]] = units[r][2];
+  size_t long_rows = 0;
+  for (const fs::path& dir : {a, m}) {
+    json mj = vsph::read_json_file((dir / "metrics" / "metrics.json").string());
+    const auto& row = wide[1][0] == mj["case_id"] ? wide[1] : wide[2];
+    ASSERT_EQ(row[0], mj["case_id"].get<std::string>());
+    for (const auto& e : mj["metrics"]) {
+      std::string name = e["name"];
+      std::vector<std::pair<std::string, json>> cells;
+      if (e["value"].is_array())
+        for (size_t i = 0; i < e["value"].size(); ++i)
+          cells.push_back({name + "[" + std::to_string(i) + "]", e["value"][i]});
+      else
+        cells.push_back({name, e["value"]});
+      for (const auto& [key, v] : cells) {
+        ASSERT_TRUE(col.count(key)) << key;
+        EXPECT_EQ(unit_of[key], e["unit"].get<std::string>());
+        const std::string& cellv = row[col[key]];
+        if (v.is_null()) {
+          EXPECT_EQ(cellv, "");
+        } else {
+          EXPECT_EQ(std::stod(cellv), v.get<double>()) << key;
+        }
+        // The long table holds the same value in its row.
+        bool found = false;
+        for (const auto& lr : longt) {
+          if (lr[0] != row[0] || lr[2] != name) continue;
+          if (e["value"].is_array() &&
+              lr[3] != key.substr(name.size() + 1, key.size() - name.size() - 2))
+            continue;
+          found = true;
+          EXPECT_EQ(lr[5], e["unit"].get<std::string>());
+          EXPECT_EQ(lr[6], e["status"].get<std::string>());
+          if (!v.is_null()) {
+            EXPECT_EQ(std::stod(lr[4]), v.get<double>());
+          }
+        }
+        EXPECT_TRUE(found) << key;
+        ++long_rows;
+      }
+    }
+  }
+  EXPECT_EQ(longt.size(), long_rows + 1);
+  std::string html = read_text(out / "cohort" / "cohort.html");
+  EXPECT_NE(html.find("data-case=\"p01_native\""), std::string::npos);
+  EXPECT_NE(html.find("data-case=\"p03_unfinished\""), std::string::npos);
+  EXPECT_NE(html.find("the metrics stage did not finish"), std::string::npos);
+  EXPECT_NE(html.find("data-case=\"p04_solver_only\""), std::string::npos);
+  EXPECT_NE(html.find("no metrics stage folder"), std::string::npos);
+  remove_output(out);
+}

@@ -1,0 +1,181 @@
+// Unit tests of the report library: CSV, metrics.json and curves.csv reading, guideline
+// grading, SVG helpers, principal stress, base64.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "fixture_tree.hpp"
+#include "valvesph/core/check.hpp"
+#include "valvesph/reports/csv.hpp"
+#include "valvesph/reports/html.hpp"
+#include "valvesph/reports/metrics_data.hpp"
+#include "valvesph/reports/pictures.hpp"
+#include "valvesph/reports/reference_ranges.hpp"
+#include "valvesph/reports/solver_data.hpp"
+#include "valvesph/reports/svg_plot.hpp"
+
+using namespace vsph::reports;
+namespace fs = std::filesystem;
+
+TEST(ReportCsv, QuotedCellsRoundTrip) {
+  std::vector<std::string> cells{"plain", "a,b", "say \"hi\"", "two\nlines", ""};
+  auto rows = parse_csv(csv_line(cells) + "\n" + csv_line({"x", "y"}) + "\r\n", "mem");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0], cells);
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"x", "y"}));
+  EXPECT_THROW(parse_csv("\"open", "mem"), vsph::Error);
+}
+
+TEST(ReportCsv, NumbersReadBackExactly) {
+  for (double v : {0.1, 1.0 / 3.0, 6.02214076e23, -2.5e-300, 127.7})
+    EXPECT_EQ(std::stod(csv_number(v)), v);
+  EXPECT_EQ(csv_number(std::nan("")), "");
+}
+
+TEST(ReportMetrics, ReadsFixture) {
+  auto mf = read_metrics_file(vsph::test::fixtures_dir() / "metrics_aortic.json");
+  EXPECT_EQ(mf.case_id, "p01_native");
+  ASSERT_NE(mf.find("outlet_flow_split"), nullptr);
+  EXPECT_TRUE(mf.find("outlet_flow_split")->value.is_array());
+  EXPECT_EQ(mf.find("regurgitant_fraction")->status, "not_computed");
+  EXPECT_FALSE(mf.find("regurgitant_fraction")->reason.empty());
+  ASSERT_TRUE(mf.find("effective_orifice_area")->time_s);
+}
+
+TEST(ReportMetrics, RejectsBadEntriesNamingThem) {
+  fs::path d = vsph::test::fresh_dir("badmetrics");
+  auto write = [&](const std::string& text) {
+    std::ofstream(d / "m.json") << text;
+    return d / "m.json";
+  };
+  try {
+    read_metrics_file(write(R"({"case_id":"a","scenario":"aortic_fsi","metrics":[{"name":"x",)"
+                            R"("value":1,"status":"ok"}]})"));
+    FAIL() << "missing unit accepted";
+  } catch (const vsph::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("metrics[0] (x): unit"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_metrics_file(write(R"({"case_id":"a","scenario":"s","metrics":[{"name":"x",)"
+                                       R"("unit":"1","value":null,"status":"ok"}]})")),
+               vsph::Error);
+  EXPECT_THROW(read_metrics_file(write(R"({"case_id":"a","scenario":"s","metrics":[{"name":"x",)"
+                                       R"("unit":"1","value":"big","status":"ok"}]})")),
+               vsph::Error);
+  vsph::test::remove_output(d);
+}
+
+TEST(ReportCurves, ReadsHeaderUnitsAndValues) {
+  auto c = read_curves_file(vsph::test::fixtures_dir() / "curves_aortic.csv");
+  ASSERT_EQ(c.series.size(), 5u);
+  EXPECT_EQ(c.series[0].name, "flow_inlet");
+  EXPECT_EQ(c.series[0].unit, "mL/s");
+  EXPECT_EQ(c.time_s.size(), c.series[3].values.size());
+  EXPECT_DOUBLE_EQ(c.time_s[1], 0.01);
+  EXPECT_EQ(split_header("opening [1]").second, "1");
+  EXPECT_EQ(split_header("plain").first, "plain");
+}
+
+Metric scalar(const std::string& name, double v, const std::string& unit) {
+  Metric m;
+  m.name = name, m.value = v, m.unit = unit, m.status = "ok";
+  return m;
+}
+
+TEST(ReportGrades, AorticAreaGradientAndJet) {
+  auto g = grade_metric(scalar("effective_orifice_area", 3.43, "cm^2"), "aortic_fsi", "primary");
+  ASSERT_TRUE(g);
+  EXPECT_FALSE(g->flagged);
+  g = grade_metric(scalar("eoa", 80, "mm^2"), "aortic_fsi", "primary");  // 0.8 cm^2
+  ASSERT_TRUE(g);
+  EXPECT_TRUE(g->flagged);
+  EXPECT_NE(g->band.find("severe"), std::string::npos);
+  g = grade_metric(scalar("mean_pressure_drop", 45, "mmHg"), "aortic_fsi", "primary");
+  ASSERT_TRUE(g && g->flagged);
+  EXPECT_NE(g->band.find("severe"), std::string::npos);
+  g = grade_metric(scalar("mean_pressure_drop", 4, "mmHg"), "aortic_fsi", "primary");
+  ASSERT_TRUE(g);
+  EXPECT_FALSE(g->flagged);
+  g = grade_metric(scalar("peak_jet_velocity", 4.2, "m/s"), "aortic_fsi", "primary");
+  ASSERT_TRUE(g && g->flagged);
+  // A peak gradient has no guideline range here; a mitral metric is not graded as aortic.
+  EXPECT_FALSE(grade_metric(scalar("peak_pressure_drop", 30, "mmHg"), "aortic_fsi", "primary"));
+  EXPECT_FALSE(grade_metric(scalar("eoa", 3, "cm^2"), "mitral_structural", "primary"));
+  // A unit of another dimension is never compared.
+  EXPECT_FALSE(grade_metric(scalar("eoa", 3, "mmHg"), "aortic_fsi", "primary"));
+}
+
+TEST(ReportGrades, MitralEroaDependsOnEtiology) {
+  auto m = scalar("eroa", 0.35, "cm^2");
+  auto p = grade_metric(m, "mitral_structural", "primary");
+  auto s = grade_metric(m, "mitral_structural", "secondary");
+  ASSERT_TRUE(p && s);
+  EXPECT_NE(p->band.find("moderate"), std::string::npos);
+  EXPECT_NE(s->band.find("severe"), std::string::npos);
+  EXPECT_FALSE(grade_metric(scalar("eroa", 0.1, "cm^2"), "mitral_structural", "primary")->flagged);
+}
+
+TEST(ReportGrades, WallShearRanges) {
+  EXPECT_TRUE(grade_metric(scalar("tawss_mean", 0.3, "Pa"), "aortic_fsi", "primary")->flagged);
+  EXPECT_FALSE(grade_metric(scalar("tawss_mean", 1.0, "Pa"), "aortic_fsi", "primary")->flagged);
+  EXPECT_FALSE(grade_metric(scalar("tawss_max", 9.0, "Pa"), "aortic_fsi", "primary"));
+  EXPECT_TRUE(grade_metric(scalar("osi_mean", 0.34, "1"), "aortic_fsi", "primary")->flagged);
+  EXPECT_FALSE(grade_metric(scalar("osi_mean", 0.2, "1"), "aortic_fsi", "primary")->flagged);
+  EXPECT_TRUE(grade_metric(scalar("ecap", 2.0, "1/Pa"), "aortic_fsi", "primary")->flagged);
+  Metric nc = scalar("tawss_mean", 0, "Pa");
+  nc.status = "not_computed", nc.value = nullptr;
+  EXPECT_FALSE(grade_metric(nc, "aortic_fsi", "primary"));
+}
+
+TEST(ReportSvg, TicksAndQuartiles) {
+  auto t = nice_ticks(0.0, 0.8);
+  ASSERT_GE(t.size(), 3u);
+  EXPECT_LE(t.front(), 0.0 + 1e-12);
+  EXPECT_GE(t.back(), 0.8 - 1e-12);
+  Box b = summarise("x", {4, 1, 3, 2, 5, std::nan("")});
+  EXPECT_EQ(b.n, 5u);
+  EXPECT_DOUBLE_EQ(b.median, 3);
+  EXPECT_DOUBLE_EQ(b.q1, 2);
+  EXPECT_DOUBLE_EQ(b.q3, 4);
+  std::string svg =
+      svg_line_plot({"T<1>", "t", "y", {{"a&b", {0, 1, 2}, {1, std::nan(""), 3}, 0}}, {}});
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("a&amp;b"), std::string::npos);
+  EXPECT_NE(svg.find("T&lt;1&gt;"), std::string::npos);
+  EXPECT_EQ(svg.find("NaN"), std::string::npos);
+}
+
+TEST(ReportStress, MaxPrincipalOfRotatedTensor) {
+  // sigma = R diag(3, 1, -2) R^T with R a rotation about z by 30 degrees.
+  double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  double R[3][3] = {{c, -s, 0}, {s, c, 0}, {0, 0, 1}}, d[3] = {3, 1, -2}, sig[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      sig[3 * i + j] = 0;
+      for (int k = 0; k < 3; ++k) sig[3 * i + j] += R[i][k] * d[k] * R[j][k];
+    }
+  EXPECT_NEAR(max_principal_stress(sig), 3.0, 1e-12);
+  double uniaxial[9] = {0, 0, 0, 0, 0, 0, 0, 0, -5};
+  EXPECT_NEAR(max_principal_stress(uniaxial), 0.0, 1e-12);
+}
+
+TEST(ReportHtml, Base64AndRedaction) {
+  EXPECT_EQ(base64("f"), "Zg==");
+  EXPECT_EQ(base64("fo"), "Zm8=");
+  EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+  vsph::json j{{"inputs", {{"label_map", "/data/Jane_Doe/ct.nii.gz"}}}, {"n", 3}, {"mode", "open"}};
+  auto r = redact_paths(j);
+  EXPECT_EQ(r["inputs"]["label_map"], "[path withheld]");
+  EXPECT_EQ(r["mode"], "open");
+  EXPECT_EQ(r["n"], 3);
+}
+
+TEST(ReportViews, MitralViewsFollowTheValveAxis) {
+  auto v = anatomical_views("mitral_structural", std::array<double, 3>{0, 0, -2});
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_NEAR(v[0].direction[2], 1.0, 1e-12);  // camera on the atrial side
+  EXPECT_NEAR(v[0].up[1], -1.0, 1e-12);        // anterior (LPS -y) up
+  EXPECT_NE(v[0].name.find("atrial"), std::string::npos);
+  auto f = anatomical_views("mitral_structural", std::nullopt);
+  EXPECT_NE(f[0].name.find("no valve axis"), std::string::npos);
+}
