@@ -1,0 +1,30 @@
+// Quality figures of a particle set: smallest distances, kernel sums near walls.
+#pragma once
+#include <cmath>
+#include <vector>
+
+#include "valvesph/particle_gen/mesh.hpp"
+
+namespace vsph::pgen {
+
+/// Wendland C2 kernel in 3D (Wendland 1995; the aortic FSI paper's eq. 4 kernel):
+/// W(q) = 21 / (16 pi h^3) (1 - q/2)^4 (2q + 1) for q = r/h <= 2.
+inline double wendland_c2(double r, double h) {
+  const double q = r / h;
+  if (q >= 2) return 0;
+  const double a = 1 - 0.5 * q;
+  return 21.0 / (16.0 * M_PI * h * h * h) * a * a * a * a * (2 * q + 1);
+}
+
+struct KernelSums {
+  double min = 0, max = 0, mean = 0;
+  size_t count = 0;  // particles evaluated
+};
+
+/// Shepard sums sum_j V_j W(|x_i - x_j|, h) at each `at` point over `points` with `volumes`.
+std::vector<double> kernel_sums(const std::vector<Vec3>& at, const std::vector<Vec3>& points,
+                                const std::vector<double>& volumes, double h);
+
+KernelSums summarise(const std::vector<double>& sums);
+
+}  // namespace vsph::pgen

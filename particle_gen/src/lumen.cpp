@@ -1,0 +1,330 @@
+#include "valvesph/particle_gen/lumen.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/core/log.hpp"
+#include "valvesph/particle_gen/cell_list.hpp"
+#include "valvesph/particle_gen/geometry.hpp"
+#include "valvesph/particle_gen/surface_sampler.hpp"
+
+namespace vsph::pgen {
+
+std::vector<Vec3> body_positions(const Body& b) {
+  std::vector<Vec3> p(b.count);
+  if (!b.has("position")) return {};
+  const auto& f = b.at("position").real;
+  for (size_t i = 0; i < b.count; ++i) p[i] = Vec3(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
+  return p;
+}
+
+namespace {
+
+void filter_body(Body& b, const std::vector<bool>& keep) {
+  size_t n = 0;
+  for (bool k : keep) n += k;
+  for (Field& f : b.fields) {
+    const int c = f.components;
+    size_t o = 0;
+    for (size_t i = 0; i < b.count; ++i) {
+      if (!keep[i]) continue;
+      for (int d = 0; d < c; ++d) {
+        if (f.integer)
+          f.ints[o * c + d] = f.ints[i * c + d];
+        else
+          f.real[o * c + d] = f.real[i * c + d];
+      }
+      ++o;
+    }
+    if (f.integer)
+      f.ints.resize(n * c);
+    else
+      f.real.resize(n * c);
+  }
+  b.count = n;
+}
+
+Body fluid_like(const std::string& name, const std::vector<Vec3>& p, const std::vector<int>& open,
+                double dp, double rho, int flag) {
+  Body b;
+  b.name = name;
+  b.kind = "fluid";
+  b.count = p.size();
+  b.fields.reserve(16);  // add() returns references into this vector
+  auto& pos = b.add("position", 3, "m");
+  b.add("velocity", 3, "m/s");
+  auto& vol = b.add("volume", 1, "m^3");
+  auto& mass = b.add("mass", 1, "kg");
+  auto& den = b.add("density", 1, "kg/m^3");
+  Field* oid = open.empty() ? nullptr : &b.add("opening_id", 1, "1", true);
+  Field* flg = flag ? &b.add("flags", 1, "1", true) : nullptr;
+  const double v = dp * dp * dp;
+  for (size_t i = 0; i < p.size(); ++i) {
+    for (int d = 0; d < 3; ++d) pos.real[3 * i + d] = p[i][d];
+    vol.real[i] = v;
+    mass.real[i] = rho * v;
+    den.real[i] = rho;
+    if (oid) oid->ints[i] = open[i];
+    if (flg) flg->ints[i] = flag;
+  }
+  b.attributes["density"] = rho;
+  b.attributes["material"] = "blood";
+  return b;
+}
+
+}  // namespace
+
+size_t remove_near(Body& body, const std::vector<Vec3>& points, double distance) {
+  if (points.empty() || body.count == 0) return 0;
+  CellList cl(points, distance);
+  const auto pos = body_positions(body);
+  std::vector<bool> keep(body.count, true);
+  size_t removed = 0;
+  for (size_t i = 0; i < body.count; ++i)
+    if (cl.nearest_distance(pos[i]) < distance) {
+      keep[i] = false;
+      ++removed;
+    }
+  if (removed) filter_body(body, keep);
+  return removed;
+}
+
+std::vector<Vec3> fluid_lattice(const SurfaceIndex& lumen, double dp) {
+  const auto& pts = lumen.mesh().points;
+  Vec3 lo = pts.front(), hi = pts.front();
+  for (const auto& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  // Cell-centred lattice on the bounding box: each point represents a dp^3 cube.
+  const Vec3 o = lo + Vec3::Constant(0.5 * dp);
+  const long nx = long(std::ceil((hi.x() - lo.x()) / dp)), ny = long(std::ceil((hi.y() - lo.y()) / dp)),
+             nz = long(std::ceil((hi.z() - lo.z()) / dp));
+  std::vector<std::vector<Vec3>> lines(size_t(ny) * nz);
+  std::vector<char> odd(lines.size(), 0);
+  // A tiny sideways shift keeps scan lines off mesh edges and vertices that sit on the lattice.
+  const Vec3 jitter(0, 1.234567e-7 * dp, 2.345678e-7 * dp);
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long l = 0; l < long(lines.size()); ++l) {
+    const long j = l / nz, k = l % nz;
+    const Vec3 start(o.x(), o.y() + j * dp, o.z() + k * dp);
+    const std::vector<double> t = lumen.line_crossings(start + jitter, Vec3::UnitX());
+    if (t.size() % 2) {
+      odd[l] = 1;
+      continue;
+    }
+    auto& out = lines[l];
+    for (size_t q = 0; q + 1 < t.size(); q += 2) {
+      const long i0 = std::max(0L, long(std::ceil(t[q] / dp))), i1 = std::min(nx - 1, long(std::floor(t[q + 1] / dp)));
+      for (long i = i0; i <= i1; ++i) out.emplace_back(start.x() + i * dp, start.y(), start.z());
+    }
+  }
+  // Lines that graze the surface (odd crossing count): point-by-point inside test.
+  for (long l = 0; l < long(lines.size()); ++l) {
+    if (!odd[l]) continue;
+    const long j = l / nz, k = l % nz;
+    for (long i = 0; i < nx; ++i) {
+      const Vec3 p(o.x() + i * dp, o.y() + j * dp, o.z() + k * dp);
+      if (lumen.inside(p)) lines[l].push_back(p);
+    }
+  }
+  std::vector<Vec3> out;
+  size_t n = 0;
+  for (const auto& l : lines) n += l.size();
+  out.reserve(n);
+  for (const auto& l : lines) out.insert(out.end(), l.begin(), l.end());
+  return out;
+}
+
+LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& openings,
+                           const LumenOptions& opt) {
+  const double dp = opt.spacing;
+  SurfaceIndex S(mesh);
+  VSPH_CHECK(S.closed(), mesh.name << ": the lumen surface is not closed ("
+                                   << S.border_loops().size() << " open borders)");
+  LumenParticles L;
+  const double vol = S.volume();
+  const double orient = vol < 0 ? -1.0 : 1.0;  // make normals point out of the lumen
+  L.lumen_volume = std::abs(vol);
+  L.wall_layers = opt.wall_layers > 0 ? opt.wall_layers : int(std::ceil(2 * opt.h / dp - 1e-9));
+  VSPH_CHECK(L.wall_layers * dp >= 2 * opt.h * (1 - 1e-9),
+             "particles.aorta.wall_layers: " << L.wall_layers << " layers of " << dp * 1e3
+                                             << " mm are thinner than 2h = " << 2 * opt.h * 1e3
+                                             << " mm");
+  VSPH_CHECK(opt.buffer_layers * dp >= 2 * opt.h * (1 - 1e-9),
+             "particles.aorta.buffer_layers: " << opt.buffer_layers << " layers of " << dp * 1e3
+                                               << " mm are thinner than 2h = " << 2 * opt.h * 1e3
+                                               << " mm");
+  VSPH_CHECK(!openings.empty(), "landmarks.json: openings: the lumen needs at least one opening");
+
+  // Each opening: enough particles across, and a plane that really cuts the lumen.
+  for (size_t o = 0; o < openings.size(); ++o) {
+    const Opening& op = openings[o];
+    const std::string w = "landmarks.json: openings[" + std::to_string(o) + "] '" + op.name + "'";
+    VSPH_CHECK(op.diameter / dp >= opt.min_across,
+               w << ": spacing " << dp * 1e3 << " mm too coarse: " << op.diameter / dp
+                 << " particles across its " << op.diameter * 1e3 << " mm diameter, minimum "
+                 << opt.min_across << " (particles.min_particles_across)");
+    const double dc = S.closest(op.centre).distance;
+    VSPH_CHECK(dc <= std::max(dp, 0.1 * op.diameter),
+               w << ": plane does not cut " << mesh.name << " (centre " << dc * 1e3
+                 << " mm from the surface)");
+    VSPH_CHECK(S.inside(op.centre - op.normal * dp) && !S.inside(op.centre + op.normal * dp),
+               w << ": plane does not cut " << mesh.name
+                 << " (normal does not point out of the lumen at the centre)");
+  }
+
+  // Cap triangles (the flat discs closing each opening) carry no wall particles.
+  std::vector<bool> wall_face(mesh.tris.size(), true);
+  std::vector<size_t> cap_count(openings.size(), 0);
+  for (size_t f = 0; f < mesh.tris.size(); ++f) {
+    const Vec3 c = (mesh.points[mesh.tris[f][0]] + mesh.points[mesh.tris[f][1]] +
+                    mesh.points[mesh.tris[f][2]]) / 3.0;
+    const Vec3 n = S.face_normal(int(f));
+    for (size_t o = 0; o < openings.size(); ++o) {
+      const Opening& op = openings[o];
+      const Vec3 r = c - op.centre;
+      const double off = r.dot(op.normal);
+      if (std::abs(off) < std::max(0.25 * dp, 1e-3 * op.diameter) &&
+          std::abs(n.dot(op.normal)) > 0.95 && (r - off * op.normal).norm() < 0.75 * op.diameter) {
+        wall_face[f] = false;
+        ++cap_count[o];
+        break;
+      }
+    }
+  }
+  for (size_t o = 0; o < openings.size(); ++o)
+    VSPH_CHECK(cap_count[o] > 0, "landmarks.json: openings[" << o << "] '" << openings[o].name
+                                 << "': plane does not cut " << mesh.name
+                                 << " (no flat cap triangles in the opening plane)");
+  for (bool w : wall_face) L.cap_faces += !w;
+  L.lumen_area = masked_area(S, &wall_face);
+
+  // Fluid lattice and buffers.
+  const std::vector<Vec3> lattice = fluid_lattice(S, dp);
+  std::vector<Vec3> fl, inb, outb;
+  std::vector<int> in_id, out_id;
+  const double depth = opt.buffer_layers * dp;
+  for (const Vec3& p : lattice) {
+    int which = -1;
+    for (size_t o = 0; o < openings.size() && which < 0; ++o) {
+      const Opening& op = openings[o];
+      const Vec3 r = p - op.centre;
+      const double d = -r.dot(op.normal);  // depth into the lumen
+      if (d >= 0 && d < depth && (r + d * op.normal).norm() < 0.5 * op.diameter + 2 * opt.h)
+        which = int(o);
+    }
+    if (which < 0) {
+      fl.push_back(p);
+    } else if (openings[which].kind == "inlet") {
+      inb.push_back(p);
+      in_id.push_back(which);
+    } else {
+      outb.push_back(p);
+      out_id.push_back(which);
+    }
+  }
+  L.fluid = fluid_like("fluid", fl, {}, dp, opt.fluid_density, 0);
+  L.inlet_buffer = fluid_like("inlet_buffer", inb, in_id, dp, opt.fluid_density, kFlagInletBuffer);
+  L.outlet_buffer =
+      fluid_like("outlet_buffer", outb, out_id, dp, opt.fluid_density, kFlagOutletBuffer);
+  L.inlet_buffer.attributes["depth"] = depth;
+  L.outlet_buffer.attributes["depth"] = depth;
+
+  // Wall: a regular distribution on the lumen surface, offset outwards layer by layer.
+  // The wall surface alone (caps removed), so that normals at the opening rims stay those of
+  // the vessel wall instead of tilting towards the cap.
+  const TriMesh wall_mesh = submesh(mesh, wall_face);
+  SurfaceIndex W(wall_mesh);
+  SamplerOptions so;
+  so.spacing = dp;
+  so.iterations = opt.wall_iterations;
+  so.samples_per_spacing = 2;
+  const SurfaceSamples ss = sample_surface(W, so);
+  const size_t ns = ss.points.size();
+  std::vector<Vec3> wp(ns * L.wall_layers), wn(ns * L.wall_layers);
+  std::vector<char> ok(ns * L.wall_layers, 0);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (long s = 0; s < long(ns); ++s) {
+    const SurfaceHit h = W.closest(ss.points[s]);
+    const Vec3 n = orient * W.normal_at(h);
+    for (int k = 0; k < L.wall_layers; ++k) {
+      const double off = (k + 0.5) * dp;
+      const Vec3 w = h.point + n * off;
+      const size_t q = size_t(s) * L.wall_layers + k;
+      wp[q] = w;
+      wn[q] = n;
+      // Offsets that fold back towards another part of the surface, or into the lumen, go.
+      ok[q] = S.closest(w).distance >= 0.9 * off && !S.inside(w);
+    }
+  }
+  // Where offsets converge (concave outer side), thin each layer to at least dp / 2 apart.
+  std::vector<Vec3> kept_p;
+  std::vector<int> kept_layer, kept_region;
+  std::vector<Vec3> kept_n;
+  std::vector<double> kept_v;
+  for (int k = 0; k < L.wall_layers; ++k) {
+    std::vector<Vec3> layer;
+    std::unordered_map<uint64_t, std::vector<uint32_t>> grid;
+    const double r = 0.5 * dp;
+    auto key = [](long x, long y, long z) {
+      return (uint64_t(x + (1 << 20)) << 42) | (uint64_t(y + (1 << 20)) << 21) |
+             uint64_t(z + (1 << 20));
+    };
+    for (size_t s = 0; s < ns; ++s) {
+      const size_t q = s * L.wall_layers + k;
+      if (!ok[q]) continue;
+      const Vec3& p = wp[q];
+      const long cx = long(std::floor(p.x() / r)), cy = long(std::floor(p.y() / r)),
+                 cz = long(std::floor(p.z() / r));
+      bool clear = true;
+      for (long dx = -1; dx <= 1 && clear; ++dx)
+        for (long dy = -1; dy <= 1 && clear; ++dy)
+          for (long dz = -1; dz <= 1 && clear; ++dz) {
+            auto it = grid.find(key(cx + dx, cy + dy, cz + dz));
+            if (it == grid.end()) continue;
+            for (uint32_t j : it->second)
+              if ((layer[j] - p).squaredNorm() < r * r) clear = false;
+          }
+      if (!clear) continue;
+      grid[key(cx, cy, cz)].push_back(uint32_t(layer.size()));
+      layer.push_back(p);
+      kept_p.push_back(p);
+      kept_n.push_back(wn[q]);
+      kept_layer.push_back(k);
+      kept_region.push_back(wall_mesh.cell_region.empty() ? kRegionNone : wall_mesh.cell_region[ss.face[s]]);
+      kept_v.push_back(ss.area[s] * dp);
+    }
+  }
+  Body& w = L.wall;
+  w.name = "wall";
+  w.kind = "boundary";
+  w.count = kept_p.size();
+  w.fields.reserve(16);
+  auto& pos = w.add("position", 3, "m");
+  auto& nor = w.add("normal", 3, "1");
+  auto& lay = w.add("layer", 1, "1", true);
+  auto& reg = w.add("region", 1, "1", true);
+  auto& vv = w.add("volume", 1, "m^3");
+  auto& mm = w.add("mass", 1, "kg");
+  auto& fl2 = w.add("flags", 1, "1", true);
+  for (size_t i = 0; i < kept_p.size(); ++i) {
+    for (int d = 0; d < 3; ++d) {
+      pos.real[3 * i + d] = kept_p[i][d];
+      nor.real[3 * i + d] = kept_n[i][d];
+    }
+    lay.ints[i] = kept_layer[i];
+    reg.ints[i] = kept_region[i];
+    vv.real[i] = kept_v[i];
+    mm.real[i] = opt.fluid_density * kept_v[i];
+    fl2.ints[i] = kFlagFixed;
+  }
+  w.attributes["layers"] = L.wall_layers;
+  w.attributes["normal_convention"] = "unit lumen-surface normal pointing out of the lumen";
+  w.attributes["offsets"] = "layer k lies (k + 1/2) dp outside the lumen surface";
+  w.attributes["density"] = opt.fluid_density;
+  return L;
+}
+
+}  // namespace vsph::pgen

@@ -1,0 +1,27 @@
+#include "valvesph/particle_gen/mesh.hpp"
+
+namespace vsph::pgen {
+
+TriMesh submesh(const TriMesh& m, const std::vector<bool>& keep) {
+  TriMesh out;
+  out.name = m.name;
+  std::vector<int> map(m.points.size(), -1);
+  for (size_t f = 0; f < m.tris.size(); ++f) {
+    if (!keep[f]) continue;
+    std::array<int, 3> t;
+    for (int q = 0; q < 3; ++q) {
+      int& id = map[m.tris[f][q]];
+      if (id < 0) {
+        id = static_cast<int>(out.points.size());
+        out.points.push_back(m.points[m.tris[f][q]]);
+        if (!m.point_thickness.empty()) out.point_thickness.push_back(m.point_thickness[m.tris[f][q]]);
+      }
+      t[q] = id;
+    }
+    out.tris.push_back(t);
+    if (!m.cell_region.empty()) out.cell_region.push_back(m.cell_region[f]);
+  }
+  return out;
+}
+
+}  // namespace vsph::pgen

@@ -1,0 +1,187 @@
+// Fluid, wall and buffer particles in a capped tube; the mechanical valve's mass properties (unit).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "synth.hpp"
+#include "valvesph/core/check.hpp"
+#include "valvesph/particle_gen/cell_list.hpp"
+#include "valvesph/particle_gen/diagnostics.hpp"
+#include "valvesph/particle_gen/geometry.hpp"
+#include "valvesph/particle_gen/lumen.hpp"
+#include "valvesph/particle_gen/mechanical_valve.hpp"
+#include "valvesph/particle_gen/native_aortic.hpp"
+
+using namespace vsph;
+using namespace vsph::pgen;
+using namespace vsph::pgen::test;
+
+namespace {
+
+std::vector<Opening> tube_openings(double R, double L) {
+  const fs::path d = temp_dir("open");
+  std::ofstream(d / "landmarks.json") << tube_landmarks(R, L).dump();
+  auto lm = read_landmarks(d / "landmarks.json");
+  fs::remove_all(d);
+  return lm.openings;
+}
+
+}  // namespace
+
+TEST(Geometry, TubeVolumeInsideAndCrossings) {
+  const TriMesh t = tube(4e-3, 16e-3, 64, 32);
+  SurfaceIndex s(t);
+  ASSERT_TRUE(s.closed());
+  const double poly = 0.5 * 64 * std::sin(2 * M_PI / 64) * 16e-6 * 16e-3;  // polygon prism
+  EXPECT_NEAR(std::abs(s.volume()), poly, 1e-9 * poly);
+  EXPECT_TRUE(s.inside(Vec3(0, 0, 8e-3)));
+  EXPECT_FALSE(s.inside(Vec3(5e-3, 0, 8e-3)));
+  EXPECT_EQ(s.line_crossings(Vec3(-1e-2, 1e-4, 8e-3), Vec3::UnitX()).size(), 2u);
+}
+
+TEST(Lumen, FluidWallBuffersKernelSupportAndVolume) {
+  const double R = 4e-3, L = 16e-3, dp = 0.4e-3, h = 1.4 * dp;
+  const TriMesh t = tube(R, L, 64, 32);
+  LumenOptions o;
+  o.spacing = dp;
+  o.h = h;
+  LumenParticles lp = build_lumen(t, tube_openings(R, L), o);
+  SurfaceIndex s(t);
+  const auto fl = body_positions(lp.fluid), wl = body_positions(lp.wall);
+  const auto ib = body_positions(lp.inlet_buffer), ob = body_positions(lp.outlet_buffer);
+  ASSERT_GT(fl.size(), 5000u);
+  // No fluid particle outside the lumen.
+  for (const auto* v : {&fl, &ib, &ob})
+    for (const auto& p : *v) ASSERT_TRUE(s.inside(p)) << p.transpose();
+  // None closer than half a spacing to a wall particle.
+  EXPECT_GE(smallest_distance(fl, wl, 2 * dp), 0.5 * dp);
+  // Wall: enough layers for 2h, each following the surface at (k + 1/2) dp.
+  EXPECT_GE(lp.wall_layers * dp, 2 * h);
+  const auto& lay = lp.wall.at("layer").ints;
+  for (size_t i = 0; i < wl.size(); ++i)
+    EXPECT_NEAR(s.closest(wl[i]).distance, (lay[i] + 0.5) * dp, 0.02 * dp) << i;
+  // Buffers: the first 5 dp (>= 2h) inside each opening, tagged with the opening.
+  for (const auto& p : ib) EXPECT_LT(p.z(), 5 * dp);
+  for (const auto& p : ob) EXPECT_GT(p.z(), L - 5 * dp);
+  for (const auto& p : fl) EXPECT_TRUE(p.z() > 5 * dp - 1e-12 && p.z() < L - 5 * dp + 1e-12);
+  for (int id : lp.inlet_buffer.at("opening_id").ints) EXPECT_EQ(id, 0);
+  for (int id : lp.outlet_buffer.at("opening_id").ints) EXPECT_EQ(id, 1);
+  // Fluid volume (fluid + buffers) against the lumen volume: within 2 % (issue 4).
+  const double vf = double(fl.size() + ib.size() + ob.size()) * dp * dp * dp;
+  EXPECT_NEAR(vf / lp.lumen_volume, 1.0, 0.02);
+  // Full kernel support next to the wall: Shepard sum within 5 % of 1 (Wendland C2, h = 1.4dp).
+  std::vector<Vec3> all;
+  std::vector<double> vol;
+  for (const Body* b : {&lp.fluid, &lp.inlet_buffer, &lp.outlet_buffer, &lp.wall}) {
+    const auto p = body_positions(*b);
+    all.insert(all.end(), p.begin(), p.end());
+    vol.insert(vol.end(), b->at("volume").real.begin(), b->at("volume").real.end());
+  }
+  CellList wcl(wl, 2 * h);
+  std::vector<Vec3> near;
+  for (const auto& p : fl)
+    if (wcl.nearest_distance(p) < 2 * h) near.push_back(p);
+  ASSERT_GT(near.size(), 1000u);
+  const KernelSums k = summarise(kernel_sums(near, all, vol, h));
+  EXPECT_GT(k.min, 0.95);
+  EXPECT_LT(k.max, 1.05);
+}
+
+TEST(Lumen, OpeningPlaneThatMissesTheLumenIsAnError) {
+  const double R = 4e-3, L = 16e-3;
+  auto op = tube_openings(R, L);
+  op[1].centre.z() += 5e-3;
+  LumenOptions o;
+  o.spacing = 0.5e-3;
+  o.h = 0.7e-3;
+  try {
+    build_lumen(tube(R, L, 48, 24), op, o);
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'outlet'"), std::string::npos) << m;
+    EXPECT_NE(m.find("plane does not cut"), std::string::npos) << m;
+  }
+  o.spacing = 3e-3;
+  o.h = 4.2e-3;
+  EXPECT_THROW(build_lumen(tube(R, L, 48, 24), tube_openings(R, L), o), Error);
+}
+
+namespace {
+// Integrals over the circular segment y >= g of the disc of radius R.
+double seg_area(double R, double g) { return R * R * std::acos(g / R) - g * std::sqrt(R * R - g * g); }
+double seg_y(double R, double g) { return 2.0 / 3.0 * std::pow(R * R - g * g, 1.5); }
+double seg_x2(double R, double g) {
+  auto F = [R](double y) {
+    return y * (5 * R * R - 2 * y * y) * std::sqrt(std::max(0.0, R * R - y * y)) / 8 +
+           3 * std::pow(R, 4) / 8 * std::asin(y / R);
+  };
+  return 2.0 / 3.0 * (F(R) - F(g));
+}
+double seg_y2(double R, double g) {
+  auto G = [R](double y) {
+    return y * (2 * y * y - R * R) * std::sqrt(std::max(0.0, R * R - y * y)) / 8 +
+           std::pow(R, 4) / 8 * std::asin(y / R);
+  };
+  return 2 * (G(R) - G(g));
+}
+}  // namespace
+
+TEST(MechanicalValve, MassCentreAndInertiaAgainstTheParametricShape) {
+  MechanicalValveOptions o;
+  o.spacing = 0.2e-3;
+  const MechanicalValve mv = build_mechanical_valve(o);
+  ASSERT_EQ(mv.parts.size(), 3u);
+  const double rho = o.density, Ro = o.diameter / 2, Ri = Ro - o.housing_thickness;
+  const double H = o.housing_height;
+  // Housing ring: m = rho pi (Ro^2 - Ri^2) H; Izz = m (Ro^2 + Ri^2) / 2;
+  // Ixx = m (3 (Ro^2 + Ri^2) + H^2) / 12.
+  const double mh = rho * M_PI * (Ro * Ro - Ri * Ri) * H;
+  const RigidPart& hp = mv.parts[0];
+  EXPECT_NEAR(hp.mass, mh, 0.005 * mh);
+  EXPECT_NEAR(hp.inertia(2, 2), mh * (Ro * Ro + Ri * Ri) / 2, 0.01 * mh * Ro * Ro);
+  EXPECT_NEAR(hp.inertia(0, 0), mh * (3 * (Ro * Ro + Ri * Ri) + H * H) / 12, 0.01 * mh * Ro * Ro);
+  EXPECT_LT(hp.com.norm(), 1e-9);
+  // Leaflet 1: a plate whose projection at the closed angle is the segment y >= g of radius Rl.
+  const double Rl = Ri - o.clearance, g = o.clearance / 2, yh = o.hinge_offset * Ri;
+  const double c = std::cos(o.closed_angle), th = o.closed_angle, tau = o.leaflet_thickness;
+  const double As = seg_area(Rl, g), ybar = seg_y(Rl, g) / As;
+  const double M = rho * tau * As / c;
+  const RigidPart& lp = mv.parts[1];
+  EXPECT_NEAR(lp.mass, M, 0.015 * M);
+  const Vec3 ex = Vec3::UnitX(), ey = Vec3::UnitY(), ez = Vec3::UnitZ();
+  const Vec3 d = -std::cos(th) * ey + std::sin(th) * ez, m = ex.cross(d);
+  const Vec3 com = yh * ey + (yh - ybar) / c * d;
+  EXPECT_LT((lp.com - com).norm(), 0.1e-3);
+  const double sig = rho * tau;
+  const double ix2 = seg_x2(Rl, g) / c, iu2 = (seg_y2(Rl, g) - ybar * ybar * As) / (c * c * c);
+  Eigen::Matrix3d Rm;
+  Rm << ex, d, m;
+  const Eigen::Vector3d diag(sig * iu2 + M * tau * tau / 12, sig * ix2 + M * tau * tau / 12,
+                             sig * (ix2 + iu2));
+  const Eigen::Matrix3d I = Rm * diag.asDiagonal() * Rm.transpose();
+  const double scale = I.norm();
+  for (int r = 0; r < 3; ++r)
+    for (int q = 0; q < 3; ++q) EXPECT_NEAR(lp.inertia(r, q), I(r, q), 0.03 * scale) << r << q;
+  // Leaflet 2 mirrors leaflet 1: same mass, hinge axes opposite (positive rotation opens both).
+  EXPECT_NEAR(mv.parts[2].mass, lp.mass, 1e-12 * M);
+  EXPECT_NEAR(mv.parts[2].hinge_axis.dot(lp.hinge_axis), -1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(mv.body.attributes["angle_closed_deg"].get<double>(), 30.0);
+  EXPECT_DOUBLE_EQ(mv.body.attributes["angle_open_deg"].get<double>(), 85.0);
+}
+
+TEST(NativeAortic, ThinSheetMidSurfaceAndThickness) {
+  const TriMesh sheet = thin_sheet(10e-3, 8e-3, 0.5e-3, 20);
+  const TriMesh mid = sheet_mid_surface(sheet);
+  ASSERT_FALSE(mid.tris.empty());
+  double area = 0;
+  for (const auto& t : mid.tris)
+    area += 0.5 * (mid.points[t[1]] - mid.points[t[0]]).cross(mid.points[t[2]] - mid.points[t[0]]).norm();
+  EXPECT_NEAR(area, 80e-6, 1e-9);
+  for (size_t v = 0; v < mid.points.size(); ++v) {
+    EXPECT_NEAR(mid.points[v].y(), 0.0, 1e-9);
+    EXPECT_NEAR(mid.point_thickness[v], 0.5e-3, 1e-9);
+  }
+}

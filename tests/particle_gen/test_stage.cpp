@@ -1,0 +1,139 @@
+// valvesph-particles end to end on synthetic segmentations, the shared aortic leaflets and,
+// when the segmentation stage is built, the phantoms (integration).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <set>
+
+#include "synth.hpp"
+#include "valvesph/core/manifest.hpp"
+#include "valvesph/core/particles.hpp"
+
+using namespace vsph;
+using namespace vsph::pgen;
+using namespace vsph::pgen::test;
+
+namespace {
+
+const fs::path kBin = VALVESPH_BIN_DIR;
+
+int run(const fs::path& kase, const fs::path& in, const fs::path& out, const fs::path& log) {
+  const std::string cmd = (kBin / "valvesph-particles").string() + " --case " + kase.string() +
+                          " --in " + in.string() + " --out " + out.string() +
+                          " --force --threads 2 > " + log.string() + " 2>&1";
+  return std::system(cmd.c_str());
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+fs::path mitral_seg(const fs::path& root, bool tips = true) {
+  MitralGeometry g;
+  const fs::path seg = root / (tips ? "seg" : "seg_notips");
+  write_segmentation(seg,
+                     {mitral_leaflet(g, g.a0, g.a1, kRegionA1, "anterior_leaflet"),
+                      mitral_leaflet(g, g.p0, g.p1, kRegionP1, "posterior_leaflet")},
+                     mitral_landmarks(g, tips));
+  return seg;
+}
+
+void expect_same_sets(const ParticleSet& a, const ParticleSet& b) {
+  ASSERT_EQ(a.bodies.size(), b.bodies.size());
+  for (const Body& x : a.bodies) {
+    const Body& y = b.body(x.name);
+    ASSERT_EQ(x.count, y.count) << x.name;
+    for (const Field& f : x.fields) {
+      const Field& g = y.at(f.name);
+      EXPECT_EQ(f.real, g.real) << x.name << "/" << f.name;
+      EXPECT_EQ(f.ints, g.ints) << x.name << "/" << f.name;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(ParticlesStage, MitralRunIsCompleteAndDeterministic) {
+  const fs::path root = temp_dir("stage_mitral");
+  const fs::path seg = mitral_seg(root);
+  const fs::path kase = write_case(root, "mitral_structural",
+                                   {{"spacing_mm", 0.7}, {"chordae", {{"particles", true}}}});
+  ASSERT_EQ(run(kase, seg, root / "p1", root / "log1.txt"), 0) << slurp(root / "log1.txt");
+  ASSERT_EQ(run(kase, seg, root / "p2", root / "log2.txt"), 0) << slurp(root / "log2.txt");
+  ASSERT_TRUE(fs::exists(root / "p1" / "particles.xdmf"));
+  const ParticleSet a = read_particles_file(root / "p1" / "particles.h5");
+  const ParticleSet b = read_particles_file(root / "p2" / "particles.h5");
+  expect_same_sets(a, b);
+  EXPECT_TRUE(a.has("leaflets") && a.has("chordae") && a.has("chordae_particles"));
+  const auto m = Manifest::read(root / "p1");
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->summary["counts"]["chordae"], 156);
+  EXPECT_EQ(m->summary["leaflets_per_layer"].size(), 3u);
+  EXPECT_TRUE(m->summary.contains("smallest_distance_all_bodies_mm"));
+  fs::remove_all(root);
+}
+
+TEST(ParticlesStage, BadInputsFailWithOneLineAndNoOutput) {
+  const fs::path root = temp_dir("stage_bad");
+  const fs::path seg = mitral_seg(root, false);
+  const fs::path kase = write_case(root, "mitral_structural", {{"spacing_mm", 0.7}});
+  EXPECT_NE(run(kase, seg, root / "out", root / "log.txt"), 0);
+  const std::string log = slurp(root / "log.txt");
+  EXPECT_NE(log.find("papillary_tips.anterolateral"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(root / "out" / "particles.h5"));
+  // Spacing too coarse for the leaflets.
+  const fs::path seg2 = mitral_seg(root);
+  const fs::path k2 = write_case(root / "c2", "mitral_structural", {{"spacing_mm", 5.0}});
+  EXPECT_NE(run(k2, seg2, root / "out2", root / "log2.txt"), 0);
+  EXPECT_NE(slurp(root / "log2.txt").find("too coarse"), std::string::npos) << slurp(root / "log2.txt");
+  EXPECT_FALSE(fs::exists(root / "out2" / "particles.h5"));
+  fs::remove_all(root);
+}
+
+TEST(ParticlesStage, TubeWithMechanicalValve) {
+  const fs::path root = temp_dir("stage_mech");
+  const fs::path seg = root / "seg";
+  write_segmentation(seg, {tube(12.5e-3, 40e-3, 96, 40)}, tube_landmarks(12.5e-3, 40e-3));
+  const fs::path kase = write_case(root, "aortic_fsi",
+                                   {{"spacing_mm", 0.8}, {"aortic_valve", {{"kind", "mechanical"}}}});
+  ASSERT_EQ(run(kase, seg, root / "p", root / "log.txt"), 0) << slurp(root / "log.txt");
+  const ParticleSet s = read_particles_file(root / "p" / "particles.h5");
+  ASSERT_TRUE(s.has("mechanical_valve"));
+  const auto& parts = s.body("mechanical_valve").attributes["parts"];
+  ASSERT_EQ(parts.size(), 3u);
+  EXPECT_TRUE(parts[1].contains("hinge_axis"));
+  const auto m = Manifest::read(root / "p");
+  EXPECT_GT(m->summary["aorta"]["fluid_removed_by_valve"].get<int>(), 0);
+  fs::remove_all(root);
+}
+
+TEST(ParticlesStage, SharedNativeAorticLeafletsInATube) {
+  const fs::path av = fs::path(VALVESPH_SHARED_DIR) / "data" / "aortic_valve";
+  if (!fs::exists(av / "simplified_av_leaflet_1_0_5mm.stl"))
+    GTEST_SKIP() << "shared data not found at " << av << " (needs ../shared/data)";
+  const fs::path root = temp_dir("stage_native");
+  const fs::path seg = root / "seg";
+  write_segmentation(seg, {tube(13e-3, 40e-3, 96, 40)}, tube_landmarks(13e-3, 40e-3));
+  json surfaces = json::array();
+  for (int k = 1; k <= 3; ++k)
+    surfaces.push_back({{"path", (av / ("simplified_av_leaflet_" + std::to_string(k) + "_0_5mm.stl")).string()}});
+  const fs::path kase = write_case(
+      root, "aortic_fsi",
+      {{"spacing_mm", 0.5},
+       {"aortic_valve", {{"kind", "native"}, {"native", {{"surfaces", surfaces}}}}}});
+  ASSERT_EQ(run(kase, seg, root / "p", root / "log.txt"), 0) << slurp(root / "log.txt");
+  const ParticleSet s = read_particles_file(root / "p" / "particles.h5");
+  const Body& b = s.body("leaflets");
+  std::set<int> ids(b.at("leaflet_id").ints.begin(), b.at("leaflet_id").ints.end());
+  EXPECT_EQ(ids.size(), 3u);
+  const auto m = Manifest::read(root / "p");
+  // Each cusp: represented volume = mid-surface area x measured 0.5 mm thickness.
+  for (const auto& [name, v] : m->summary["aorta"]["aortic_leaflets"].items()) {
+    const double a = v["represented_area_mm2"], vol = v["volume_mm3"];
+    EXPECT_NEAR(vol, 0.5 * a, 0.02 * 0.5 * a) << name;
+    EXPECT_GT(a, 50.0) << name;
+  }
+  fs::remove_all(root);
+}
