@@ -47,8 +47,14 @@ std::vector<PlaneSeries> all_planes(const Run& run) {
     p.role = "opening";
     out.push_back(p);
   }
-  for (size_t i = 0; i < run.settings.planes.size(); ++i)
+  const size_t n_openings = out.size();
+  for (size_t i = 0; i < run.settings.planes.size(); ++i) {
+    for (size_t o = 0; o < n_openings; ++o)
+      VSPH_CHECK(out[o].plane.name != run.settings.planes[i].name,
+                 "metrics.planes[" << i << "].name: '" << run.settings.planes[i].name
+                                   << "' is also the name of an opening");
     out.push_back({run.settings.planes[i], run.settings.plane_roles[i], {}, {}, {}, {}});
+  }
   return out;
 }
 

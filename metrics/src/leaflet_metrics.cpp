@@ -411,6 +411,23 @@ void coaptation_metrics(Run& run) {
     p.contact_distance = run.settings.contact_distance.value_or(
         run.geometry.contact_distance > 0 ? run.geometry.contact_distance : spacing);
     CoaptationResult r = coaptation(s, axis, centre, p);
+    // Curve: anterior contact area at every saved step (coaptation over the cycle).
+    int layers = 1;
+    for (size_t i = 0; i < b.count; ++i)
+      if (s.leaflet[i] == 0) layers = std::max(layers, s.layer[i] + 1);
+    for (size_t j = 0; j < run.data.steps(); ++j) {
+      ParticleSet sj = run.data.step(j, {"leaflet_id", "volume", "contact", "contact_pressure"});
+      const Body& bj = sj.body("leaflets");
+      std::vector<int> lj = ints_or_zero(bj, "leaflet_id"), cj = ints_or_zero(bj, "contact");
+      std::vector<double> vj = reals(bj.at("volume"));
+      double area = 0;
+      for (size_t i = 0; i < bj.count; ++i) {
+        bool in = has_p ? bj.at("contact_pressure").real[i] >= run.settings.contact_threshold
+                        : cj[i] != 0;
+        if (in && lj[i] == 0) area += vj[i] / (layers * spacing);
+      }
+      run.curves.set("contact_area", "mm^2", j, area * 1e6);
+    }
     std::vector<Metric> out{
         at(expected[0], r.contact_area * 1e6, t), at(expected[1], r.coapted_length * 1e3, t),
         at(expected[2], r.height * 1e3, t), at(expected[3], r.uncoapted_length * 1e3, t),

@@ -2,6 +2,7 @@
 // missing metric is listed as not_computed with its reason, the others are still computed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -28,6 +29,7 @@ int run_metrics_stage(const fs::path& case_file, const fs::path& in, const fs::p
 
 struct Sheet {
   json j;
+  fs::path dir;  // the metrics output folder
   const json& get(const std::string& name) const {
     for (const json& m : j["metrics"])
       if (m["name"] == name) return m;
@@ -54,6 +56,7 @@ Sheet run_case(const std::string& name, const std::string& case_json, const fs::
   int rc = run_metrics_stage(d / "case.json", solver, d / "metrics");
   EXPECT_EQ(rc, expect_rc);
   Sheet s;
+  s.dir = d / "metrics";
   if (rc == 0)
     s.j = vsph::read_json_file((d / "metrics" / "metrics.json").string());
   else
@@ -97,6 +100,32 @@ TEST(MetricsStage, MitralSyntheticCycle) {
   EXPECT_NEAR(s.value("coaptation_area"), 42 * 0.25, 1e-9);
   EXPECT_NEAR(s.value("coaptation_height"), 0.5, 1e-9);  // flat contact: one particle size
   EXPECT_NEAR(s.value("max_contact_pressure"), 80.0, 1e-9);
+  // The contact-area curve: 10.5 mm^2 while closed (0.24 .. 0.56 s), 0 while open.
+  std::ifstream curves(s.dir / "curves.csv");
+  std::string header, row;
+  std::getline(curves, header);
+  ASSERT_NE(header.find("contact_area [mm^2]"), std::string::npos);
+  std::vector<std::string> cols;
+  for (size_t p = 0, q; p <= header.size(); p = q + 1) {
+    q = header.find(',', p);
+    if (q == std::string::npos) q = header.size();
+    cols.push_back(header.substr(p, q - p));
+  }
+  size_t c = std::find(cols.begin(), cols.end(), "contact_area [mm^2]") - cols.begin();
+  std::vector<double> area;
+  while (std::getline(curves, row)) {
+    std::vector<std::string> cells;
+    for (size_t p = 0, q; p <= row.size(); p = q + 1) {
+      q = row.find(',', p);
+      if (q == std::string::npos) q = row.size();
+      cells.push_back(row.substr(p, q - p));
+    }
+    area.push_back(std::stod(cells.at(c)));
+  }
+  ASSERT_EQ(area.size(), 11u);
+  EXPECT_NEAR(area[2], 0.0, 1e-12);  // t = 0.16 s, open
+  EXPECT_NEAR(area[5], 10.5, 1e-9);  // t = 0.40 s, closed
+  EXPECT_NEAR(area[8], 0.0, 1e-12);  // t = 0.64 s, open
   // Free edges y = +-1 mm from x = -11.5 to 11.5 mm; coapted within 1 mm of contact
   // (|x| <= 6 mm) plus half of each end segment: 12.5 mm; the rest 10.5 mm.
   EXPECT_NEAR(s.value("coaptation_length"), 12.5, 1e-9);
@@ -222,6 +251,10 @@ TEST(MetricsStage, BadInputsLeaveOtherMetricsComputed) {
                solver);
   EXPECT_NE(s.reason("flow_rate_peak_far").find("plane far cuts no fluid"), std::string::npos);
   EXPECT_NEAR(s.value("pressure_drop_peak"), 2.0e4 * 8e-3 / vsph::units::kMmHg, 1e-9);
+  // A declared plane named like an opening is a case error: the stage fails, no output.
+  run_case("dup_plane", aortic_case("", R"(, {"name": "inlet", "centre": [0, 0, 2],
+      "normal": [0, 0, 1], "radius": 4})"),
+           solver, 1);
   // Results without the wall shear field.
   fs::path nowss = synth::fresh_dir("aortic_nowss_solver");
   synth::Aortic a;
