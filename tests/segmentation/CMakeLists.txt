@@ -7,3 +7,5 @@ valvesph_add_test(NAME test_segment_real_cases LABEL integration SOURCES test_se
                   LIBS valvesph_segmentation TIMEOUT 120)
 valvesph_add_test(NAME test_segment_bad_input LABEL integration SOURCES test_segment_bad_input.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
+valvesph_add_test(NAME test_seg_geometry LABEL unit SOURCES test_seg_geometry.cpp
+                  LIBS valvesph_segmentation)

@@ -1,0 +1,174 @@
+// Unit checks of the segmentation geometry on small shapes with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/phantom/phantoms.hpp"
+#include "valvesph/segmentation/curve.hpp"
+#include "valvesph/segmentation/mesh.hpp"
+#include "valvesph/segmentation/papillary.hpp"
+
+using namespace vsph::seg;
+using vsph::json;
+constexpr double kPi = std::numbers::pi;
+
+namespace {
+
+// Closed, outward-oriented box [0,a]x[0,b]x[0,c], each face split in n x n squares.
+TriMesh box(double a, double b, double c, int n) {
+  TriMesh m;
+  auto face = [&](Vector3d o, Vector3d u, Vector3d v) {
+    int base = static_cast<int>(m.points.size());
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) m.points.push_back(o + u * (double(i) / n) + v * (double(j) / n));
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        int p = base + i + (n + 1) * j;
+        m.tris.push_back({p, p + 1, p + n + 2});
+        m.tris.push_back({p, p + n + 2, p + n + 1});
+      }
+  };
+  Vector3d X(a, 0, 0), Y(0, b, 0), Z(0, 0, c), O = Vector3d::Zero();
+  face(O, Y, X);
+  face(Z, X, Y);
+  face(O, X, Z);
+  face(Y, Z, X);
+  face(O, Z, Y);
+  face(X, Y, Z);
+  // Merge the duplicated edge points so the box is one closed surface.
+  std::vector<int> id(m.points.size());
+  std::vector<Vector3d> uniq;
+  for (size_t i = 0; i < m.points.size(); ++i) {
+    int found = -1;
+    for (size_t k = 0; k < uniq.size() && found < 0; ++k)
+      if ((uniq[k] - m.points[i]).norm() < 1e-9) found = static_cast<int>(k);
+    if (found < 0) found = static_cast<int>(uniq.size()), uniq.push_back(m.points[i]);
+    id[i] = found;
+  }
+  for (auto& t : m.tris)
+    for (int& v : t) v = id[v];
+  m.points = uniq;
+  return m;
+}
+
+}  // namespace
+
+TEST(SegGeometry, BoxVolumeAreaClosedness) {
+  TriMesh m = box(2, 3, 4, 3);
+  EXPECT_TRUE(is_closed(m));
+  EXPECT_NEAR(signed_volume(m), 24.0, 1e-9);
+  EXPECT_NEAR(surface_area(m), 2 * (6 + 8 + 12), 1e-9);
+  // Voxel count at h = 0.05: exact up to the samples on the faces (none: offsets of h/2).
+  EXPECT_NEAR(voxelised_volume(m, 0.05), 24.0, 0.05 * 24);
+  InsideTest t(m);
+  EXPECT_TRUE(t.inside({1, 1.5, 2}));
+  EXPECT_FALSE(t.inside({1, 1.5, 4.5}));
+  EXPECT_FALSE(t.inside({-0.1, 1.5, 2}));
+  auto d = distances_to_mesh(m, {Vector3d(1, 1.5, 9), Vector3d(1, 1.5, 2), Vector3d(5, 6, 4)});
+  EXPECT_NEAR(d[0], 5.0, 1e-9);
+  EXPECT_NEAR(d[1], 1.0, 1e-9);
+  EXPECT_NEAR(d[2], std::sqrt(18.0), 1e-9);  // to the edge point (2,3,4)
+}
+
+TEST(SegGeometry, OpenMeshLoopsAndCaps) {
+  TriMesh m = box(2, 2, 2, 2);
+  // Remove the two top-face triangles of one square: one boundary loop of 4 edges.
+  std::vector<std::array<int, 3>> kept;
+  for (auto& t : m.tris) {
+    Vector3d c = (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]) / 3.0;
+    if (!(c.z() > 1.99 && c.x() < 1 && c.y() < 1)) kept.push_back(t);
+  }
+  m.tris = kept;
+  EXPECT_FALSE(is_closed(m));
+  EXPECT_EQ(edge_stats(m).boundary, 4u);
+  auto loops = boundary_loops(m);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_EQ(loops[0].size(), 4u);
+  cap_loops(m, loops);
+  EXPECT_TRUE(is_closed(m));
+  EXPECT_NEAR(signed_volume(m), 8.0, 1e-9);  // the cap is planar: volume restored exactly
+}
+
+TEST(SegGeometry, PlaneSectionArea) {
+  TriMesh m = box(2, 3, 4, 4);
+  auto loops = plane_section(m, {0, 0, 1.3}, {0, 0, 1});
+  ASSERT_EQ(loops.size(), 1u);
+  Vector3d c;
+  EXPECT_NEAR(loop_area(loops[0], {0, 0, 1}, &c), 6.0, 1e-9);
+  EXPECT_NEAR((c - Vector3d(1, 1.5, 1.3)).norm(), 0, 1e-9);
+  EXPECT_NEAR(polyline_length(loops[0]), 10.0, 1e-9);
+}
+
+TEST(SegGeometry, FourierCurveOfASaddle) {
+  // Saddle ellipse: a = 20, b = 15, height 6: the fit reproduces it to well under 0.01 mm.
+  std::vector<Vector3d> pts;
+  for (int i = 0; i < 500; ++i) {
+    double t = 2 * kPi * i / 500;
+    pts.emplace_back(20 * std::cos(t), 15 * std::sin(t), -3 * std::cos(2 * t));
+  }
+  PlaneFrame f = fit_plane(pts);
+  EXPECT_NEAR(std::abs(f.normal.z()), 1.0, 1e-9);
+  ClosedCurve c = fit_closed_curve(pts, f, 8);
+  Polyline s = c.sample(360);
+  double worst = 0;
+  for (const auto& p : s.points) {
+    double best = 1e9;
+    for (const auto& q : pts) best = std::min(best, (p - q).norm());
+    worst = std::max(worst, best);
+  }
+  EXPECT_LT(worst, 0.2);  // point spacing of the reference is ~0.25 mm
+  // Ramanujan's perimeter of the ellipse, plus the small saddle contribution.
+  double h = std::pow(20.0 - 15.0, 2) / std::pow(35.0, 2);
+  double per = kPi * 35 * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
+  EXPECT_NEAR(polyline_length(s), per, 0.03 * per);
+}
+
+TEST(SegGeometry, PapillaryRuleReproducesPhantomPlacement) {
+  // The phantom places its tips with the rule's default numbers: the rule must give them back.
+  auto c = vsph::phantom::mitral_schema()->load(json::object(), "p");
+  auto ph = vsph::phantom::make_mitral(c);
+  const json& L = ph.landmarks;
+  auto v = [](const json& j) { return Vector3d(j[0], j[1], j[2]); };
+  PlaneFrame f;
+  f.centre = v(L["annulus_centre"]);
+  f.normal = v(L["valve_axis"]);
+  // The phantom's commissures sit at the annulus plane height of the tips' reference (z = 0).
+  Vector3d al = v(L["commissures"]["anterolateral"]), pm = v(L["commissures"]["posteromedial"]);
+  auto tips = estimate_papillary_tips(f, al, pm, {0, 1, 0}, PapillaryRule{});
+  EXPECT_NEAR((tips[0] - v(L["papillary_tips"]["anterolateral"])).norm(), 0, 1e-9);
+  EXPECT_NEAR((tips[1] - v(L["papillary_tips"]["posteromedial"])).norm(), 0, 1e-9);
+}
+
+TEST(SegGeometry, AnnulusOnlyLandmarksOfASaddle) {
+  // Commissures at +-x low (z = -3, ventricle at -z), posterior side +y bulging more.
+  std::vector<Vector3d> ring;
+  for (int i = 0; i < 400; ++i) {
+    double t = 2 * kPi * i / 400;
+    double b = std::sin(t) > 0 ? 17.0 : 12.0;
+    ring.emplace_back(20 * std::cos(t), b * std::sin(t), 3 * std::cos(2 * t) * -1);
+  }
+  auto L = annulus_only_landmarks(ring);
+  EXPECT_LT(L.axis_frame.normal.z(), -0.99);
+  EXPECT_NEAR(std::abs(L.commissure_a.x()), 20.0, 0.3);
+  EXPECT_NEAR(L.commissure_a.x(), -L.commissure_b.x(), 0.3);
+  EXPECT_GT(L.posterior_dir.y(), 0.99);
+}
+
+TEST(SegGeometry, ClusterTwoAndCsv) {
+  std::vector<Vector3d> pts{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {30, 0, 0}, {31, 1, 0}};
+  auto c = cluster_two(pts);
+  EXPECT_NEAR(std::min(c[0].x(), c[1].x()), 1.0 / 3.0, 1e-9);
+  EXPECT_NEAR(std::max(c[0].x(), c[1].x()), 30.5, 1e-9);
+  auto p = std::filesystem::temp_directory_path() / "vsph_seg_bad.csv";
+  std::ofstream(p) << "x_mm,y_mm,z_mm\n1,2,3\n4,five,6\n";
+  try {
+    read_points_csv(p);
+    ADD_FAILURE() << "bad CSV accepted";
+  } catch (const vsph::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string() + ":3"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(p);
+}
