@@ -3,11 +3,11 @@
 // script in a copy of the page that writes a marker into the DOM), and a screenshot of the
 // page is not blank (pixel variance, PNG read with VTK).
 #include <gtest/gtest.h>
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPointData.h>
-#include <vtkDataArray.h>
 
 #include <cmath>
 #include <fstream>
@@ -30,7 +30,8 @@ std::string browser_cmd(const fs::path& exe, const fs::path& profile) {
   return exe.string() +
          " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
          " --disable-background-networking --disable-component-update --disable-sync"
-         " --user-data-dir=" + profile.string();
+         " --user-data-dir=" +
+         profile.string();
 }
 
 const char* kImageCheck =
@@ -69,10 +70,10 @@ TEST(ReportBrowser, ChromiumLoadsEveryImageAndTheScreenshotIsNotBlank) {
   checked.insert(checked.rfind("</body>"), kImageCheck);
   std::ofstream(out / "check.html") << checked;
   rc = run(browser_cmd(exe, out / "profile1") + " --virtual-time-budget=5000 --dump-dom file://" +
-               (out / "check.html").string() + " >" + (out / "dom.html").string(),
-           out / "chromium1.txt");
-  ASSERT_EQ(rc, 0) << read_text(out / "chromium1.txt");
-  std::string dom = read_text(out / "dom.html");
+               (out / "check.html").string(),
+           out / "dom.txt");  // the DOM on stdout, Chromium's messages on stderr
+  std::string dom = read_text(out / "dom.txt");
+  ASSERT_EQ(rc, 0) << dom.substr(0, 2000);
   std::smatch m;
   std::string marker_re = "IMAGES (\\d+)/(\\d+) SVG (\\d+)/(\\d+) FAILED\\[([^\\]]*)\\]";
   ASSERT_TRUE(std::regex_search(dom, m, std::regex(marker_re))) << "no check marker in the DOM";
