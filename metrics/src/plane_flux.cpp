@@ -29,7 +29,8 @@ PlaneSample sample_plane(const Plane& plane, double slab, const std::vector<doub
   }
   VSPH_CHECK(s.count > 0, "plane " << plane.name << " cuts no fluid (no fluid particle within "
                                    << 0.5 * slab * 1e3 << " mm of its disc)");
-  // Q = (1/delta) sum V_i u_i.n: a slab of thickness delta swept by the flow.
+  // Q = (1/delta) sum V_i u_i.n: SPH sum approximation of (1/delta) int_slab u.n dV (Monaghan
+  // 2005).
   s.flow = flux / slab;
   s.pressure = pressure ? pv / vol : 0.0;
   return s;

@@ -16,7 +16,7 @@ Mat3 mat3_row_major(const double* v) {
 Mat3 cauchy_from_first_piola(const Mat3& F, const Mat3& P) {
   double J = F.determinant();
   VSPH_CHECK(J > 0.0, "Cauchy stress: det F = " << J << " is not positive");
-  // sigma = J^-1 P F^T (push-forward of the first Piola-Kirchhoff stress).
+  // sigma = J^-1 P F^T (Bonet & Wood, Nonlinear Continuum Mechanics, eq. 5.38).
   return P * F.transpose() / J;
 }
 
