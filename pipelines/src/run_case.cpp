@@ -186,7 +186,8 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
       argv.push_back("--threads");
       argv.push_back(std::to_string(opt.threads));
     }
-    const bool resume = s.resumable && fs::is_directory(scratch);
+    std::error_code ec;
+    const bool resume = s.resumable && fs::is_directory(scratch) && !fs::is_empty(scratch, ec);
     if (resume) {
       argv.push_back("--resume");
       report(tag + s.name + ": resuming from the checkpoint in " + scratch.string());
