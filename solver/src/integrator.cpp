@@ -39,6 +39,7 @@ void Symplectic::setup(System& s) {
     s.next_id = static_cast<int32_t>(st.size());
   }
   s.dynamics.resize(st.bodies().size());
+  sort(s);  // groups the store by body so the models see valid ranges
   for (auto& m : s.models) m->setup(s);
   sort(s);
 }
@@ -62,7 +63,7 @@ void Symplectic::step(System& s) {
   double dt = control_.dt_fixed;
   if (dt <= 0.0) {
     dt = control_.dt_max;
-    for (auto& m : s.models) dt = std::min(dt, control_.cfl * m->max_dt(s));
+    for (auto& m : s.models) dt = std::min(dt, m->max_dt(s));
     if (!(dt >= control_.dt_min))
       throw BlowUp("step " + std::to_string(s.step) + ", t = " + std::to_string(s.time) +
                    " s: time step " + std::to_string(dt) + " s below the minimum " +

@@ -111,6 +111,8 @@ size_t ParticleStore::append(int body, size_t count) {
   }
   int32_t* bi = ints(kBodyField);
   for (size_t i = first; i < n_; ++i) bi[i] = body;
+  // Still grouped (appending to the last non-empty body or later): keep the ranges valid.
+  if (first == 0 || bi[first - 1] <= body) update_ranges();
   return first;
 }
 
@@ -121,14 +123,14 @@ void ParticleStore::reorder(const std::vector<uint32_t>& order) {
     if (info_[k].integer) {
       std::vector<int32_t> out(m * c);
       const int32_t* in = data_[k].ints.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m * c >= 65536)
       for (size_t i = 0; i < m; ++i)
         for (size_t d = 0; d < c; ++d) out[i * c + d] = in[order[i] * c + d];
       data_[k].ints.swap(out);
     } else {
       std::vector<double> out(m * c);
       const double* in = data_[k].real.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m * c >= 65536)
       for (size_t i = 0; i < m; ++i)
         for (size_t d = 0; d < c; ++d) out[i * c + d] = in[order[i] * c + d];
       data_[k].real.swap(out);

@@ -19,7 +19,7 @@ struct Spring : Model {
     const double* x = s.store.real("position");
     for (size_t i = 0; i < s.store.size(); ++i) a[3 * i] = -w * w * (x[3 * i] - 0.5);
   }
-  double max_dt(const System&) const override { return 0.01 / 0.2; }
+  double max_dt(const System&) const override { return 0.01; }
 };
 
 System oscillator(double amplitude) {
@@ -56,7 +56,6 @@ TEST(Symplectic, HarmonicOscillatorSecondOrder) {
 TEST(Symplectic, VariableStepFromModelLimit) {
   System s = oscillator(0.1);
   StepControl c;
-  c.cfl = 0.2;
   c.dt_max = 1.0;
   Symplectic integ(c);
   integ.setup(s);

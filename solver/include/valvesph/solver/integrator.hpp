@@ -19,7 +19,6 @@ inline double force_dt(double h, double amax) {
 inline double viscous_dt(double h, double nu) { return nu > 0.0 ? 0.125 * h * h / nu : INFINITY; }
 
 struct StepControl {
-  double cfl = 0.2;       // safety factor multiplying the models' limits
   double dt_fixed = 0.0;  // > 0: constant step
   double dt_max = 1e-3;
   double dt_min = 1e-12;  // a smaller step is a blow-up

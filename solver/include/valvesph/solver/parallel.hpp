@@ -10,11 +10,14 @@
 
 namespace vsph::solver {
 
+/// Loops shorter than this run on one thread (a parallel region costs more than it saves).
+inline constexpr long kParallelMin = 4096;
+
 /// Calls f(i) for i in [begin, end) in parallel.
 template <class F>
 void parallel_for(size_t begin, size_t end, F&& f) {
   const long b = static_cast<long>(begin), e = static_cast<long>(end);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (e - b >= kParallelMin)
   for (long i = b; i < e; ++i) f(static_cast<size_t>(i));
 }
 
@@ -32,7 +35,7 @@ template <class F>
 double parallel_min(size_t begin, size_t end, double init, F&& f) {
   double m = init;
   const long b = static_cast<long>(begin), e = static_cast<long>(end);
-#pragma omp parallel for schedule(static) reduction(min : m)
+#pragma omp parallel for schedule(static) reduction(min : m) if (e - b >= kParallelMin)
   for (long i = b; i < e; ++i) {
     double v = f(static_cast<size_t>(i));
     if (v < m) m = v;
@@ -45,7 +48,7 @@ template <class F>
 double parallel_max(size_t begin, size_t end, double init, F&& f) {
   double m = init;
   const long b = static_cast<long>(begin), e = static_cast<long>(end);
-#pragma omp parallel for schedule(static) reduction(max : m)
+#pragma omp parallel for schedule(static) reduction(max : m) if (e - b >= kParallelMin)
   for (long i = b; i < e; ++i) {
     double v = f(static_cast<size_t>(i));
     if (v > m) m = v;

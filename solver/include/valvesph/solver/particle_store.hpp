@@ -64,8 +64,9 @@ class ParticleStore {
   BodyRange& body(int b) { return bodies_[static_cast<size_t>(b)]; }
   const BodyRange& body(const std::string& name) const;
   const std::vector<BodyRange>& bodies() const { return bodies_; }
-  /// Appends `count` zero-filled particles of body b at the end; returns the first index. The
-  /// store is not grouped by body until the next reorder (CellGrid::sort does it).
+  /// Appends `count` zero-filled particles of body b at the end; returns the first index. If
+  /// that breaks the grouping by body, the ranges are stale until the next reorder
+  /// (CellGrid::sort does it).
   size_t append(int body, size_t count);
   /// new[i] = old[order[i]] for every field; `order` must list particles grouped by body in
   /// body order (deleted particles left out). Recomputes the body ranges.

@@ -38,7 +38,8 @@ class Model {
   virtual void begin_step(System&) {}
   /// Each evaluation (twice per symplectic step): add to "acceleration" and "density_rate".
   virtual void compute(System&) = 0;
-  /// The largest stable step this model allows at the current state (after compute()).
+  /// The largest step this model allows at the current state (after compute()), safety
+  /// factors (CFL number) included.
   virtual double max_dt(const System&) const { return std::numeric_limits<double>::infinity(); }
   /// After each full step (clamps, diagnostics, boundary ODEs).
   virtual void end_step(System&) {}

@@ -1,0 +1,79 @@
+// Weakly compressible SPH fluid (aortic FSI paper eqs. 4-7) with dynamic boundary particles
+// (Crespo et al. 2007) for walls and moving solids. One fused neighbour loop evaluates the
+// terms chosen by name (terms.hpp) for every fluid particle; each term lives in its own header.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "valvesph/solver/fluid/tait_eos.hpp"
+#include "valvesph/solver/fluid/turbulence_sps_dalrymple_rogers2006.hpp"
+#include "valvesph/solver/system.hpp"
+
+namespace vsph::solver::fluid {
+
+/// Which terms are on (filled from names by select_terms() in terms.hpp).
+struct FluidTerms {
+  std::string density_diffusion = "fourtakas2019";  // "none", "molteni2009", "fourtakas2019"
+  double delta = 0.1;                               // diffusion coefficient
+  bool laminar = true;                              // Lo & Shao 2002
+  bool sps = false;                                 // Dalrymple & Rogers 2006
+  double alpha = 0.0;                               // artificial viscosity (0: off)
+};
+
+struct FluidParams {
+  TaitEos eos;
+  double viscosity = 3e-3;  // dynamic, Pa s
+  FluidTerms terms;
+  TurbulenceSpsDalrympleRogers2006 sps;
+  /// Wall velocity seen by the viscous terms: "adami2012" (no-slip ghost velocity 2 u_w - the
+  /// Shepard-interpolated fluid velocity, Adami, Hu & Adams 2012) or "dbc" (the wall's own).
+  std::string wall_no_slip = "adami2012";
+  /// Scale the laminar viscosity of each fluid particle by d / tr(-sum_j V_j F_ij x_ij x_ij^T),
+  /// the discrete second moment of the kernel (1.8 % at h = 1.4 dp on a lattice), where the
+  /// support is full (the trace within 20 % of d).
+  bool laplacian_normalisation = true;
+  double cfl = 0.2;  // safety factor on the acoustic and force limits
+  bool single_precision = false;  // pair arithmetic in float (positions stay double)
+  std::array<double, 2> density_band{0.7, 1.3};  // x rho0; outside is a blow-up
+  /// Body kinds that move with the fluid / act as dynamic boundary particles.
+  std::vector<std::string> fluid_kinds{"fluid", "inlet_buffer", "outlet_buffer"};
+  std::vector<std::string> boundary_kinds{"boundary", "elastic_solid", "rigid_body"};
+};
+
+/// Per-evaluation statistics (interactions, extremes) for logs and benchmarks.
+struct FluidStats {
+  double vmax = 0.0, amax = 0.0;
+  long long pairs = 0;  // fluid-particle interactions of the last evaluation
+};
+
+class FluidModel : public Model {
+ public:
+  explicit FluidModel(FluidParams p) : p_(std::move(p)) {}
+  std::string name() const override { return "fluid"; }
+  void setup(System& s) override;
+  void compute(System& s) override;
+  double max_dt(const System& s) const override;
+  void end_step(System& s) override;
+
+  const FluidParams& params() const { return p_; }
+  const FluidStats& stats() const { return stats_; }
+  BodyMask fluid_mask() const { return fluid_mask_; }
+  BodyMask boundary_mask() const { return boundary_mask_; }
+  /// Counts pairs in the next evaluation (costs a little; for benchmarks).
+  void count_pairs(bool on) { count_pairs_ = on; }
+
+ private:
+  template <class T>
+  void interact(System& s);
+  void update_pressure(System& s);
+  void update_sps(System& s);
+  void update_wall_velocity(System& s);
+  void update_laplacian_norm(System& s);
+  FluidParams p_;
+  FluidStats stats_;
+  BodyMask fluid_mask_ = 0, boundary_mask_ = 0;
+  bool count_pairs_ = false;
+};
+
+}  // namespace vsph::solver::fluid

@@ -1,0 +1,314 @@
+#include "valvesph/solver/fluid/fluid_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/solver/fluid/continuity_wcsph.hpp"
+#include "valvesph/solver/fluid/density_diffusion_fourtakas2019.hpp"
+#include "valvesph/solver/fluid/density_diffusion_molteni2009.hpp"
+#include "valvesph/solver/fluid/momentum_pressure.hpp"
+#include "valvesph/solver/fluid/viscosity_artificial_monaghan1992.hpp"
+#include "valvesph/solver/fluid/viscosity_laminar_lo_shao2002.hpp"
+#include "valvesph/solver/integrator.hpp"
+#include "valvesph/solver/parallel.hpp"
+
+namespace vsph::solver::fluid {
+
+namespace {
+bool in(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+}  // namespace
+
+void FluidModel::setup(System& s) {
+  ParticleStore& st = s.store;
+  st.add_real("mass", 1, "kg");
+  st.add_real("pressure", 1, "Pa");
+  if (p_.terms.sps) st.add_real("sps_tau", 6, "m^2/s^2", {}, false);
+  VSPH_CHECK(p_.wall_no_slip == "adami2012" || p_.wall_no_slip == "dbc",
+             "wall_no_slip: unknown method '" << p_.wall_no_slip << "'");
+  st.add_real("viscous_velocity", 3, "m/s", {}, false);
+  st.add_real("laplacian_norm", 1, "1", {}, false);
+  std::fill_n(st.real("laplacian_norm"), st.size(), 1.0);
+  double* m = st.real("mass");
+  double* rho = st.real("density");
+  const double dp3 = s.spacing * s.spacing * s.spacing;
+  fluid_mask_ = boundary_mask_ = 0;
+  for (size_t b = 0; b < st.bodies().size(); ++b) {
+    const BodyRange& br = st.body(static_cast<int>(b));
+    bool fl = in(p_.fluid_kinds, br.kind) || in(p_.fluid_kinds, br.name);
+    bool bd = in(p_.boundary_kinds, br.kind);
+    if (!fl && !bd) continue;
+    (fl ? fluid_mask_ : boundary_mask_) |= body_bit(static_cast<int>(b));
+    BodyDynamics& d = s.body_dynamics(static_cast<int>(b));
+    if (fl) d.motion = Motion::Free;
+    d.integrate_density = true;
+    for (size_t i = br.begin; i < br.end; ++i) {
+      if (!(rho[i] > 0.0)) rho[i] = p_.eos.rho0;
+      if (!(m[i] > 0.0)) m[i] = p_.eos.rho0 * dp3;
+    }
+  }
+  VSPH_CHECK(fluid_mask_ != 0, "fluid model: no body of kind fluid");
+  VSPH_CHECK(s.spacing > 0.0, "fluid model: particle spacing not set");
+  p_.sps.dl = s.spacing;
+}
+
+void FluidModel::update_pressure(System& s) {
+  ParticleStore& st = s.store;
+  const double* rho = st.real("density");
+  double* p = st.real("pressure");
+  const BodyMask all = fluid_mask_ | boundary_mask_;
+  for (size_t b = 0; b < st.bodies().size(); ++b) {
+    if (!(all & body_bit(static_cast<int>(b)))) continue;
+    const BodyRange& br = st.body(static_cast<int>(b));
+    parallel_for(br.begin, br.end, [&](size_t i) { p[i] = p_.eos.pressure(rho[i]); });
+  }
+}
+
+// No-slip ghost velocity (Adami, Hu & Adams 2012, J. Comput. Phys. 231, eq. 23):
+// u_w^visc = 2 u_w - sum_f u_f W_wf / sum_f W_wf; fluid particles keep their own velocity.
+void FluidModel::update_wall_velocity(System& s) {
+  ParticleStore& st = s.store;
+  const double* x = st.real("position");
+  const double* v = st.real("velocity");
+  double* vv = st.real("viscous_velocity");
+  const bool adami = p_.wall_no_slip == "adami2012";
+  for (size_t b = 0; b < st.bodies().size(); ++b) {
+    const BodyMask bit = body_bit(static_cast<int>(b));
+    const BodyRange& br = st.body(static_cast<int>(b));
+    const bool wall = (boundary_mask_ & bit) != 0;
+    parallel_for(br.begin, br.end, [&](size_t i) {
+      double u[3] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+      if (wall && adami) {
+        double sw = 0, su[3] = {0, 0, 0};
+        s.grid.for_each_neighbour(x + 3 * i, x, fluid_mask_, i,
+                                  [&](size_t j, double, double, double, double r2) {
+                                    double w = s.kernel.w(std::sqrt(r2));
+                                    sw += w;
+                                    for (int k = 0; k < 3; ++k) su[k] += w * v[3 * j + k];
+                                  });
+        if (sw > 0.0)
+          for (int k = 0; k < 3; ++k) u[k] = 2.0 * u[k] - su[k] / sw;
+      }
+      for (int k = 0; k < 3; ++k) vv[3 * i + k] = u[k];
+    });
+  }
+}
+
+// Second-moment normalisation of the viscous operator: in the continuum
+// -int F(r) r^2 dV = d, so a particle's discrete sum gives the factor that makes it exact.
+void FluidModel::update_laplacian_norm(System& s) {
+  ParticleStore& st = s.store;
+  const double* x = st.real("position");
+  const double* m = st.real("mass");
+  const double* rho = st.real("density");
+  double* norm = st.real("laplacian_norm");
+  const double eta2 = 0.01 * s.kernel.h * s.kernel.h;
+  const double dim = s.kernel.dim;
+  for (size_t b = 0; b < st.bodies().size(); ++b) {
+    if (!(fluid_mask_ & body_bit(static_cast<int>(b)))) continue;
+    const BodyRange& br = st.body(static_cast<int>(b));
+    parallel_for(br.begin, br.end, [&](size_t i) {
+      double tr = 0.0;
+      s.grid.for_each_neighbour(x + 3 * i, x, fluid_mask_ | boundary_mask_, i,
+                                [&](size_t j, double, double, double, double r2) {
+                                  tr -= m[j] / rho[j] * s.kernel.grad_factor(std::sqrt(r2)) *
+                                        r2 * r2 / (r2 + eta2);
+                                });
+      norm[i] = (tr > 0.8 * dim && tr < 1.2 * dim) ? dim / tr : 1.0;
+    });
+  }
+}
+
+void FluidModel::update_sps(System& s) {
+  ParticleStore& st = s.store;
+  const size_t n = st.size();
+  std::vector<double> G(9 * n, 0.0);
+  double* tau = st.real("sps_tau");
+  std::fill_n(tau, 6 * n, 0.0);
+  for (size_t b = 0; b < st.bodies().size(); ++b) {
+    if (!(fluid_mask_ & body_bit(static_cast<int>(b)))) continue;
+    const BodyRange& br = st.body(static_cast<int>(b));
+    velocity_gradient(s.grid, s.kernel, st.real("position"), st.real("viscous_velocity"),
+                      st.real("mass"), st.real("density"), br.begin, br.end,
+                      fluid_mask_ | boundary_mask_, G.data());
+    parallel_for(br.begin, br.end, [&](size_t i) {
+      double nt;
+      p_.sps.stress(G.data() + 9 * i, tau + 6 * i, &nt);
+    });
+  }
+}
+
+template <class T>
+void FluidModel::interact(System& s) {
+  ParticleStore& st = s.store;
+  const double* x = st.real("position");
+  const double* v = st.real("velocity");
+  const double* vvis = st.real("viscous_velocity");
+  const double* lnorm = st.real("laplacian_norm");
+  const double* rho = st.real("density");
+  const double* p = st.real("pressure");
+  const double* m = st.real("mass");
+  const double* tau = p_.terms.sps ? st.real("sps_tau") : nullptr;
+  const int32_t* body = st.ints(ParticleStore::kBodyField);
+  double* acc = st.real("acceleration");
+  double* drho = st.real("density_rate");
+  const FluidTerms& tm = p_.terms;
+  const double h = s.kernel.h;
+  const T eta2 = static_cast<T>(0.01 * h * h);
+  const T nu4 = static_cast<T>(tm.laminar ? 4.0 * p_.viscosity / p_.eos.rho0 : 0.0);
+  const T alpha_h = static_cast<T>(tm.alpha * h);
+  const T c0 = static_cast<T>(p_.eos.c0);
+  const T k2dhc0 = static_cast<T>(2.0 * tm.delta * h * p_.eos.c0);
+  const int diff = tm.density_diffusion == "molteni2009" ? 1
+                   : tm.density_diffusion == "fourtakas2019" ? 2 : 0;
+  // Fourtakas hydrostatic part to second order in eps = rho0 g.x_ji / B (|eps| ~ 1e-3):
+  // rho0 [(1 + eps)^(1/gamma) - 1] = rho0 [eps/gamma - (gamma - 1) eps^2 / (2 gamma^2)].
+  const double gam = p_.eos.gamma;
+  const T ge[3] = {static_cast<T>(p_.eos.rho0 * s.gravity[0] / p_.eos.B()),
+                   static_cast<T>(p_.eos.rho0 * s.gravity[1] / p_.eos.B()),
+                   static_cast<T>(p_.eos.rho0 * s.gravity[2] / p_.eos.B())};
+  const T h1 = static_cast<T>(p_.eos.rho0 / gam),
+          h2 = static_cast<T>(-p_.eos.rho0 * (gam - 1.0) / (2.0 * gam * gam));
+  const BodyMask fm = fluid_mask_, all = fluid_mask_ | boundary_mask_;
+  const WendlandC2& k = s.kernel;
+  const bool count = count_pairs_;
+  long long pairs = 0;
+  double vmax2 = 0.0, amax2 = 0.0;
+  for (size_t b = 0; b < st.bodies().size(); ++b) {
+    const BodyMask bit = body_bit(static_cast<int>(b));
+    if (!(all & bit)) continue;
+    const BodyRange& br = st.body(static_cast<int>(b));
+    const bool fluid_i = (fm & bit) != 0;
+    const bool moving = s.dynamics[b].motion == Motion::Free;
+    // Fluid particles see everything; boundary particles see the fluid only.
+    const BodyMask mask = fluid_i ? all : fm;
+    const long b0 = static_cast<long>(br.begin), b1 = static_cast<long>(br.end);
+#pragma omp parallel for schedule(static) reduction(+ : pairs) reduction(max : vmax2, amax2) \
+    if (b1 - b0 >= 256)
+    for (long ii = b0; ii < b1; ++ii) {
+      const size_t i = static_cast<size_t>(ii);
+      const T vix = static_cast<T>(v[3 * i]), viy = static_cast<T>(v[3 * i + 1]),
+              viz = static_cast<T>(v[3 * i + 2]);
+      const T rhoi = static_cast<T>(rho[i]), pi = static_cast<T>(p[i]);
+      T ax = 0, ay = 0, az = 0, dr = 0, dd = 0, vx_ = 0, vy_ = 0, vz_ = 0;
+      T ti[6] = {0, 0, 0, 0, 0, 0};
+      if (tau && fluid_i)
+        for (int q = 0; q < 6; ++q) ti[q] = static_cast<T>(tau[6 * i + q]) / rhoi;
+      long long np = 0;
+      s.grid.for_each_neighbour(
+          x + 3 * i, x, mask, i, [&](size_t j, double ddx, double ddy, double ddz, double rr2) {
+            const T dx = static_cast<T>(ddx), dy = static_cast<T>(ddy), dz = static_cast<T>(ddz);
+            const T r2 = static_cast<T>(rr2);
+            const T F = k.grad_factor<T>(std::sqrt(r2));
+            const T gx = F * dx, gy = F * dy, gz = F * dz;
+            const T vx = vix - static_cast<T>(v[3 * j]), vy = viy - static_cast<T>(v[3 * j + 1]),
+                    vz = viz - static_cast<T>(v[3 * j + 2]);
+            const T rhoj = static_cast<T>(rho[j]), mj = static_cast<T>(m[j]);
+            const bool fluid_j = (fm & body_bit(body[j])) != 0;
+            dr += ContinuityWcsph::pair<T>(rhoi, mj, rhoj, vx * gx + vy * gy + vz * gz);
+            if (count) ++np;
+            if (!fluid_i && !moving) return;  // fixed boundary: density only
+            T sp = MomentumPressure::pair<T>(pi, rhoi, static_cast<T>(p[j]), rhoj, mj);
+            if (alpha_h > T(0))
+              sp += ViscosityArtificialMonaghan1992::pair<T>(alpha_h, c0, mj, rhoi, rhoj,
+                                                            vx * dx + vy * dy + vz * dz, r2,
+                                                            eta2);
+            ax += sp * gx, ay += sp * gy, az += sp * gz;
+            if (nu4 > T(0)) {
+              const T sv =
+                  ViscosityLaminarLoShao2002::pair<T>(nu4, mj, rhoi, rhoj, F * r2, r2, eta2);
+              if (fluid_j) {
+                vx_ += sv * vx, vy_ += sv * vy, vz_ += sv * vz;
+              } else {
+                vx_ += sv * (vix - static_cast<T>(vvis[3 * j]));
+                vy_ += sv * (viy - static_cast<T>(vvis[3 * j + 1]));
+                vz_ += sv * (viz - static_cast<T>(vvis[3 * j + 2]));
+              }
+            }
+            if (tau && fluid_i && fluid_j) {
+              T t[6];
+              const T irj = T(1) / rhoj;
+              // m_j (tau_i/rho_i^2 + tau_j/rho_j^2) with tau/rho stored per particle
+              for (int q = 0; q < 6; ++q) t[q] = mj * (ti[q] + static_cast<T>(tau[6 * j + q]) * irj);
+              ax += t[0] * gx + t[3] * gy + t[5] * gz;
+              ay += t[3] * gx + t[1] * gy + t[4] * gz;
+              az += t[5] * gx + t[4] * gy + t[2] * gz;
+            }
+            if (diff && fluid_i && fluid_j) {
+              T dh = 0;
+              if (diff == 2) {
+                // x_ji = -(dx, dy, dz)
+                const T e = -(ge[0] * dx + ge[1] * dy + ge[2] * dz);
+                dh = h1 * e + h2 * e * e;
+              }
+              dd += DensityDiffusionFourtakas2019::pair<T>(k2dhc0, rhoi, rhoj, dh, F, mj / rhoj);
+            }
+          });
+      const T ln = static_cast<T>(lnorm[i]);
+      ax += ln * vx_, ay += ln * vy_, az += ln * vz_;
+      drho[i] += static_cast<double>(dr + dd);
+      if (fluid_i || moving) {
+        acc[3 * i] += static_cast<double>(ax) + (fluid_i ? s.gravity[0] : 0.0);
+        acc[3 * i + 1] += static_cast<double>(ay) + (fluid_i ? s.gravity[1] : 0.0);
+        acc[3 * i + 2] += static_cast<double>(az) + (fluid_i ? s.gravity[2] : 0.0);
+      }
+      if (fluid_i) {
+        const double* vi = v + 3 * i;
+        vmax2 = std::max(vmax2, vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
+        const double* ai = acc + 3 * i;
+        amax2 = std::max(amax2, ai[0] * ai[0] + ai[1] * ai[1] + ai[2] * ai[2]);
+      }
+      pairs += np;
+    }
+  }
+  stats_.vmax = std::sqrt(vmax2);
+  stats_.amax = std::sqrt(amax2);
+  stats_.pairs = pairs;
+}
+
+void FluidModel::compute(System& s) {
+  update_pressure(s);
+  if (p_.terms.laminar || p_.terms.sps) update_wall_velocity(s);
+  if (p_.terms.laminar && p_.laplacian_normalisation) update_laplacian_norm(s);
+  if (p_.terms.sps) update_sps(s);
+  if (p_.single_precision)
+    interact<float>(s);
+  else
+    interact<double>(s);
+}
+
+double FluidModel::max_dt(const System& s) const {
+  const double h = s.kernel.h;
+  double dt = p_.cfl * std::min(cfl_dt(h, p_.eos.c0, stats_.vmax), force_dt(h, stats_.amax));
+  return std::min(dt, viscous_dt(h, p_.viscosity / p_.eos.rho0));
+}
+
+void FluidModel::end_step(System& s) {
+  ParticleStore& st = s.store;
+  double* rho = st.real("density");
+  const double lo = p_.density_band[0] * p_.eos.rho0, hi = p_.density_band[1] * p_.eos.rho0;
+  const int32_t* id = st.ints("id");
+  for (size_t b = 0; b < st.bodies().size(); ++b) {
+    const BodyMask bit = body_bit(static_cast<int>(b));
+    const BodyRange& br = st.body(static_cast<int>(b));
+    if (boundary_mask_ & bit) {
+      // Dynamic boundary particles never go below rho0, so they cannot attract fluid.
+      parallel_for(br.begin, br.end, [&](size_t i) { rho[i] = std::max(rho[i], p_.eos.rho0); });
+    } else if (fluid_mask_ & bit) {
+      double bad = parallel_min(br.begin, br.end, 1e300, [&](size_t i) {
+        return (rho[i] >= lo && rho[i] <= hi) ? 1e300 : static_cast<double>(i);
+      });
+      if (bad < 1e300) {
+        size_t i = static_cast<size_t>(bad);
+        throw BlowUp("step " + std::to_string(s.step) + ", t = " + std::to_string(s.time) +
+                     " s: particle " + std::to_string(id[i]) + " of body " + br.name +
+                     " has density " + std::to_string(rho[i]) + " kg/m^3, outside [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      }
+    }
+  }
+}
+
+}  // namespace vsph::solver::fluid

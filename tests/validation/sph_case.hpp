@@ -1,0 +1,38 @@
+// Small helpers that build validation cases: lattices of particles in boxes.
+#pragma once
+#include <array>
+#include <functional>
+#include <memory>
+
+#include "valvesph/solver/fluid/fluid_model.hpp"
+#include "valvesph/solver/integrator.hpp"
+
+namespace vsph::solver::testcase {
+
+/// Adds lattice particles (lo + (k + 1/2) dp) of body b in [lo, hi) where keep(x) is true.
+inline size_t add_lattice(System& s, int b, std::array<double, 3> lo, std::array<double, 3> hi,
+                          double dp, const std::function<bool(const double*)>& keep = {}) {
+  std::array<long, 3> n;
+  for (int a = 0; a < 3; ++a) n[a] = std::lround((hi[a] - lo[a]) / dp);
+  std::vector<double> pts;
+  for (long k = 0; k < n[2]; ++k)
+    for (long j = 0; j < n[1]; ++j)
+      for (long i = 0; i < n[0]; ++i) {
+        double p[3] = {lo[0] + (i + 0.5) * dp, lo[1] + (j + 0.5) * dp, lo[2] + (k + 0.5) * dp};
+        if (keep && !keep(p)) continue;
+        pts.insert(pts.end(), p, p + 3);
+      }
+  size_t first = s.store.append(b, pts.size() / 3);
+  double* x = s.store.real("position");
+  std::copy(pts.begin(), pts.end(), x + 3 * first);
+  return pts.size() / 3;
+}
+
+/// A store with bodies "fluid" (0) and "wall" (1) and a position field.
+inline void init_store(System& s) {
+  s.store.add_body("fluid", "fluid");
+  s.store.add_body("wall", "boundary");
+  s.store.add_real("position", 3, "m");
+}
+
+}  // namespace vsph::solver::testcase
