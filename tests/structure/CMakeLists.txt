@@ -10,3 +10,7 @@ valvesph_add_test(NAME test_structure LABEL unit
 valvesph_add_test(NAME test_structure_validation LABEL validation
   SOURCES test_cantilever_plate.cpp test_block_collision.cpp
   LIBS valvesph_structure TIMEOUT 600)
+
+valvesph_add_test(NAME test_structure_integration LABEL integration
+  SOURCES test_mitral_synthetic_run.cpp
+  LIBS valvesph_structure TIMEOUT 600)

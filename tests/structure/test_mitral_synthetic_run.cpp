@@ -1,0 +1,108 @@
+// mitral_structural run() end to end on the synthetic valve (the particle stage's output is not
+// needed): early systole with the default waveforms, mass scaling 400 to keep it short on CI
+// (results.h5 layout per docs/contracts.md; leaflets move towards closure, never come closer
+// than 0.8 delta_c to each other, chords pre-tensioned by slack 0.85 pull).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "synthetic_valve.hpp"
+#include "valvesph/core/h5.hpp"
+#include "valvesph/core/results.hpp"
+#include "valvesph/structure/scenario.hpp"
+
+using namespace vsph;
+using namespace vsph::structure;
+
+namespace {
+
+struct RunOut {
+  fs::path dir;
+  json summary;
+};
+
+RunOut run_case(const std::string& name, const json& section) {
+  const fs::path dir = fs::temp_directory_path() / ("vsph_struct_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir / "particles");
+  fs::create_directories(dir / "solver");
+  write_particles_file(dir / "particles" / "particles.h5",
+                       structure::testing::make_synthetic_valve({}));
+  Case kase;
+  kase.id = name;
+  kase.scenario = "mitral_structural";
+  kase.file = dir / "case.json";
+  const Config cfg = schema()->load(section, "solver.structure");
+  StageContext ctx{kase, {}, {dir / "particles"}, dir / "solver", dir / "solver", dir, 1, false};
+  run(ctx, cfg);
+  return {dir, ctx.summary};
+}
+
+double leaflet_gap(const ParticleSet& s) {
+  const Body& L = s.body("leaflets");
+  const auto& x = L.at("position").real;
+  const auto& id = L.at("leaflet_id").ints;
+  double d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < L.count; ++i)
+    for (size_t k = i + 1; k < L.count; ++k)
+      if (id[i] != id[k])
+        d = std::min(d, std::hypot(x[3 * i] - x[3 * k], x[3 * i + 1] - x[3 * k + 1],
+                                   x[3 * i + 2] - x[3 * k + 2]));
+  return d;
+}
+
+double mean_edge_radius(const ParticleSet& s) {
+  const Body& L = s.body("leaflets");
+  const auto& x = L.at("position").real;
+  const auto& f = L.at("flags").ints;
+  double r = 0;
+  int n = 0;
+  for (size_t i = 0; i < L.count; ++i)
+    if (f[i] & kFlagFreeEdge) {
+      r += std::hypot(x[3 * i], x[3 * i + 1]);
+      ++n;
+    }
+  return r / n;
+}
+
+}  // namespace
+
+TEST(MitralSyntheticRun, EarlySystoleClosesWithoutPenetration) {
+  const json section = {{"start_fraction", 0.24}, {"duration", 0.03}, {"mass_scaling", 400.0},
+                        {"output_interval", 0.005}, {"chord_slack", 0.85}};
+  const RunOut r = run_case("healthy", section);
+  ResultsReader rr(r.dir / "solver" / "results.h5");
+  ASSERT_GE(rr.steps(), 6u);
+  EXPECT_TRUE(fs::exists(r.dir / "solver" / "results.xdmf"));
+  const ParticleSet first = rr.step(0), last = rr.step(rr.steps() - 1);
+  for (const char* f : {"position", "velocity", "deformation_gradient", "first_piola",
+                        "cauchy_stress", "contact", "contact_pressure"})
+    EXPECT_TRUE(last.body("leaflets").has(f)) << f;
+  ASSERT_TRUE(last.body("chordae").has("force"));
+  const double dp = 0.5e-3;
+  double closest = 1e9;
+  for (size_t k = 0; k < rr.steps(); ++k) closest = std::min(closest, leaflet_gap(rr.step(k)));
+  const double r0 = mean_edge_radius(first), r1 = mean_edge_radius(last);
+  double fmax = 0;
+  for (double f : last.body("chordae").at("force").real) {
+    EXPECT_GE(f, 0.0);
+    fmax = std::max(fmax, f);
+  }
+  h5::Handle file = h5::open_file(r.dir / "solver" / "results.h5");
+  h5::Handle g = h5::open_group(file.id(), step_group(rr.steps() - 1));
+  const json sc = json::parse(h5::attr_string(g.id(), "scalars"));
+  std::printf("synthetic valve: %s steps, dt %.3e s, free-edge radius %.2f -> %.2f mm, "
+              "closest leaflets %.2f dp, max chord force %.3f N, dp %.1f mmHg, %.3g "
+              "particle-steps/s\n",
+              r.summary["structure"]["steps"].dump().c_str(),
+              r.summary["structure"]["dt_max_s"].get<double>(), r0 * 1e3, r1 * 1e3,
+              closest / dp, fmax, sc["transvalvular_pressure"].get<double>() / 133.322,
+              r.summary["structure"]["particle_steps_per_s"].get<double>());
+  EXPECT_LT(r1, 0.95 * r0) << "leaflets did not move towards closure";
+  EXPECT_GT(closest, 0.8 * dp) << "leaflets interpenetrated";
+  EXPECT_GT(fmax, 0.0) << "no chord in tension";
+  EXPECT_TRUE(sc.contains("papillary_tips"));
+  fs::remove_all(r.dir);
+}
