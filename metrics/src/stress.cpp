@@ -16,7 +16,7 @@ Mat3 mat3_row_major(const double* v) {
 Mat3 cauchy_from_first_piola(const Mat3& F, const Mat3& P) {
   double J = F.determinant();
   VSPH_CHECK(J > 0.0, "Cauchy stress: det F = " << J << " is not positive");
-  // sigma = J^-1 P F^T (Bonet & Wood, Nonlinear Continuum Mechanics, eq. 5.38).
+  // sigma = J^-1 P F^T (Bonet & Wood, Nonlinear Continuum Mechanics for FEA: P = J sigma F^-T).
   return P * F.transpose() / J;
 }
 

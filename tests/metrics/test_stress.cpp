@@ -41,8 +41,8 @@ TEST(Stress, VonMisesClosedForms) {
 }
 
 TEST(Stress, CauchyFromFirstPiolaNeoHookean) {
-  // Compressible neo-Hookean (Bonet & Wood eq. 6.28/6.29): P = mu (F - F^-T) + lambda ln J F^-T,
-  // sigma = mu/J (b - I) + lambda/J ln J I, b = F F^T.
+  // Compressible neo-Hookean (Bonet & Wood, Nonlinear Continuum Mechanics for FEA): P = mu (F -
+  // F^-T) + lambda ln J F^-T, sigma = mu/J (b - I) + lambda/J ln J I, b = F F^T.
   const double mu = 0.5e6, lambda = 24.5e6;
   Mat3 F;
   F << 1.12, 0.25, 0.0, 0.03, 0.93, 0.08, -0.02, 0.0, 1.05;

@@ -12,8 +12,8 @@ using Vec3 = Eigen::Vector3d;
 /// A row-major 9-vector (results layout) as a matrix.
 Mat3 mat3_row_major(const double* v);
 
-/// Cauchy stress sigma = P F^T / J, J = det F (Bonet & Wood, Nonlinear Continuum Mechanics,
-/// eq. 5.38); throws if J <= 0.
+/// Cauchy stress sigma = P F^T / J, J = det F (Bonet & Wood, Nonlinear Continuum Mechanics
+/// for FEA); throws if J <= 0.
 Mat3 cauchy_from_first_piola(const Mat3& F, const Mat3& P);
 
 /// Principal stresses of the symmetric part of sigma, descending.
