@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 
 #include "synthetic_results.hpp"
 #include "valvesph/core/config.hpp"
@@ -288,4 +289,48 @@ TEST(MetricsStage, NothingComputableFailsWithoutOutput) {
   }
   synth::write_solver_manifest(solver);
   run_case("nothing", R"({"id": "x", "scenario": "mitral_structural"})", solver, 1);
+}
+
+namespace {
+
+// Every metric object: the contract's keys with their types (docs/contracts.md).
+void expect_contract(const json& sheet, const std::string& what) {
+  ASSERT_TRUE(sheet.contains("case_id") && sheet.contains("scenario")) << what;
+  ASSERT_TRUE(sheet["metrics"].is_array()) << what;
+  const std::set<std::string> keys{"name",   "group",  "value",  "unit",     "definition",
+                                   "time_s", "status", "reason", "window_s", "region"};
+  for (const json& m : sheet["metrics"]) {
+    for (auto it = m.begin(); it != m.end(); ++it)
+      EXPECT_TRUE(keys.count(it.key())) << what << ": " << m["name"] << " has key " << it.key();
+    EXPECT_TRUE(m["name"].is_string() && m["group"].is_string() && m["unit"].is_string() &&
+                m["definition"].is_string())
+        << what << ": " << m.dump();
+    EXPECT_TRUE(m["value"].is_number() || m["value"].is_array() || m["value"].is_null()) << what;
+    EXPECT_TRUE(m["time_s"].is_number() || m["time_s"].is_null()) << what;
+    const std::string st = m["status"];
+    EXPECT_TRUE(st == "ok" || st == "not_computed") << what;
+    EXPECT_EQ(st != "ok", m.contains("reason")) << what << ": " << m.dump();
+    if (st != "ok") EXPECT_TRUE(m["value"].is_null()) << what;
+  }
+}
+
+}  // namespace
+
+TEST(MetricsStage, OutputAndFixturesFollowTheContract) {
+  fs::path solver = synth::fresh_dir("contract_solver");
+  synth::write_aortic(solver);
+  Sheet s = run_case("contract", aortic_case(R"("cycle_period": 2.0,)"), solver);
+  expect_contract(s.j, "aortic output");
+  fs::path fx = fs::path(VALVESPH_SOURCE_DIR) / "tests/metrics/fixtures";
+  for (const char* f : {"metrics_example.json", "metrics_example_aortic.json"})
+    expect_contract(vsph::read_json_file((fx / f).string()), f);
+  // The fixtures use the names this stage writes.
+  json ex = vsph::read_json_file((fx / "metrics_example_aortic.json").string());
+  std::set<std::string> names;
+  for (const json& m : ex["metrics"]) names.insert(m["name"]);
+  for (const char* n : {"pressure_drop_peak", "eoa_continuity", "eoa_gorlin", "tawss_mean",
+                        "area_fraction_low_tawss_all", "pswss_max", "peak_jet_velocity"}) {
+    EXPECT_TRUE(names.count(n)) << n;
+    s.get(n);
+  }
 }
