@@ -9,24 +9,42 @@ namespace vsph::reports {
 
 namespace {
 
-// Peak systole and the leaflet state there, or why not available.
-void read_solver(ReportBuild& b) {
+// The leaflet state at peak systole: from the metrics stage's fields.h5 (the same peak systole
+// and stress as the metric values), else from the solver's results.h5.
+void read_leaflets_state(ReportBuild& b) {
+  const StageFolder& metrics = b.main.folders.at("metrics");
+  const json& mcfg = metrics.manifest.config;
+  double threshold_kpa = 50.0;  // the metrics stage's default (Rim et al. 2014)
+  if (mcfg.contains("metrics") && mcfg["metrics"].is_object() &&
+      mcfg["metrics"].value("contact_pressure_threshold", json()).is_number())
+    threshold_kpa = mcfg["metrics"]["contact_pressure_threshold"].get<double>();
+  std::string why_fields;
+  if (auto f = leaflets_from_fields(metrics.dir / "fields.h5", threshold_kpa * 1e3, why_fields)) {
+    b.leaflets = std::move(f);
+    b.peak = StepChoice{0, b.leaflets->time,
+                        "the metrics stage (fields.h5 at its peak systole; contact where the "
+                        "contact pressure reaches " +
+                            format_number(threshold_kpa) + " kPa)"};
+    b.leaflet_source = "metrics/fields.h5";
+    return;
+  }
   const StageFolder* solver = b.main.stage("solver");
   if (!solver) {
-    b.solver_note = "no solver folder was given to the report (--in)";
+    b.solver_note = why_fields + ", and no solver folder was given to the report (--in)";
     return;
   }
   fs::path r = solver->dir / "results.h5";
   if (!fs::exists(r)) {
-    b.solver_note = "the solver folder has no results.h5";
+    b.solver_note = why_fields + ", and the solver folder has no results.h5";
     return;
   }
   try {
     b.peak = peak_systole_step(r);
     b.leaflets = read_leaflets(r, b.peak->step);
+    b.leaflet_source = "solver/results.h5 output step " + std::to_string(b.peak->step);
   } catch (const Error& e) {
     b.peak.reset();
-    b.solver_note = std::string("results.h5 has no usable leaflet stress (") + e.what() + ")";
+    b.solver_note = why_fields + ", and results.h5 has no usable leaflet stress (" + e.what() + ")";
   }
 }
 
@@ -66,8 +84,8 @@ std::string header(const ReportBuild& b) {
 
 ReportOutput build_report(const CaseData& main, const std::vector<CaseData>& compared,
                           const ReportOptions& opt) {
-  ReportBuild b{main, compared, opt, {}, {}, {}, {}, {}, 0};
-  read_solver(b);
+  ReportBuild b{main, compared, opt};
+  read_leaflets_state(b);
   std::string metrics = metrics_section(b);
   std::string missing = missing_section(b);
   std::string curves = curves_section(b);

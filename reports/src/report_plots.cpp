@@ -12,7 +12,9 @@ namespace vsph::reports {
 
 std::string curve_panel(const std::string& n) {
   auto has = [&](const char* k) { return n.find(k) != std::string::npos; };
+  if (has("contact") || has("coaptation")) return "Leaflet contact over time";
   if (has("orifice") || has("eoa") || has("area")) return "Orifice area over time";
+  if (has("velocity")) return "Jet velocity over time";
   if (has("opening") || has("angle") || has("gap") || has("coaptation"))
     return "Valve opening over time";
   if (has("flow")) return "Flow over time";

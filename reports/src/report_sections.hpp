@@ -15,11 +15,12 @@ struct ReportBuild {
   const CaseData& main;
   const std::vector<CaseData>& compared;
   const ReportOptions& opt;
-  std::optional<StepChoice> peak;        // peak systole, when a solver folder was given
-  std::optional<LeafletState> leaflets;  // leaflet state at peak systole
-  std::string solver_note;               // why there is no leaflet state
-  std::vector<std::string> warnings;     // collected for the warnings section
-  ReportOutput out;
+  std::optional<StepChoice> peak = {};        // peak systole, when leaflet data exist
+  std::optional<LeafletState> leaflets = {};  // leaflet state at peak systole
+  std::string leaflet_source = {};            // where the leaflet state came from
+  std::string solver_note = {};               // why there is no leaflet state
+  std::vector<std::string> warnings = {};
+  ReportOutput out = {};
   int figure_count = 0;
   /// Adds an SVG figure (inline + figures/<name>.svg) and returns its HTML.
   std::string svg_figure(const std::string& name, const std::string& svg,

@@ -102,6 +102,33 @@ LeafletState read_leaflets(const fs::path& results_h5, size_t k) {
   return out;
 }
 
+std::optional<LeafletState> leaflets_from_fields(const fs::path& fields_h5, double threshold,
+                                                 std::string& why) {
+  if (!fs::exists(fields_h5)) return why = "the metrics stage wrote no fields.h5", std::nullopt;
+  ParticleSet s;
+  try {
+    s = read_particles_file(fields_h5);
+  } catch (const Error& e) {
+    return why = std::string("metrics/fields.h5 is not a particle set (") + e.what() + ")",
+           std::nullopt;
+  }
+  if (!s.has("leaflets")) return why = "metrics/fields.h5 has no leaflets body", std::nullopt;
+  const Body& b = s.body("leaflets");
+  if (!b.has("position") || !b.has("max_principal_stress"))
+    return why = "metrics/fields.h5 leaflets lack position or max_principal_stress", std::nullopt;
+  LeafletState out;
+  out.time = b.attributes.value("time", 0.0);
+  out.attributes = s.attributes;
+  out.position = b.at("position").real;
+  out.sigma1 = b.at("max_principal_stress").real;
+  out.leaflet_id =
+      b.has("leaflet_id") ? b.at("leaflet_id").ints : std::vector<int32_t>(b.count, -1);
+  out.region = b.has("region") ? b.at("region").ints : std::vector<int32_t>(b.count, 0);
+  if (b.has("contact_pressure"))
+    for (double p : b.at("contact_pressure").real) out.contact.push_back(p >= threshold ? 1 : 0);
+  return out;
+}
+
 std::vector<Box> stress_by_leaflet(const LeafletState& s, const std::string& scenario) {
   std::map<int32_t, std::vector<double>> groups;
   for (size_t i = 0; i < s.sigma1.size(); ++i) groups[s.leaflet_id[i]].push_back(s.sigma1[i] / 1e3);

@@ -108,7 +108,7 @@ TEST(ReportStage, MissingMetricsAreNamedWithTheirReason) {
             std::string::npos);
   EXPECT_NE(html.find("the solver folder has no contact field"), std::string::npos);
   EXPECT_NE(html.find("the metrics stage wrote no curves.csv"), std::string::npos);
-  EXPECT_NE(html.find("Valve pictures not shown: no solver folder was given"), std::string::npos);
+  EXPECT_NE(html.find("no solver folder was given to the report"), std::string::npos);
   EXPECT_NE(html.find("Solver health</h3><p class=\"missing\">Not reported"), std::string::npos);
   EXPECT_EQ(shown_metrics(html).size(), 4u);
   remove_output(out);

@@ -3,6 +3,7 @@
 // region, and the per-step scalars (flows, pressures) recorded by the solver.
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,12 @@ struct LeafletState {
 
 /// Reads the leaflets body at step `k`; throws if the file has no leaflets with cauchy_stress.
 LeafletState read_leaflets(const fs::path& results_h5, size_t k);
+
+/// The leaflets body of the metrics stage's fields.h5 (peak systole: max_principal_stress,
+/// leaflet_id, region, contact_pressure, attribute time); contact where the contact pressure
+/// reaches `contact_threshold_pa`. Empty (with `why`) when the file has no such body.
+std::optional<LeafletState> leaflets_from_fields(const fs::path& fields_h5,
+                                                 double contact_threshold_pa, std::string& why);
 
 /// Box summaries of sigma1 (kPa) per leaflet and per region; `scenario` names the leaflets.
 std::vector<Box> stress_by_leaflet(const LeafletState& s, const std::string& scenario);
