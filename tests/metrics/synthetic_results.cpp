@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <vector>
 
 #include "valvesph/core/h5.hpp"
 #include "valvesph/core/manifest.hpp"
@@ -16,11 +18,29 @@ using vsph::Body;
 using vsph::json;
 using vsph::ParticleSet;
 
+namespace {
+
+// Folders made by fresh_dir, removed at exit unless VSPH_KEEP_TEST_OUTPUT is set.
+std::vector<fs::path>& made() {
+  static std::vector<fs::path> dirs;
+  return dirs;
+}
+
+void remove_made() {
+  if (std::getenv("VSPH_KEEP_TEST_OUTPUT")) return;
+  std::error_code ec;
+  for (const fs::path& d : made()) fs::remove_all(d, ec);
+}
+
+}  // namespace
+
 fs::path fresh_dir(const std::string& name) {
   fs::path d =
       fs::temp_directory_path() / ("vsph_metrics_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
+  if (made().empty()) std::atexit(remove_made);
+  made().push_back(d);
   return d;
 }
 

@@ -8,7 +8,8 @@ namespace synth {
 
 namespace fs = std::filesystem;
 
-/// A fresh empty folder under the temp directory.
+/// A fresh empty folder under the temp directory, removed when the test process exits
+/// (kept when the environment variable VSPH_KEEP_TEST_OUTPUT is set).
 fs::path fresh_dir(const std::string& name);
 
 /// Geometry of the mitral case (SI).
