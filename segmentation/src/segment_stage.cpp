@@ -145,7 +145,24 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     VSPH_CHECK(g.count_label(label) > 0, source << ": lumen label " << label << " is absent or empty");
     log::info() << "segment: lumen label map " << g.size.transpose() << " voxels";
     lumen = label_surface(g, label, so);
-    specs = in.sections("openings").empty() ? openings_at_image_border(g, label) : declared_openings(in, ras);
+    if (in.sections("openings").empty()) {
+      // Border patches of label pieces not connected to the lumen kept above are not openings.
+      InsideTest inside(lumen);
+      const double probe = sc.number("opening_probe_mm");
+      for (const auto& s : openings_at_image_border(g, label)) {
+        if (inside.inside(s.centre - probe * s.normal) && !inside.inside(s.centre + probe * s.normal))
+          specs.push_back(s);
+        else
+          log::warn() << source << ": label patch on the image border at " << s.centre.transpose()
+                      << " mm is not part of the main lumen; ignored";
+      }
+      for (size_t i = 0; i < specs.size(); ++i) {
+        specs[i].name = i == 0 ? "inlet" : "outlet_" + std::to_string(i);
+        specs[i].kind = i == 0 ? "inlet" : "outlet";
+      }
+    } else {
+      specs = declared_openings(in, ras);
+    }
     VSPH_CHECK(!specs.empty(), source << ": the lumen does not leave the image and the case declares no openings");
   } else {
     VSPH_CHECK(in.has("surface"), ctx.kase.file.string()

@@ -9,3 +9,5 @@ valvesph_add_test(NAME test_segment_bad_input LABEL integration SOURCES test_seg
                   LIBS valvesph_segmentation TIMEOUT 120)
 valvesph_add_test(NAME test_seg_geometry LABEL unit SOURCES test_seg_geometry.cpp
                   LIBS valvesph_segmentation)
+valvesph_add_test(NAME bench_segment_ct LABEL bench SOURCES bench_segment_ct.cpp
+                  LIBS valvesph_segmentation TIMEOUT 600)
