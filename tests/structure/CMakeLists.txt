@@ -14,3 +14,7 @@ valvesph_add_test(NAME test_structure_validation LABEL validation
 valvesph_add_test(NAME test_structure_integration LABEL integration
   SOURCES test_mitral_synthetic_run.cpp
   LIBS valvesph_structure TIMEOUT 600)
+
+valvesph_add_test(NAME bench_structure LABEL bench
+  SOURCES bench_structure.cpp
+  LIBS valvesph_structure TIMEOUT 600)
