@@ -94,6 +94,8 @@ CoaptationResult coaptation(const LeafletSnapshot& s, const Vec3& axis, const Ve
     }
   }
   VSPH_CHECK(r.free_edge_count > 0, "no leaflet particle carries the free-edge flag");
+  r.uncoapted_per_leaflet[0] = open[0];
+  r.uncoapted_per_leaflet[1] = open[1];
   r.coapted_length = 0.5 * (coapted[0] + coapted[1]);
   r.uncoapted_length = 0.5 * (open[0] + open[1]);
   return r;

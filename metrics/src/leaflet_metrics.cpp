@@ -432,6 +432,12 @@ void coaptation_metrics(Run& run) {
         at(expected[0], r.contact_area * 1e6, t), at(expected[1], r.coapted_length * 1e3, t),
         at(expected[2], r.height * 1e3, t), at(expected[3], r.uncoapted_length * 1e3, t),
         at(expected[4], r.max_gap * 1e3, t)};
+    for (int lf = 0; lf < 2; ++lf)
+      out.push_back(
+          at(declare("non_coaptation_length_" + std::string(lf ? "posterior" : "anterior"), g, "mm",
+                     std::string("free-edge length of the ") + (lf ? "posterior" : "anterior") +
+                         " leaflet not coapted at peak systole"),
+             r.uncoapted_per_leaflet[lf] * 1e3, t));
     if (has_p)
       out.push_back(at(declare("max_contact_pressure", g, "kPa",
                                "largest leaflet contact pressure at peak systole"),

@@ -53,6 +53,8 @@ TEST(Coaptation, TwoSheetsKnownOverlapAndGap) {
   const double mixed1 = std::hypot(s, g);
   EXPECT_NEAR(r.coapted_length, 0.5 * ((24 + 0.5) * s + 24 * s + 0.5 * mixed1), 1e-12);
   EXPECT_NEAR(r.uncoapted_length, 0.5 * ((15 + 0.5) * s + 15 * s + 0.5 * mixed1), 1e-12);
+  EXPECT_NEAR(r.uncoapted_per_leaflet[0], 15.5 * s, 1e-12);
+  EXPECT_NEAR(r.uncoapted_per_leaflet[1], 15 * s + 0.5 * mixed1, 1e-12);
   // Largest gap: sheet 1's open edge is s + g from sheet 0, less the touching distance s.
   EXPECT_NEAR(r.max_gap, g, 1e-12);
   EXPECT_EQ(r.free_edge_count, 82u);

@@ -131,6 +131,7 @@ TEST(MetricsStage, MitralSyntheticCycle) {
   // (|x| <= 6 mm) plus half of each end segment: 12.5 mm; the rest 10.5 mm.
   EXPECT_NEAR(s.value("coaptation_length"), 12.5, 1e-9);
   EXPECT_NEAR(s.value("non_coaptation_length"), 10.5, 1e-9);
+  EXPECT_NEAR(s.value("non_coaptation_length_anterior"), 10.5, 1e-9);
   EXPECT_NEAR(s.value("max_gap"), 1.5, 1e-9);  // edges 2 mm apart, less the 0.5 mm spacing
   // Regurgitant orifice: the 2 mm strip less the footprints' mean half-width (0.32 mm) each
   // side, over the 24 mm chord: ~32 mm^2; 10 % for the raster and the annulus slivers.

@@ -28,7 +28,8 @@ struct CoaptationResult {
   double height = 0;            // m, extent of the contact region along the valve axis
   double coapted_length = 0;    // m, free-edge length coapted (mean of the two leaflets)
   double uncoapted_length = 0;  // m, free-edge length not coapted (mean of the two leaflets)
-  double max_gap = 0;           // m
+  double uncoapted_per_leaflet[2] = {0, 0};  // m, anterior (0) and posterior (1)
+  double max_gap = 0;                        // m
   size_t contact_count = 0;
   size_t free_edge_count = 0;
 };
