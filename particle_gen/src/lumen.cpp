@@ -6,6 +6,7 @@
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/log.hpp"
 #include "valvesph/particle_gen/cell_list.hpp"
+#include "valvesph/particle_gen/diagnostics.hpp"
 #include "valvesph/particle_gen/geometry.hpp"
 #include "valvesph/particle_gen/surface_sampler.hpp"
 
@@ -135,6 +136,60 @@ std::vector<Vec3> fluid_lattice(const SurfaceIndex& lumen, double dp) {
   out.reserve(n);
   for (const auto& l : lines) out.insert(out.end(), l.begin(), l.end());
   return out;
+}
+
+size_t relax_near_wall(std::vector<Vec3>& fluid, const std::vector<Vec3>& fixed,
+                       const std::vector<double>& fixed_volume, const SurfaceIndex& lumen,
+                       double orient, double dp, double h, int iterations) {
+  if (iterations <= 0 || fluid.empty()) return 0;
+  const double v = dp * dp * dp;
+  // Mobile: fluid particles within 3h of a fixed (wall) particle.
+  std::vector<uint32_t> mobile;
+  {
+    CellList fcl(fixed, 3 * h);
+    for (size_t i = 0; i < fluid.size(); ++i)
+      if (fcl.nearest_distance(fluid[i]) < 3 * h) mobile.push_back(uint32_t(i));
+  }
+  if (mobile.empty()) return 0;
+  std::vector<Vec3> all(fluid);
+  all.insert(all.end(), fixed.begin(), fixed.end());
+  std::vector<double> vol(fluid.size(), v);
+  vol.insert(vol.end(), fixed_volume.begin(), fixed_volume.end());
+  std::vector<Vec3> step(mobile.size());
+  const double min_depth = 0.25 * dp, clip = 0.1 * dp;
+  for (int it = 0; it < iterations; ++it) {
+    CellList cl(all, 2 * h);
+#pragma omp parallel for schedule(static)
+    for (long m = 0; m < long(mobile.size()); ++m) {
+      const Vec3 x = all[mobile[m]];
+      Vec3 g = Vec3::Zero();
+      cl.for_neighbours(x, 2 * h, [&](uint32_t j, double d2) {
+        if (d2 <= 0) return;
+        const double r = std::sqrt(d2);
+        g += vol[j] * wendland_c2_dr(r, h) / r * (x - all[j]);
+      });
+      Vec3 d = -0.5 * h * h * g;
+      const double len = d.norm();
+      if (len > clip) d *= clip / len;
+      step[m] = d;
+    }
+#pragma omp parallel for schedule(static)
+    for (long m = 0; m < long(mobile.size()); ++m) {
+      const Vec3 y = all[mobile[m]] + step[m];
+      // Keep the particle inside the lumen, at least dp / 4 from its surface.
+      const SurfaceHit hit = lumen.closest(y);
+      if (hit.distance < 2 * dp) {
+        const bool inside = (hit.point - y).dot(orient * lumen.normal_at(hit)) > 0;
+        if (!inside) continue;
+        // Too close to the surface: accept only moves that go deeper.
+        if (hit.distance < min_depth && hit.distance <= lumen.closest(all[mobile[m]]).distance)
+          continue;
+      }
+      all[mobile[m]] = y;
+    }
+  }
+  for (size_t i = 0; i < fluid.size(); ++i) fluid[i] = all[i];
+  return mobile.size();
 }
 
 LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& openings,
@@ -319,6 +374,18 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
     vv.real[i] = kept_v[i];
     mm.real[i] = opt.fluid_density * kept_v[i];
     fl2.ints[i] = kFlagFixed;
+  }
+  // Near-wall relaxation of the fluid against the wall and the (fixed) buffers.
+  {
+    std::vector<Vec3> fixed = kept_p;
+    std::vector<double> fv = kept_v;
+    for (const auto* b : {&inb, &outb})
+      for (const auto& p : *b) {
+        fixed.push_back(p);
+        fv.push_back(dp * dp * dp);
+      }
+    relax_near_wall(fl, fixed, fv, S, orient, dp, opt.h, opt.fluid_relaxation_iterations);
+    L.fluid = fluid_like("fluid", fl, {}, dp, opt.fluid_density, 0);
   }
   w.attributes["layers"] = L.wall_layers;
   w.attributes["normal_convention"] = "unit lumen-surface normal pointing out of the lumen";

@@ -196,6 +196,7 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
   lo.fluid_density = ac.si("fluid_density");
   lo.wall_iterations = int(ac.integer("wall_relaxation_iterations"));
   lo.min_across = c.min_across;
+  lo.fluid_relaxation_iterations = int(ac.integer("fluid_relaxation_iterations"));
   LumenParticles lp = build_lumen(*in.lumen, L.openings, lo);
   json s{{"lumen_volume_mm3", lp.lumen_volume * 1e9},
          {"lumen_wall_area_mm2", lp.lumen_area * 1e6},

@@ -49,7 +49,9 @@ std::shared_ptr<Schema> aorta_schema() {
       .integer("buffer_layers", 5, 1, 40, "inlet/outlet buffer depth in spacings (paper: 5)")
       .number("fluid_density", "kg/m^3", 1060, 100, 1e5, "blood density (paper: 1060)")
       .integer("wall_relaxation_iterations", 10, 0, 200,
-               "Lloyd iterations for the wall surface distribution");
+               "Lloyd iterations for the wall surface distribution")
+      .integer("fluid_relaxation_iterations", 40, 0, 1000,
+               "near-wall fluid relaxation steps (0: plain lattice)");
   return s;
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <fstream>
 #include <set>
 
@@ -84,9 +85,12 @@ TEST(Lumen, FluidWallBuffersKernelSupportAndVolume) {
   for (const auto& p : fl)
     if (wcl.nearest_distance(p) < 2 * h) near.push_back(p);
   ASSERT_GT(near.size(), 1000u);
-  const KernelSums k = summarise(kernel_sums(near, all, vol, h));
+  const auto sums = kernel_sums(near, all, vol, h);
+  const KernelSums k = summarise(sums);
   EXPECT_GT(k.min, 0.95);
   EXPECT_LT(k.max, 1.05);
+  std::cout << "near-wall kernel sum: min " << k.min << " max " << k.max << " mean " << k.mean
+            << " over " << k.count << " particles\n";
 }
 
 TEST(Lumen, OpeningPlaneThatMissesTheLumenIsAnError) {

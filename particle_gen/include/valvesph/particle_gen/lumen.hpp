@@ -17,6 +17,7 @@ struct LumenOptions {
   double fluid_density = 1060;
   int wall_iterations = 10;
   int min_across = 4;
+  int fluid_relaxation_iterations = 40;
 };
 
 struct LumenParticles {
@@ -33,6 +34,15 @@ std::vector<Vec3> fluid_lattice(const class SurfaceIndex& lumen, double spacing)
 
 LumenParticles build_lumen(const TriMesh& lumen, const std::vector<Opening>& openings,
                            const LumenOptions& opt);
+
+/// Near-wall relaxation of the fluid lattice: particles within 3h of the wall move down the
+/// gradient of the Shepard sum sum_j V_j W_ij (fluid, buffers and wall as neighbours; only
+/// `fluid` moves; `orient` = +1 when the lumen's normals point outwards, else -1; Jacobi steps clipped to 0.1 dp), staying at least dp / 4 inside `lumen`; this
+/// replaces the lattice's staircase next to the wall by a uniform number density (the
+/// particle-relaxation idea of Zhu, Zhang & Hu 2021, CPC 258). Returns the particles moved.
+size_t relax_near_wall(std::vector<Vec3>& fluid, const std::vector<Vec3>& fixed,
+                       const std::vector<double>& fixed_volume, const class SurfaceIndex& lumen,
+                       double orient, double dp, double h, int iterations);
 
 /// Removes the particles of a fluid-like body closer than `distance` to any of `points`.
 size_t remove_near(Body& body, const std::vector<Vec3>& points, double distance);
