@@ -96,3 +96,13 @@ TEST(MitralModel, BadInputsAreNamed) {
   EXPECT_THROW(schema()->load(json{{"pathology", "unknown"}}, "solver.structure"), Error);
   EXPECT_THROW(schema()->load(json{{"poisson_ratio", 0.5}}, "solver.structure"), Error);
 }
+
+TEST(MitralModel, ExampleCaseSectionsLoad) {
+  for (const char* ex : {"mitral_phantom", "mitral_008"}) {
+    const json j = read_json_file(std::string(VALVESPH_SOURCE_DIR) + "/examples/" + ex +
+                                  "/case.json");
+    ASSERT_TRUE(j.contains("solver") && j["solver"].contains("structure")) << ex;
+    const Config c = schema()->load(j["solver"]["structure"], "solver.structure");
+    EXPECT_EQ(c.string("pathology"), "healthy") << ex;
+  }
+}
