@@ -48,7 +48,7 @@ struct Engines {
 
 }  // namespace
 
-TEST(CohortEngines, OneBrokenCaseThenFixedAndRerun) {
+TEST(PipelineCohortEngines, OneBrokenCaseThenFixedAndRerun) {
   Engines e("it_broken");
   fs::path small = e.ex / "cohort/mitral_phantom_small.json";
   edit_json(small, [](json& j) { j["particles"] = {{"spacing_mm", 0.001}}; });
@@ -80,7 +80,7 @@ TEST(CohortEngines, OneBrokenCaseThenFixedAndRerun) {
   EXPECT_EQ(changed(before, manifests(out / "mitral_phantom")), std::vector<std::string>{});
 }
 
-TEST(CohortEngines, SnakemakeGivesTheSameOutputsAsBatch) {
+TEST(PipelineCohortEngines, SnakemakeGivesTheSameOutputsAsBatch) {
   if (sh("snakemake --version").rc != 0)
     GTEST_SKIP() << "snakemake is not installed (scripts/install_deps.sh installs it)";
   Engines e("it_snakemake");
@@ -113,7 +113,7 @@ TEST(CohortEngines, SnakemakeGivesTheSameOutputsAsBatch) {
   EXPECT_EQ(r.rc, 0) << r.out;
 }
 
-TEST(CohortEngines, SlurmArrayTaskRunsItsRow) {
+TEST(PipelineCohortEngines, SlurmArrayTaskRunsItsRow) {
   Engines e("it_slurm");
   fs::path out = e.dir / "out";
   fs::path script = fs::path(VALVESPH_SOURCE_DIR) / "pipelines/slurm/valvesph_array.sbatch";

@@ -40,7 +40,7 @@ int checkpoint_step(const fs::path& f) {
 
 }  // namespace
 
-TEST(KillResume, AKilledSolverResumesAndMatches) {
+TEST(PipelineKillResume, AKilledSolverResumesAndMatches) {
   fs::path d = fresh_dir("it_kill");
   fs::path bin = fake_bin(d);
   fs::path c = write_case(d, "p01", {{"solver", {{"steps", 40}, {"step_ms", 50}}}});

@@ -54,7 +54,7 @@ std::vector<std::string> ran(const fs::path& case_dir, std::size_t n) {
 
 }  // namespace
 
-TEST(RealStages, PhantomEndToEndAndReruns) {
+TEST(PipelineRealStages, PhantomEndToEndAndReruns) {
   const std::size_t n = built_stages();
   if (n == 0)
     GTEST_SKIP() << "valvesph-segment is not built in " << kBin << ": no real stage to run";
@@ -108,7 +108,7 @@ TEST(RealStages, PhantomEndToEndAndReruns) {
   fs::remove_all(d);
 }
 
-TEST(RealStages, AKilledSolverResumesAndMatches) {
+TEST(PipelineRealStages, AKilledSolverResumesAndMatches) {
   const std::size_t n = built_stages();
   if (n < 3) GTEST_SKIP() << "valvesph-solve (or a stage before it) is not built in " << kBin;
   if (sh("h5diff --version").rc != 0) GTEST_SKIP() << "h5diff (hdf5-tools) is not installed";
@@ -156,7 +156,7 @@ TEST(RealStages, AKilledSolverResumesAndMatches) {
   fs::remove_all(d);
 }
 
-TEST(RealStages, RealDataCase) {
+TEST(PipelineRealStages, RealDataCase) {
   fs::path c = fs::path(VALVESPH_SOURCE_DIR) / "examples/mitral_008/case.json";
   if (!fs::exists(fs::path(VALVESPH_SHARED_DIR) / "data/mitral/mv_3dtee_008_gt.nii.gz"))
     GTEST_SKIP() << VALVESPH_SHARED_DIR << "/data is absent: no real-data case to run";

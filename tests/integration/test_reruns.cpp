@@ -9,7 +9,7 @@ using namespace vsph::pipe::test;
 
 using V = std::vector<std::string>;
 
-TEST(Reruns, OnlyWhatDependsOnAChangeReruns) {
+TEST(PipelineReruns, OnlyWhatDependsOnAChangeReruns) {
   fs::path d = fresh_dir("it_reruns");
   fs::path bin = fake_bin(d), out = d / "out";
   fs::path c = write_case(d, "p01");

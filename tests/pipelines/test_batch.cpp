@@ -41,7 +41,7 @@ struct Cohort {
 
 }  // namespace
 
-TEST(Batch, OneFailingCaseNeverStopsTheOthers) {
+TEST(PipeBatch, OneFailingCaseNeverStopsTheOthers) {
   Cohort c("batch_fail");
   BatchResult r = c.run();
   EXPECT_EQ(r.done, 2);
@@ -72,7 +72,7 @@ TEST(Batch, OneFailingCaseNeverStopsTheOthers) {
   EXPECT_EQ(outcome(c.out / "p03", "report"), "ran");
 }
 
-TEST(Batch, RowSelectsOneCase) {
+TEST(PipeBatch, RowSelectsOneCase) {
   Cohort c("batch_row");
   BatchResult r = c.run(1, 2);
   ASSERT_EQ(r.cases.size(), 1u);
@@ -88,7 +88,7 @@ TEST(Batch, RowSelectsOneCase) {
   }
 }
 
-TEST(Batch, BadInputTouchesNothing) {
+TEST(PipeBatch, BadInputTouchesNothing) {
   Cohort c("batch_bad");
   std::ofstream(c.csv) << "case\np01.json\np09.json\n";
   EXPECT_NE(c.error().find(":3: " + (c.dir / "p09.json").string() + ": case file does not exist"),

@@ -21,7 +21,7 @@ int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), 
 
 }  // namespace
 
-TEST(Cli, UsageErrorsExitTwo) {
+TEST(PipeCli, UsageErrorsExitTwo) {
   Cli cli("cli_usage");
   EXPECT_EQ(cli("").rc, 2);
   EXPECT_EQ(cli("run").rc, 2);
@@ -29,7 +29,7 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(cli("--help").rc, 0);
 }
 
-TEST(Cli, RunStatusAndBadInput) {
+TEST(PipeCli, RunStatusAndBadInput) {
   Cli cli("cli_run");
   fs::path c = write_case(cli.dir, "p01");
   fs::path out = cli.dir / "out";
@@ -73,7 +73,7 @@ TEST(Cli, RunStatusAndBadInput) {
   }
 }
 
-TEST(Cli, AFailingStageIsOneLineAndExitsOne) {
+TEST(PipeCli, AFailingStageIsOneLineAndExitsOne) {
   Cli cli("cli_fail");
   fs::path c = write_case(cli.dir, "p01", {{"metrics", {{"threshold_kPa", -5}}}});
   Shell r = cli("run " + q(c) + " --out " + q(cli.dir / "out") + " --quiet");
@@ -84,7 +84,7 @@ TEST(Cli, AFailingStageIsOneLineAndExitsOne) {
       << r.out;
 }
 
-TEST(Cli, AMissingStageExecutableIsAnErrorBeforeAnythingRuns) {
+TEST(PipeCli, AMissingStageExecutableIsAnErrorBeforeAnythingRuns) {
   Cli cli("cli_missing", {"solver"});
   fs::path c = write_case(cli.dir, "p01");
   Shell r = cli("run " + q(c) + " --out " + q(cli.dir / "out"));
@@ -96,7 +96,7 @@ TEST(Cli, AMissingStageExecutableIsAnErrorBeforeAnythingRuns) {
   EXPECT_EQ(cli("run " + q(c) + " --out " + q(cli.dir / "out") + " --to particles").rc, 0);
 }
 
-TEST(Cli, DemoRunsWhatIsBuiltAndSaysWhereOutputsAre) {
+TEST(PipeCli, DemoRunsWhatIsBuiltAndSaysWhereOutputsAre) {
   Cli cli("cli_demo", {"metrics", "report"});
   fs::path out = cli.dir / "demo";
   Shell r = cli("demo --out " + q(out) + " --threads 1");
@@ -109,7 +109,7 @@ TEST(Cli, DemoRunsWhatIsBuiltAndSaysWhereOutputsAre) {
   EXPECT_TRUE(fs::exists(out / "mitral_phantom/solver/manifest.json"));
 }
 
-TEST(Cli, BatchSummaryAndExitCode) {
+TEST(PipeCli, BatchSummaryAndExitCode) {
   Cli cli("cli_batch");
   write_case(cli.dir, "p01");
   write_case(cli.dir, "p02", {{"report", {{"fail", true}}}});

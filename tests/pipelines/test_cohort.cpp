@@ -21,13 +21,13 @@ std::string error_of(const fs::path& csv) {
 
 }  // namespace
 
-TEST(Cohort, SplitsQuotedFields) {
+TEST(PipeCohort, SplitsQuotedFields) {
   EXPECT_EQ(split_csv_line("a, b ,c"), (std::vector<std::string>{"a", "b", "c"}));
   EXPECT_EQ(split_csv_line("\"x, y\",\"say \"\"hi\"\"\",\r"),
             (std::vector<std::string>{"x, y", "say \"hi\"", ""}));
 }
 
-TEST(Cohort, ResolvesRowsAgainstTheCsvFolder) {
+TEST(PipeCohort, ResolvesRowsAgainstTheCsvFolder) {
   fs::path d = fresh_dir("cohort_ok");
   fs::create_directories(d / "cases");
   write_case(d / "cases", "p01");
@@ -44,7 +44,7 @@ TEST(Cohort, ResolvesRowsAgainstTheCsvFolder) {
   fs::remove_all(d);
 }
 
-TEST(Cohort, RejectsMissingFilesDuplicateIdsAndBadHeaders) {
+TEST(PipeCohort, RejectsMissingFilesDuplicateIdsAndBadHeaders) {
   fs::path d = fresh_dir("cohort_bad");
   write_case(d, "p01");
   const std::string csv = (d / "c.csv").string();
@@ -66,7 +66,7 @@ TEST(Cohort, RejectsMissingFilesDuplicateIdsAndBadHeaders) {
   fs::remove_all(d);
 }
 
-TEST(Cohort, UnreadableCaseIsKeptWithItsError) {
+TEST(PipeCohort, UnreadableCaseIsKeptWithItsError) {
   fs::path d = fresh_dir("cohort_unreadable");
   write_case(d, "p01");
   std::ofstream(d / "bad.json") << "{\"id\": ";

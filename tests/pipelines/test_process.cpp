@@ -7,7 +7,7 @@
 using namespace vsph::pipe;
 using namespace vsph::pipe::test;
 
-TEST(Process, ReadsSkipNoticeErrorLineAndSignals) {
+TEST(PipeProcess, ReadsSkipNoticeErrorLineAndSignals) {
   fs::path d = fresh_dir("process");
   std::vector<std::string> echoed;
   ChildResult r = run_child({"/bin/sh", "-c", "echo 'x: /a is up to date, skipped'"}, d / "a.log",

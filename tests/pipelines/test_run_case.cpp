@@ -39,7 +39,7 @@ using V = std::vector<std::string>;
 
 }  // namespace
 
-TEST(RunCase, RunsTheChainThenSkipsIt) {
+TEST(PipeRunCase, RunsTheChainThenSkipsIt) {
   Fixture f("chain");
   fs::path c = write_case(f.dir, "p01");
   CaseOutcome r = f.run(c);
@@ -59,7 +59,7 @@ TEST(RunCase, RunsTheChainThenSkipsIt) {
   EXPECT_FALSE(r.any_ran());
 }
 
-TEST(RunCase, AChangedSectionRerunsItsStageAndEverythingAfter) {
+TEST(PipeRunCase, AChangedSectionRerunsItsStageAndEverythingAfter) {
   Fixture f("rerun");
   fs::path c = write_case(f.dir, "p01");
   ASSERT_FALSE(f.run(c).failed());
@@ -76,7 +76,7 @@ TEST(RunCase, AChangedSectionRerunsItsStageAndEverythingAfter) {
             (V{"segmentation=ran", "particles=ran", "solver=ran", "metrics=ran", "report=ran"}));
 }
 
-TEST(RunCase, FromToAndOnlySelectStages) {
+TEST(PipeRunCase, FromToAndOnlySelectStages) {
   Fixture f("range");
   fs::path c = write_case(f.dir, "p01");
   RunOptions o = f.opts();
@@ -98,7 +98,7 @@ TEST(RunCase, FromToAndOnlySelectStages) {
   EXPECT_THROW(stage_index("mesh"), Error);
 }
 
-TEST(RunCase, AFailingStageStopsTheChainAndIsRecorded) {
+TEST(PipeRunCase, AFailingStageStopsTheChainAndIsRecorded) {
   Fixture f("fail");
   fs::path c = write_case(f.dir, "p01", {{"solver", {{"fail", true}}}});
   CaseOutcome r = f.run(c);
@@ -114,7 +114,7 @@ TEST(RunCase, AFailingStageStopsTheChainAndIsRecorded) {
   EXPECT_NE(rec->stages.at("solver").error.find("valvesph-solve: error:"), std::string::npos);
 }
 
-TEST(RunCase, AStageNotBuiltEndsTheChainOrFails) {
+TEST(PipeRunCase, AStageNotBuiltEndsTheChainOrFails) {
   Fixture f("absent", {"solver", "metrics", "report"});
   fs::path c = write_case(f.dir, "p01");
   RunOptions o = f.opts();
@@ -139,7 +139,7 @@ TEST(RunCase, AStageNotBuiltEndsTheChainOrFails) {
   EXPECT_NO_THROW(require_stages(f.bin, 0, 1));
 }
 
-TEST(RunCase, ResumesTheSolverFromItsScratchCheckpoint) {
+TEST(PipeRunCase, ResumesTheSolverFromItsScratchCheckpoint) {
   Fixture f("resume");
   fs::path c = write_case(f.dir, "p01", {{"solver", {{"steps", 4}}}});
   RunOptions o = f.opts();
@@ -163,7 +163,7 @@ TEST(RunCase, ResumesTheSolverFromItsScratchCheckpoint) {
   EXPECT_TRUE(said);
 }
 
-TEST(RunCase, AnUnreadableCaseFailsWithoutOutput) {
+TEST(PipeRunCase, AnUnreadableCaseFailsWithoutOutput) {
   Fixture f("unreadable");
   std::ofstream(f.dir / "bad.json") << "{\"id\": \"p01\", \"scenario\": \"tricuspid\"}";
   CaseOutcome r = f.run(f.dir / "bad.json");
@@ -172,7 +172,7 @@ TEST(RunCase, AnUnreadableCaseFailsWithoutOutput) {
   EXPECT_FALSE(fs::exists(f.out));
 }
 
-TEST(RunCase, ThreadsAreSharedBetweenJobs) {
+TEST(PipeRunCase, ThreadsAreSharedBetweenJobs) {
   EXPECT_EQ(threads_per_job(16, 4), 4);
   EXPECT_EQ(threads_per_job(3, 2), 1);
   EXPECT_EQ(threads_per_job(2, 8), 1);

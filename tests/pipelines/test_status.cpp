@@ -40,7 +40,7 @@ struct Fixture {
 
 }  // namespace
 
-TEST(Status, DoneThenStaleWithTheReason) {
+TEST(PipeStatus, DoneThenStaleWithTheReason) {
   Fixture f("status_stale");
   fs::path c = write_case(f.dir, "p01");
   ASSERT_FALSE(f.run(c).failed());
@@ -65,7 +65,7 @@ TEST(Status, DoneThenStaleWithTheReason) {
   EXPECT_NE(of(s, "solver").detail.find("input changed: "), std::string::npos);
 }
 
-TEST(Status, FailedWithTheErrorAndMissingAfter) {
+TEST(PipeStatus, FailedWithTheErrorAndMissingAfter) {
   Fixture f("status_failed");
   fs::path c = write_case(f.dir, "p01", {{"solver", {{"fail", true}}}});
   ASSERT_TRUE(f.run(c).failed());
@@ -81,7 +81,7 @@ TEST(Status, FailedWithTheErrorAndMissingAfter) {
   EXPECT_EQ(of(case_status(f.out / "p01"), "solver").state, "done");
 }
 
-TEST(Status, NotAvailableAndTheWholeTree) {
+TEST(PipeStatus, NotAvailableAndTheWholeTree) {
   Fixture f("status_tree", {"metrics", "report"});
   f.run(write_case(f.dir, "p01"), true);
   f.run(write_case(f.dir, "p02"), true);
