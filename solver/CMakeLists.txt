@@ -12,3 +12,13 @@ target_compile_options(valvesph_solver PRIVATE $<$<CONFIG:Release>:-O3>)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/structure/CMakeLists.txt)
   add_subdirectory(structure)
 endif()
+
+target_sources(valvesph_solver PRIVATE
+  src/run/checkpoint.cpp src/run/solver_stage.cpp src/run/fluid_schema.cpp src/run/fluid_run.cpp)
+
+add_executable(valvesph-solve app/main.cpp app/scenarios.cpp)
+target_link_libraries(valvesph-solve PRIVATE valvesph_solver)
+install(TARGETS valvesph-solve RUNTIME DESTINATION bin)
+if(TARGET valvesph_structure)
+  target_link_libraries(valvesph-solve PRIVATE valvesph_structure)
+endif()

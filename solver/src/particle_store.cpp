@@ -53,6 +53,8 @@ const FieldInfo& ParticleStore::info(const std::string& name) const {
   return info_[field_index(name)];
 }
 
+FieldInfo& ParticleStore::info(const std::string& name) { return info_[field_index(name)]; }
+
 double* ParticleStore::real(const std::string& name) {
   size_t k = field_index(name);
   VSPH_CHECK(!info_[k].integer, "field " << name << " is integer, not real");

@@ -1,3 +1,5 @@
 # Fluid validation against analytic and published references (label validation).
 valvesph_add_test(NAME solver_validation_poiseuille LABEL validation
   SOURCES test_poiseuille.cpp LIBS valvesph_solver TIMEOUT 200)
+valvesph_add_test(NAME solver_validation_hydrostatic LABEL validation
+  SOURCES test_hydrostatic.cpp LIBS valvesph_solver TIMEOUT 200)

@@ -80,8 +80,8 @@ ContactStats apply_contact(SolidBody& body, const ContactSettings& s, double dt,
         if (obstacle_anchor && (body.X[i] - body.X[(*obstacle_anchor)[o]]).squaredNorm() < ex2)
           return;
         const Vec3 xik = obs->x[o] - body.x[i];
-        pairs.push_back({i, -int32_t(o) - 1,
-                         average_normal(current_normal(body, i), Vec3::Zero(), xik)});
+        pairs.push_back(
+            {i, -int32_t(o) - 1, average_normal(current_normal(body, i), Vec3::Zero(), xik)});
       });
     }
   }

@@ -18,8 +18,8 @@ void add_hourglass_control(SolidBody& body, double alpha, double youngs_modulus)
       // Ganzenmueller (2015) eq. for the hourglass error of both particles along x_ij
       const double di = (body.F[i] * p.X - xij).dot(e);
       const double dj = (body.F[p.j] * p.X - xij).dot(e);
-      f -= 0.5 * alpha * body.volume[p.j] * p.w * youngs_modulus * (di + dj) /
-           p.X.squaredNorm() * e;
+      f -=
+          0.5 * alpha * body.volume[p.j] * p.w * youngs_modulus * (di + dj) / p.X.squaredNorm() * e;
     }
     body.force[i] += body.volume[i] * f;
   });

@@ -13,8 +13,8 @@ namespace vsph::structure {
 namespace {
 
 Vec3 vec3(const json& j, const std::string& what) {
-  VSPH_CHECK(j.is_array() && j.size() == 3, "particles.h5: attribute " << what
-                                                << " must be [x, y, z]");
+  VSPH_CHECK(j.is_array() && j.size() == 3,
+             "particles.h5: attribute " << what << " must be [x, y, z]");
   return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
 }
 
@@ -72,8 +72,8 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
   for (size_t i = 0; i < n; ++i) {
     const Vec3 X(ref.real[3 * i], ref.real[3 * i + 1], ref.real[3 * i + 2]);
     const double V = vol.real[i];
-    VSPH_CHECK(V > 0.0 && X.allFinite(), "particles.h5: leaflets particle " << i
-                                             << " has volume " << V << " or a bad position");
+    VSPH_CHECK(V > 0.0 && X.allFinite(), "particles.h5: leaflets particle "
+                                             << i << " has volume " << V << " or a bad position");
     const bool is_fixed = flags_[i] & (kFlagFixed | kFlagAnnulus);
     body_.add(X, V, model_.material.density * V, leaflet_id_[i], is_fixed, leaflet_id_[i]);
     body_.x[i] = Vec3(pos.real[3 * i], pos.real[3 * i + 1], pos.real[3 * i + 2]);
@@ -187,9 +187,9 @@ std::vector<Vec3> MitralModel::papillary_tips(double t) const {
 }
 
 void MitralModel::prescribe_annulus(SolidBody& b, double t) const {
-  const double f =
-      opt_.pathology == "secondary_mr" ? 1.0 + (opt_.annulus_dilation - 1.0) * ramp(t, opt_.pathology_ramp)
-                                       : 1.0;
+  const double f = opt_.pathology == "secondary_mr"
+                       ? 1.0 + (opt_.annulus_dilation - 1.0) * ramp(t, opt_.pathology_ramp)
+                       : 1.0;
   const double dt = t - t_;
   for (size_t i = 0; i < b.size(); ++i) {
     if (!b.fixed[i]) continue;
@@ -326,8 +326,8 @@ ParticleSet MitralModel::snapshot() const {
 json MitralModel::scalars() const {
   const std::vector<Vec3> tips = papillary_tips(t_);
   return {{"transvalvular_pressure", transvalvular_pressure(t_)},
-          {"papillary_tips", {{tips[0].x(), tips[0].y(), tips[0].z()},
-                              {tips[1].x(), tips[1].y(), tips[1].z()}}},
+          {"papillary_tips",
+           {{tips[0].x(), tips[0].y(), tips[0].z()}, {tips[1].x(), tips[1].y(), tips[1].z()}}},
           {"contact_pairs", state_.stats.pairs},
           {"kinetic_energy", body_.kinetic_energy() / opt_.mass_scaling},
           {"max_speed", max_speed(body_)}};

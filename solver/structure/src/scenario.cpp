@@ -83,10 +83,10 @@ MitralOptions options_from_config(const Config& c, const std::string& phase, con
   o.pressure_ramp = c.si("pressure_ramp");
   const double T = c.si("cycle_period");
   auto path = [&](const std::string& p) { return kase ? kase->resolve(p) : fs::path(p); };
-  o.pressure = c.string("pressure_csv").empty()
-                   ? default_transvalvular_pressure(T, c.number("peak_pressure"))
-                   : read_waveform_csv(path(c.string("pressure_csv")),
-                                       c.string("pressure_csv_unit"), T);
+  o.pressure =
+      c.string("pressure_csv").empty()
+          ? default_transvalvular_pressure(T, c.number("peak_pressure"))
+          : read_waveform_csv(path(c.string("pressure_csv")), c.string("pressure_csv_unit"), T);
   o.papillary = c.string("papillary_csv").empty()
                     ? default_papillary_motion(T, c.si("papillary_amplitude"))
                     : read_waveform_csv(path(c.string("papillary_csv")), "mm", T);
@@ -110,8 +110,8 @@ void run(StageContext& ctx, const Config& c) {
   const double t_end = model.time() + duration, every = c.si("output_interval");
   log::info() << "structure: " << model.leaflets().size() << " leaflet particles, "
               << model.chords().size() << " chords, pathology " << opt.pathology << ", start "
-              << model.time() << " s, dt " << model.dt_limit() << " s, "
-              << solver::thread_count() << " threads";
+              << model.time() << " s, dt " << model.dt_limit() << " s, " << solver::thread_count()
+              << " threads";
 
   const fs::path out = ctx.out / "results.h5";
   std::vector<double> times;

@@ -4,11 +4,10 @@
 #include <cmath>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/solver/parallel.hpp"
 #include "valvesph/structure/hourglass_ganzenmueller.hpp"
 #include "valvesph/structure/tlsph_deformation.hpp"
 #include "valvesph/structure/tlsph_stress_force.hpp"
-
-#include "valvesph/solver/parallel.hpp"
 
 namespace vsph::structure {
 
@@ -57,8 +56,8 @@ void step(SolidBody& body, const SolidModel& model, const StepHooks& hooks, doub
   if (model.contact_on) {
     ContactObstacles* obs = hooks.obstacles ? hooks.obstacles(body, t) : nullptr;
     const std::vector<int32_t>* anchors = hooks.obstacle_anchor ? hooks.obstacle_anchor() : nullptr;
-    state.stats = apply_contact(body, model.contact, dt, state.contact, state.contact_pressure,
-                                obs, anchors);
+    state.stats =
+        apply_contact(body, model.contact, dt, state.contact, state.contact_pressure, obs, anchors);
     if (obs && hooks.obstacle_reaction) hooks.obstacle_reaction(body, *obs);
   }
   solver::parallel_for(0, size_t(n), [&](size_t i) {

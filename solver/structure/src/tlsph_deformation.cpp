@@ -25,9 +25,9 @@ void update_deformation(SolidBody& body, const NeoHookean& material) {
     body.cofactor[i] = J * F.inverse().transpose();
     body.P[i] = material.first_piola(F);
   }
-  VSPH_CHECK(bad < 0, "TL-SPH: particle " << bad << " inverted (det F = "
-                                          << body.F[std::max(bad, 0L)].determinant()
-                                          << "); reduce the time step or the load");
+  VSPH_CHECK(bad < 0, "TL-SPH: particle "
+                          << bad << " inverted (det F = " << body.F[std::max(bad, 0L)].determinant()
+                          << "); reduce the time step or the load");
 }
 
 }  // namespace vsph::structure

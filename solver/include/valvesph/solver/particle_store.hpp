@@ -47,6 +47,7 @@ class ParticleStore {
                std::vector<std::string> bodies = {}, bool output = true);
   bool has(const std::string& name) const;
   const FieldInfo& info(const std::string& name) const;
+  FieldInfo& info(const std::string& name);
   const std::vector<FieldInfo>& fields() const { return info_; }
   /// Raw data (n x components, row-major). Pointers are invalidated by append/reorder.
   double* real(const std::string& name);

@@ -8,13 +8,13 @@
 namespace vsph::structure {
 
 struct Chord {
-  int32_t anchor = 0;        // leaflet particle index
-  int32_t papillary = 0;     // 0 anterolateral, 1 posteromedial
+  int32_t anchor = 0;              // leaflet particle index
+  int32_t papillary = 0;           // 0 anterolateral, 1 posteromedial
   Vec3 tip_offset = Vec3::Zero();  // attachment point relative to its papillary tip (m)
-  double rest_length = 0.0;  // L0 (m), end-diastolic tip-to-anchor distance
-  double stiffness = 0.0;    // K (N/m); 0 for a ruptured chord
-  double slack = 1.0;        // p: the chord pulls once L >= p L0
-  int32_t region = 0;        // RegionTag of the anchor
+  double rest_length = 0.0;        // L0 (m), end-diastolic tip-to-anchor distance
+  double stiffness = 0.0;          // K (N/m); 0 for a ruptured chord
+  double slack = 1.0;              // p: the chord pulls once L >= p L0
+  int32_t region = 0;              // RegionTag of the anchor
 };
 
 /// Spring force magnitude of eq. 7 for a chord of current length L (>= 0, tension only).

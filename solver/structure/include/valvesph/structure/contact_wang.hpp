@@ -10,8 +10,8 @@
 namespace vsph::structure {
 
 struct ContactSettings {
-  double distance = 0.0;     // contact distance delta_c (m)
-  double friction = 0.05;    // Coulomb coefficient mu (Rim et al. 2014 use 0.05)
+  double distance = 0.0;       // contact distance delta_c (m)
+  double friction = 0.05;      // Coulomb coefficient mu (Rim et al. 2014 use 0.05)
   bool between_bodies = true;  // particles of different body_id
   bool self_contact = true;    // same body, not reference neighbours
   int iterations = 3;          // Jacobi sweeps (a particle may touch several others)
@@ -23,7 +23,7 @@ struct ContactSettings {
 /// impulses they receive come back in `impulse` for their owner to pass on.
 struct ContactObstacles {
   std::vector<Vec3> x, v;
-  std::vector<double> mass;  // effective mass at the contact point (kg); infinity: rigid
+  std::vector<double> mass;    // effective mass at the contact point (kg); infinity: rigid
   std::vector<int32_t> group;  // owner id, for excluding partners (e.g. a chord's anchor)
   std::vector<Vec3> impulse;   // out: impulse received this step (N s)
   size_t size() const { return x.size(); }

@@ -16,17 +16,17 @@ namespace vsph::structure {
 
 struct MitralOptions {
   NeoHookean material;
-  double h_over_dp = 1.3;        // smoothing length / spacing (if particles.h5 gives none)
+  double h_over_dp = 1.3;  // smoothing length / spacing (if particles.h5 gives none)
   double cfl = 0.3;
-  double viscosity_alpha = 1.0;  // Monaghan alpha of eq. 2's Pi
-  double hourglass = 0.0;        // Ganzenmueller alpha
-  double damping = 0.0;          // 1/s, mass-proportional (tissue/blood damping stand-in)
-  double mass_scaling = 1.0;     // density x this (>= 1): larger dt, slower inertia
+  double viscosity_alpha = 1.0;      // Monaghan alpha of eq. 2's Pi
+  double hourglass = 0.0;            // Ganzenmueller alpha
+  double damping = 0.0;              // 1/s, mass-proportional (tissue/blood damping stand-in)
+  double mass_scaling = 1.0;         // density x this (>= 1): larger dt, slower inertia
   double contact_distance_dp = 1.0;  // delta_c / spacing
   double friction = 0.05;
   bool leaflet_contact = true, self_contact = true, chordae_contact = true;
-  double chord_stiffness = 0.0;  // N/m; > 0 overrides particles.h5
-  double chord_slack = 0.0;      // p; > 0 overrides particles.h5
+  double chord_stiffness = 0.0;       // N/m; > 0 overrides particles.h5
+  double chord_slack = 0.0;           // p; > 0 overrides particles.h5
   std::string pathology = "healthy";  // healthy, primary_mr, traumatic_mr, secondary_mr
   std::vector<int> affected_regions{kRegionP1, kRegionP2};
   double stiffness_reduction = 0.2;  // primary MR: K x (1 - this) on the affected chords
@@ -72,8 +72,8 @@ class MitralModel {
   SolidBody body_;
   std::vector<Chord> chords_;
   std::vector<double> tension_;
-  std::vector<Vec3> tips0_;        // papillary tips at the segmented phase
-  std::vector<Vec3> tip_shift_;    // secondary MR displacement of each tip (fully ramped)
+  std::vector<Vec3> tips0_;      // papillary tips at the segmented phase
+  std::vector<Vec3> tip_shift_;  // secondary MR displacement of each tip (fully ramped)
   Vec3 axis_ = Vec3::UnitZ(), centre_ = Vec3::Zero();  // valve axis (atrium -> ventricle)
   double dp_ = 0.0, t_ = 0.0, t0_ = 0.0;
   std::vector<int32_t> leaflet_id_, region_, flags_;

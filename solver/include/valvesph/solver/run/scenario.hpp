@@ -1,0 +1,33 @@
+// valvesph-solve: the stage (section "solver", one --in: the particles folder) and its table
+// of scenarios. Each scenario declares its subsections of "solver" and runs the simulation.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "valvesph/core/config.hpp"
+#include "valvesph/core/stage.hpp"
+
+namespace vsph::solver {
+
+struct Scenario {
+  std::string name;                       // the case's "scenario"
+  std::function<void(Schema&)> declare;   // adds its subsections to the "solver" schema
+  std::function<void(StageContext&)> run;  // null: not available in this build
+};
+
+/// The scenario table (solver/app/scenarios.cpp).
+const std::vector<Scenario>& scenarios();
+
+/// The common subsections (engine, time, output) plus every scenario's.
+std::shared_ptr<Schema> solver_schema(const std::vector<Scenario>& table);
+
+/// The stage description for run_stage; dispatches on the case's scenario.
+StageSpec solver_stage(const std::vector<Scenario>& table);
+
+/// aortic_fsi: declares fluid, inlet, outlets; runs the blood-flow simulation.
+void declare_fluid(Schema& s);
+void run_fluid(StageContext& ctx);
+
+}  // namespace vsph::solver

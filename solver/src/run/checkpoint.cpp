@@ -1,0 +1,55 @@
+#include "valvesph/solver/run/checkpoint.hpp"
+
+#include "valvesph/core/atomic.hpp"
+#include "valvesph/core/check.hpp"
+#include "valvesph/core/h5.hpp"
+
+namespace vsph::solver {
+
+void write_checkpoint(const std::filesystem::path& path, const System& s) {
+  ParticleSet set = s.store.to_set({}, true);
+  json reg = json::array();
+  for (const FieldInfo& f : s.store.fields())
+    reg.push_back({{"name", f.name}, {"bodies", f.bodies}, {"output", f.output}});
+  json models = json::object();
+  for (const auto& m : s.models) models[m->name()] = m->state();
+  set.attributes["checkpoint"] = {{"time", s.time}, {"step", s.step}, {"dt", s.dt},
+                                  {"next_id", s.next_id}, {"fields", reg}, {"models", models}};
+  AtomicPath out(path);
+  {
+    h5::Handle f = h5::create_file(out.tmp());
+    write_particle_set(f.id(), "/", set);
+  }
+  out.commit();
+}
+
+void read_checkpoint(const std::filesystem::path& path, System& s) {
+  VSPH_CHECK(std::filesystem::is_regular_file(path), path.string() << ": no checkpoint to resume");
+  ParticleSet set = read_particles_file(path);
+  VSPH_CHECK(set.attributes.contains("checkpoint"), path.string() << ": not a solver checkpoint");
+  json cp = set.attributes["checkpoint"];
+  set.attributes.erase("checkpoint");
+  ParticleStore st = ParticleStore::from_set(set);
+  // Same bodies in the same order, and every field the run registered.
+  VSPH_CHECK(st.bodies().size() == s.store.bodies().size(),
+             path.string() << ": checkpoint bodies do not match the particle input");
+  for (const FieldInfo& f : s.store.fields())
+    VSPH_CHECK(f.name == ParticleStore::kBodyField || st.has(f.name),
+               path.string() << ": checkpoint lacks field " << f.name);
+  for (const json& r : cp["fields"]) {
+    std::string name = r["name"];
+    if (!st.has(name)) continue;
+    FieldInfo& fi = st.info(name);
+    fi.bodies = r["bodies"].get<std::vector<std::string>>();
+    fi.output = r["output"];
+  }
+  s.store = std::move(st);
+  s.time = cp["time"];
+  s.step = cp["step"];
+  s.dt = cp["dt"];
+  s.next_id = cp["next_id"];
+  for (auto& m : s.models)
+    if (cp["models"].contains(m->name())) m->restore(cp["models"][m->name()]);
+}
+
+}  // namespace vsph::solver

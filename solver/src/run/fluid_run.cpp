@@ -1,0 +1,203 @@
+// aortic_fsi: blood flow through the particle geometry of the particles stage.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/core/h5.hpp"
+#include "valvesph/core/log.hpp"
+#include "valvesph/core/results.hpp"
+#include "valvesph/core/units.hpp"
+#include "valvesph/solver/fluid/fluid_model.hpp"
+#include "valvesph/solver/fluid/terms.hpp"
+#include "valvesph/solver/fluid/wall_shear_stress.hpp"
+#include "valvesph/solver/integrator.hpp"
+#include "valvesph/solver/run/checkpoint.hpp"
+#include "valvesph/solver/run/scenario.hpp"
+
+namespace vsph::solver {
+
+namespace {
+
+const std::vector<std::string> kOutputFields{"position", "velocity", "density", "pressure",
+                                             "wss",      "volume",   "mass",    "normal",
+                                             "layer",    "region",   "opening_id"};
+
+fluid::FluidParams fluid_params(const Config& f, const Config& engine) {
+  fluid::FluidParams p;
+  p.eos.rho0 = f.si("density");
+  p.eos.c0 = f.number("sound_speed_factor") * f.si("max_speed");
+  p.eos.gamma = f.number("gamma");
+  p.eos.p0 = f.si("background_pressure");
+  p.viscosity = f.si("viscosity");
+  p.terms = fluid::select_terms(f.string("viscosity_model"), f.string("turbulence"),
+                                f.string("density_diffusion"), f.number("delta"),
+                                f.number("artificial_viscosity"));
+  p.sps.cs = f.number("smagorinsky");
+  p.sps.ci = f.number("isotropic_constant");
+  p.wall_no_slip = f.string("wall_no_slip");
+  auto band = f.numbers("density_band");
+  VSPH_CHECK(band.size() == 2 && band[0] < 1.0 && band[1] > 1.0,
+             f.path() << ".density_band: needs [low < 1, high > 1]");
+  p.density_band = {band[0], band[1]};
+  p.single_precision = engine.string("precision") == "float";
+  p.cfl = engine.number("cfl");
+  return p;
+}
+
+Domain bounding_domain(const ParticleStore& st, double margin) {
+  Domain d;
+  d.lo = {1e300, 1e300, 1e300};
+  d.hi = {-1e300, -1e300, -1e300};
+  const double* x = st.real("position");
+  for (size_t i = 0; i < st.size(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      d.lo[a] = std::min(d.lo[a], x[3 * i + a]);
+      d.hi[a] = std::max(d.hi[a], x[3 * i + a]);
+    }
+  for (int a = 0; a < 3; ++a) d.lo[a] -= margin, d.hi[a] += margin;
+  return d;
+}
+
+void write_scalars(const fs::path& results, size_t k, const json& scalars) {
+  h5::Handle f = h5::open_file(results, true);
+  h5::Handle g = h5::open_group(f.id(), step_group(k));
+  h5::set_attr(g.id(), "scalars", scalars.dump());
+}
+
+}  // namespace
+
+void run_fluid(StageContext& ctx) {
+  const Config& cfg = ctx.section("solver");
+  const Config engine = cfg.section("engine"), tcfg = cfg.section("time"),
+               fcfg = cfg.section("fluid");
+  const fs::path in = ctx.in_dirs.at(0) / "particles.h5";
+  VSPH_CHECK(fs::is_regular_file(in), in.string() << ": particles file not found");
+  System s;
+  s.store = ParticleStore::from_set(read_particles_file(in));
+  VSPH_CHECK(s.store.has("position"), in.string() << ": particles have no position field");
+  VSPH_CHECK(s.store.attributes.contains("spacing") && s.store.attributes["spacing"].is_number(),
+             in.string() << ": root attribute 'spacing' missing");
+  s.spacing = s.store.attributes["spacing"].get<double>();
+  VSPH_CHECK(s.spacing > 0.0, in.string() << ": spacing " << s.spacing << " must be positive");
+  VSPH_CHECK(s.store.body_index("fluid") >= 0, in.string() << ": no body 'fluid'");
+  for (const BodyRange& b : s.store.bodies())
+    VSPH_CHECK(b.kind != "elastic_solid" && b.kind != "rigid_body",
+               in.string() << ": body " << b.name << " (" << b.kind
+                           << "): moving valves are not supported by the aortic_fsi solver yet");
+  for (const char* buf : {"inlet_buffer", "outlet_buffer"})
+    VSPH_CHECK(s.store.body_index(buf) < 0,
+               in.string() << ": body " << buf
+                           << ": inlet/outlet buffer zones are not implemented yet in "
+                              "valvesph-solve (remove the openings or wait for that version)");
+  const double h = engine.number("h_factor") * s.spacing;
+  s.configure(bounding_domain(s.store, engine.si("domain_margin") + 2.0 * h), h);
+  auto fg = fcfg.numbers_si("gravity");
+  VSPH_CHECK(fg.size() == 3, fcfg.path() << ".gravity: needs 3 values");
+  s.gravity = {fg[0], fg[1], fg[2]};
+  fluid::FluidParams fp = fluid_params(fcfg, engine);
+  std::vector<std::string> walls;
+  for (const BodyRange& b : s.store.bodies())
+    if (b.kind == "boundary") walls.push_back(b.name);
+  s.store.add_real("wss", 3, "Pa", walls);
+  auto* fm = static_cast<fluid::FluidModel*>(&s.add(std::make_unique<fluid::FluidModel>(fp)));
+  StepControl sc;
+  sc.dt_max = engine.si("dt_max");
+  Symplectic integ(sc);
+  integ.setup(s);
+  for (auto& f : s.store.fields()) {
+    bool keep = std::find(kOutputFields.begin(), kOutputFields.end(), f.name) != kOutputFields.end();
+    s.store.info(f.name).output = keep;
+  }
+
+  fs::create_directories(ctx.scratch);
+  const fs::path ckpt = ctx.scratch / "checkpoint.h5", results = ctx.scratch / "results.h5";
+  const double end = tcfg.si("end_time"), dt_out = tcfg.si("output_interval"),
+               dt_ck = tcfg.si("checkpoint_interval");
+  size_t n_out = 0;
+  if (ctx.resume && !fs::exists(ckpt) && fs::exists(ctx.final_out / "checkpoint.h5") &&
+      fs::exists(ctx.final_out / "results.h5")) {
+    // A finished run continued to a later end time: start from its final checkpoint.
+    fs::copy_file(ctx.final_out / "checkpoint.h5", ckpt, fs::copy_options::overwrite_existing);
+    fs::copy_file(ctx.final_out / "results.h5", results, fs::copy_options::overwrite_existing);
+  }
+  if (ctx.resume) {
+    read_checkpoint(ckpt, s);
+    VSPH_CHECK(fs::is_regular_file(results), results.string() << ": no results to resume");
+    ResultsWriter w = ResultsWriter::open(results);
+    w.truncate_after(s.time + 1e-12);
+    n_out = w.times().size();
+    log::info() << "resuming from the checkpoint at t = " << s.time << " s (step " << s.step
+                << ")";
+  } else {
+    ResultsWriter::create(results);
+  }
+  fluid::WallShearParams wp;
+  wp.viscosity = fp.viscosity;
+  BodyMask wall_mask = 0;
+  for (const std::string& w : walls) wall_mask |= body_bit(s.store.body_index(w));
+  auto output = [&]() {
+    if (wall_mask) wall_shear_stress(s, wall_mask, fm->fluid_mask(), wp, s.store.real("wss"));
+    ResultsWriter w = ResultsWriter::open(results);
+    size_t k = w.append(s.time, s.store.to_set(kOutputFields));
+    w.flush();
+    json scalars{{"step", s.step}, {"dt", s.dt}, {"max_speed", fm->stats().vmax}};
+    write_scalars(results, k, scalars);
+    ++n_out;
+  };
+  if (n_out == 0) output();
+  double next_out = n_out * dt_out, next_ck = (std::floor(s.time / dt_ck + 1e-9) + 1) * dt_ck;
+  Progress progress("solver", end, "s");
+  const auto t0 = std::chrono::steady_clock::now();
+  const long step0 = s.step;
+  try {
+    while (s.time < end - 1e-12) {
+      integ.step(s);
+      if (s.time >= next_out - 1e-12) {
+        output();
+        next_out = n_out * dt_out;
+      }
+      if (s.time >= next_ck - 1e-12 || s.time >= end - 1e-12) {
+        write_checkpoint(ckpt, s);
+        next_ck = (std::floor(s.time / dt_ck + 1e-9) + 1) * dt_ck;
+      }
+      double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      char extra[128];
+      std::snprintf(extra, sizeof extra, "step %ld, dt %.3g s, %.1f steps/s", s.step, s.dt,
+                    (s.step - step0) / std::max(wall, 1e-9));
+      progress.update(s.time, extra);
+    }
+  } catch (const BlowUp& e) {
+    VSPH_FAIL("blow-up: " << e.what() << " (last checkpoint kept in " << ckpt.string()
+                          << ", rerun with --resume after changing the case)");
+  }
+  progress.finish();
+  // Outputs: results (moved from scratch), XDMF, final checkpoint.
+  fs::rename(results, ctx.out / "results.h5");
+  fs::copy_file(ckpt, ctx.out / "checkpoint.h5", fs::copy_options::overwrite_existing);
+  {
+    ResultsReader r(ctx.out / "results.h5");
+    std::vector<ParticleSet> sets;
+    for (size_t k = 0; k < r.steps(); ++k) {
+      ParticleSet p = r.step(k, {"position"});
+      ParticleSet full = s.store.to_set(kOutputFields);
+      for (size_t b = 0; b < full.bodies.size(); ++b) {
+        full.bodies[b].count = p.body(full.bodies[b].name).count;
+        for (Field& f : full.bodies[b].fields) f.real.clear(), f.ints.clear();
+      }
+      sets.push_back(std::move(full));
+    }
+    std::vector<XdmfFrame> frames;
+    for (size_t k = 0; k < sets.size(); ++k) frames.push_back({r.times()[k], step_group(k), &sets[k]});
+    write_xdmf(ctx.out / "results.xdmf", "results.h5", frames, true);
+  }
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ctx.summary["steps"] = s.step;
+  ctx.summary["simulated_time_s"] = s.time;
+  ctx.summary["outputs"] = n_out;
+  ctx.summary["particles"] = s.store.size();
+  ctx.summary["sound_speed_m_s"] = fp.eos.c0;
+  ctx.summary["steps_per_s"] = (s.step - step0) / std::max(wall, 1e-9);
+}
+
+}  // namespace vsph::solver

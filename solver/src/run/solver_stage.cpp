@@ -1,0 +1,64 @@
+#include "valvesph/core/check.hpp"
+#include "valvesph/solver/run/scenario.hpp"
+
+namespace vsph::solver {
+
+namespace {
+
+std::shared_ptr<Schema> engine_schema() {
+  auto s = Schema::make("SPH engine");
+  s->number("h_factor", "1", 1.4, 1.0, 2.5, "smoothing length h / particle spacing (aortic FSI paper: 1.4)");
+  s->string("precision", "double", "pair arithmetic: double, or float (faster; positions stay double)",
+            {"double", "float"});
+  s->number("cfl", "1", 0.2, 0.01, 0.5, "safety factor on the acoustic and force step limits");
+  s->number("dt_max", "ms", 0.1, 1e-6, 10.0, "largest time step");
+  s->number("domain_margin", "mm", 5.0, 0.0, 1000.0, "box margin around the particles");
+  return s;
+}
+
+std::shared_ptr<Schema> time_schema() {
+  auto s = Schema::make("simulated time, output and checkpoints");
+  s->number("end_time", "s", 0.8, 0.0, 100.0, "simulated time (one cardiac cycle: 0.8 s)");
+  s->number("output_interval", "ms", 10.0, 0.01, 1e5, "results.h5 snapshot every ... (WSS included)");
+  s->number("checkpoint_interval", "s", 0.05, 1e-5, 100.0, "simulated time between checkpoints");
+  return s;
+}
+
+}  // namespace
+
+std::shared_ptr<Schema> solver_schema(const std::vector<Scenario>& table) {
+  auto s = Schema::make("valvesph-solve: SPH simulation");
+  s->section("engine", engine_schema(), "SPH engine");
+  s->section("time", time_schema(), "simulated time, output and checkpoints");
+  for (const Scenario& sc : table)
+    if (sc.declare) sc.declare(*s);
+  return s;
+}
+
+StageSpec solver_stage(const std::vector<Scenario>& table) {
+  StageSpec spec;
+  spec.stage = "solver";
+  spec.tool = "valvesph-solve";
+  spec.purpose =
+      "Simulates the case (aortic_fsi: blood flow; mitral_structural: leaflet mechanics) from "
+      "the particles stage's folder; writes results.h5 + results.xdmf and checkpoint.h5.";
+  spec.sections = {{"solver", solver_schema(table)}};
+  spec.min_in = spec.max_in = 1;
+  spec.supports_resume = true;
+  spec.run = [table](StageContext& ctx) {
+    for (const Scenario& sc : table)
+      if (sc.name == ctx.kase.scenario) {
+        VSPH_CHECK(sc.run, ctx.kase.file.string()
+                               << ": scenario " << sc.name
+                               << ": not available yet in valvesph-solve (leaflet mechanics is "
+                                  "not built in this version)");
+        sc.run(ctx);
+        return;
+      }
+    VSPH_FAIL(ctx.kase.file.string() << ": scenario " << ctx.kase.scenario
+                                     << " has no solver in valvesph-solve");
+  };
+  return spec;
+}
+
+}  // namespace vsph::solver
