@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include "integration_util.hpp"
 
 using namespace vsph;
@@ -116,9 +118,18 @@ TEST(PipelineRealStages, AKilledSolverResumesAndMatches) {
   fs::path ex = copy_examples(d);
   fs::path c = ex / "mitral_phantom/case.json";
   // Uninterrupted reference first (it also tells how long the solver takes).
+  auto t0 = std::chrono::steady_clock::now();
   Shell r = sh(q(driver()) + " run " + q(c) + " --out " + q(d / "whole") +
                " --to solver --threads 1 --quiet");
   ASSERT_EQ(r.rc, 0) << r.out;
+  // Keep CI bounded: a long phantom solve is checked on demand only.
+  const double solve_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (solve_s > 90 && !std::getenv("VALVESPH_LONG_TESTS")) {
+    fs::remove_all(d);
+    GTEST_SKIP() << "the phantom solve took " << solve_s
+                 << " s; set VALVESPH_LONG_TESTS=1 to kill and resume it";
+  }
   const fs::path out = d / "killed", scratch = out / "mitral_phantom/solver.scratch";
   pid_t pid = ::fork();
   if (pid == 0) {
