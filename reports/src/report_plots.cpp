@@ -120,14 +120,62 @@ std::string curves_section(ReportBuild& b) {
   return s;
 }
 
+// Stress statistics the metrics stage reported per scope (<quantity>_<stat>_<scope>).
+std::string stress_statistics(ReportBuild& b, const std::string& quantity,
+                              const std::string& label) {
+  const std::vector<std::string> stats{"mean", "median", "p95", "max"};
+  std::vector<std::string> leaflet_scopes, region_scopes;
+  std::map<std::string, std::map<std::string, double>> v;  // scope -> stat -> kPa
+  for (const auto& m : b.main.metrics.metrics) {
+    for (const auto& st : stats) {
+      std::string pre = quantity + "_" + st + "_";
+      if (m.name.rfind(pre, 0) != 0 || m.status != "ok" || !m.value.is_number()) continue;
+      std::string scope = m.name.substr(pre.size());
+      double x = m.value.get<double>();
+      if (m.unit != "kPa") {
+        if (!units::known(m.unit) || units::lookup(m.unit).dimension != "pressure") continue;
+        x = units::convert(x, m.unit, "kPa");
+      }
+      bool region = scope.size() == 2 && (scope[0] == 'A' || scope[0] == 'P') &&
+                    std::isdigit(static_cast<unsigned char>(scope[1]));
+      auto& list = region ? region_scopes : leaflet_scopes;
+      if (std::find(list.begin(), list.end(), scope) == list.end()) list.push_back(scope);
+      v[scope][st] = x;
+    }
+  }
+  std::string s;
+  for (const auto* scopes : {&leaflet_scopes, &region_scopes}) {
+    if (scopes->empty()) continue;
+    bool regions = scopes == &region_scopes;
+    DotPlot dp{label + (regions ? " per region" : " per leaflet"), "[kPa]", *scopes, {}};
+    for (const auto& st : stats) {
+      DotSeries ds{st, {}};
+      bool any = false;
+      for (const auto& sc : *scopes) {
+        auto it = v[sc].find(st);
+        ds.values.push_back(it == v[sc].end() ? std::nan("") : it->second);
+        any = any || it != v[sc].end();
+      }
+      if (any) dp.series.push_back(ds);
+    }
+    s += b.svg_figure("metrics_" + quantity + (regions ? "_regions" : "_leaflets"),
+                      svg_dot_plot(dp), label + " statistics as reported in metrics.json.");
+  }
+  return s;
+}
+
 std::string stress_section(ReportBuild& b) {
   std::string s = "<h2 id=\"stress\">Leaflet stress at peak systole</h2>";
+  s += stress_statistics(b, "max_principal_stress", "Max principal stress");
+  s += stress_statistics(b, "von_mises_stress", "Von Mises stress");
   if (!b.leaflets)
-    return s + "<p class=\"missing\">Not shown: " + html_escape(b.solver_note) + ".</p>";
+    return s + "<p class=\"missing\">Per-particle distributions not shown: " +
+           html_escape(b.solver_note) + ".</p>";
   const LeafletState& L = *b.leaflets;
-  s += "<p>Maximum principal Cauchy stress of the leaflet particles at output step " +
-       std::to_string(L.step) + " (t = " + format_number(L.time) +
-       " s), chosen as peak systole by " + html_escape(b.peak->how) + ".</p>";
+  s += "<p>Distributions over the leaflet particles of the maximum principal Cauchy stress at "
+       "t = " +
+       format_number(L.time) + " s (" + html_escape(b.leaflet_source) +
+       "), peak systole as chosen by " + html_escape(b.peak->how) + ".</p>";
   auto by_leaflet = stress_by_leaflet(L, b.main.metrics.scenario);
   s += b.svg_figure("stress_by_leaflet",
                     svg_box_plot({"Max principal stress per leaflet", "[kPa]", by_leaflet}),

@@ -233,4 +233,40 @@ std::string svg_box_plot(const BoxPlot& p, int width, int height) {
   return o.str();
 }
 
+std::string svg_dot_plot(const DotPlot& p, int width, int height) {
+  Frame f{width, height};
+  f.x0 = 0, f.x1 = std::max<size_t>(1, p.categories.size());
+  f.y0 = std::numeric_limits<double>::infinity(), f.y1 = -f.y0;
+  for (const auto& s : p.series)
+    for (double v : s.values)
+      if (std::isfinite(v)) f.y0 = std::min(f.y0, v), f.y1 = std::max(f.y1, v);
+  if (f.y0 > 0) f.y0 = 0;  // magnitudes: show the zero line
+  widen(f.y0, f.y1);
+  auto yt = nice_ticks(f.y0, f.y1);
+  f.y0 = std::min(f.y0, yt.front()), f.y1 = std::max(f.y1, yt.back());
+  std::ostringstream o;
+  o << header(width, height, p.title);
+  axes(o, f, "", p.y_label, false);
+  double step = f.px(1) - f.px(0);
+  for (size_t k = 0; k < p.categories.size(); ++k)
+    o << "<text x=\"" << num(f.px(k + 0.5)) << "\" y=\"" << f.h - f.bottom + 16
+      << "\" text-anchor=\"middle\" font-size=\"11\">" << xml_escape(p.categories[k]) << "</text>";
+  for (size_t j = 0; j < p.series.size(); ++j) {
+    const char* c = kColours[j % 8];
+    double dx = p.series.size() > 1 ? (j / (p.series.size() - 1.0) - 0.5) * step * 0.5 : 0.0;
+    for (size_t k = 0; k < p.categories.size() && k < p.series[j].values.size(); ++k) {
+      double v = p.series[j].values[k];
+      if (!std::isfinite(v)) continue;
+      o << "<circle cx=\"" << num(f.px(k + 0.5) + dx) << "\" cy=\"" << num(f.py(v))
+        << "\" r=\"4\" fill=\"" << c << "\"/>";
+    }
+    int lx = f.left + 8 + static_cast<int>(j) * 90;
+    o << "<circle cx=\"" << lx << "\" cy=\"" << f.top + 10 << "\" r=\"4\" fill=\"" << c
+      << "\"/><text x=\"" << lx + 8 << "\" y=\"" << f.top + 14 << "\" font-size=\"10\">"
+      << xml_escape(p.series[j].label) << "</text>";
+  }
+  o << "</svg>";
+  return o.str();
+}
+
 }  // namespace vsph::reports

@@ -109,9 +109,32 @@ void write_results(const fs::path& file) {
   }
 }
 
-void write_wall_fields(const fs::path& file) {
-  const int n = 30, m = 16;
+// The metrics stage's fields.h5 layout: leaflets at peak systole and/or the wall indices.
+void write_fields(const fs::path& file, bool wall, bool leaflets) {
   ParticleSet s;
+  if (leaflets) {
+    ParticleSet step = leaflet_step(2.0);
+    const Body& src = step.body("leaflets");
+    Body& b = s.add_body("leaflets", "elastic_solid", src.count);
+    b.attributes = {{"time", 0.36}};
+    b.add("position", 3, "m");
+    b.add("max_principal_stress", 1, "Pa");
+    b.add("leaflet_id", 1, "1", true);
+    b.add("region", 1, "1", true);
+    b.add("contact_pressure", 1, "Pa");
+    b.at("position").real = src.at("position").real;
+    b.at("leaflet_id").ints = src.at("leaflet_id").ints;
+    b.at("region").ints = src.at("region").ints;
+    for (size_t i = 0; i < src.count; ++i) {
+      b.at("max_principal_stress").real[i] = src.at("cauchy_stress").real[9 * i];
+      b.at("contact_pressure").real[i] = src.at("contact").ints[i] ? 80e3 : 10e3;
+    }
+  }
+  if (!wall) {
+    write_particles_file(file, s);
+    return;
+  }
+  const int n = 30, m = 16;
   Body& b = s.add_body("wall", "boundary", n * m);
   b.add("position", 3, "m");
   b.add("tawss", 1, "Pa");
@@ -137,13 +160,17 @@ void write_wall_fields(const fs::path& file) {
 }  // namespace
 
 fs::path make_case_tree(const fs::path& out, const TreeOptions& o) {
-  json mj = read_json_file((fixtures_dir() / o.metrics_fixture).string());
+  auto where = [](const std::string& f) {
+    return fs::path(f).is_absolute() ? fs::path(f) : fixtures_dir() / f;
+  };
+  json mj = read_json_file(where(o.metrics_fixture).string());
   fs::path c = out / mj["case_id"].get<std::string>();
   fs::create_directories(c / "metrics");
-  fs::copy_file(fixtures_dir() / o.metrics_fixture, c / "metrics" / "metrics.json");
+  fs::copy_file(where(o.metrics_fixture), c / "metrics" / "metrics.json");
   if (!o.curves_fixture.empty())
-    fs::copy_file(fixtures_dir() / o.curves_fixture, c / "metrics" / "curves.csv");
-  if (o.wall_fields) write_wall_fields(c / "metrics" / "fields.h5");
+    fs::copy_file(where(o.curves_fixture), c / "metrics" / "curves.csv");
+  if (o.wall_fields || o.leaflet_fields)
+    write_fields(c / "metrics" / "fields.h5", o.wall_fields, o.leaflet_fields);
   write_manifest(c / "metrics", "metrics", json::object());
   if (o.solver) {
     fs::create_directories(c / "solver");

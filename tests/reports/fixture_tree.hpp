@@ -10,10 +10,11 @@ namespace vsph::test {
 namespace fs = std::filesystem;
 
 struct TreeOptions {
-  std::string metrics_fixture;  // file name in tests/reports/fixtures
-  std::string curves_fixture;   // "" for none
+  std::string metrics_fixture;  // file name in tests/reports/fixtures, or an absolute path
+  std::string curves_fixture;   // "" for none (same rule)
   bool solver = false;          // write solver/results.h5 (leaflets)
   bool wall_fields = false;     // write metrics/fields.h5 (wall with tawss, osi, ecap)
+  bool leaflet_fields = false;  // write metrics/fields.h5 leaflets (stress, contact pressure)
 };
 
 /// The fixtures folder (metrics.json examples; the metrics stage's own when it exists).

@@ -94,6 +94,42 @@ TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
   remove_output(out);
 }
 
+// The metrics stage's own example outputs (tests/metrics/fixtures), with its fields.h5 layout.
+TEST(ReportStage, MetricsStageExampleIsReportedCompletely) {
+  fs::path mdir = fs::path(VALVESPH_SOURCE_DIR) / "tests/metrics/fixtures";
+  if (!fs::exists(mdir / "metrics_example.json"))
+    GTEST_SKIP() << mdir.string() << "/metrics_example.json absent (metrics stage not built)";
+  fs::path out = fresh_dir("metrics_example");
+  TreeOptions o{(mdir / "metrics_example.json").string(), (mdir / "curves_example.csv").string()};
+  o.leaflet_fields = true;
+  fs::path c = make_case_tree(out, o);
+  fs::path cf = write_case_file(c, R"({"picture_width": 400, "picture_height": 300})");
+  int rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() +
+                   " --out " + (c / "report").string(),
+               out / "log.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
+  std::string html = read_text(c / "report" / "report.html");
+  json mj = vsph::read_json_file((c / "metrics" / "metrics.json").string());
+  auto shown = shown_metrics(html);
+  EXPECT_EQ(shown.size(), mj["metrics"].size());
+  for (const auto& m : mj["metrics"])
+    EXPECT_EQ(shown[m["name"].get<std::string>()],
+              vsph::reports::html_escape(m["unit"].get<std::string>()))
+        << m["name"];
+  // 10.2 mm^2 = 0.102 cm^2: below the 0.20 cm^2 moderate grade.
+  EXPECT_NE(html.find("class=\"metric\" data-metric=\"regurgitant_orifice_area\""),
+            std::string::npos);
+  EXPECT_NE(html.find("none or mild MR"), std::string::npos);
+  EXPECT_NE(html.find("Max principal stress per region"), std::string::npos);
+  EXPECT_NE(html.find("metrics/fields.h5"), std::string::npos);
+  EXPECT_TRUE(fs::exists(c / "report" / "figures" / "metrics_max_principal_stress_regions.svg"));
+  if (rendering_possible()) {
+    EXPECT_TRUE(fs::exists(c / "report" / "figures" / "coaptation_zone.png"));
+    EXPECT_TRUE(fs::exists(c / "report" / "figures" / "valve_stress_1.png"));
+  }
+  remove_output(out);
+}
+
 TEST(ReportStage, MissingMetricsAreNamedWithTheirReason) {
   fs::path out = fresh_dir("missing");
   fs::path c = make_case_tree(out, {"metrics_mitral_missing.json", "", false, false});

@@ -30,6 +30,18 @@ struct BoxPlot {
   std::vector<Box> boxes;
 };
 
+/// Statistics per category (for example mean, median, p95 and max stress per region).
+struct DotSeries {
+  std::string label;
+  std::vector<double> values;  // one per category, NaN where absent
+};
+
+struct DotPlot {
+  std::string title, y_label;
+  std::vector<std::string> categories;
+  std::vector<DotSeries> series;
+};
+
 /// Five-number summary of `values` (sorted copy; NaN ignored); n = 0 when none are finite.
 Box summarise(const std::string& label, std::vector<double> values);
 
@@ -38,6 +50,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 
 std::string svg_line_plot(const LinePlot& p, int width = 640, int height = 320);
 std::string svg_box_plot(const BoxPlot& p, int width = 640, int height = 320);
+std::string svg_dot_plot(const DotPlot& p, int width = 640, int height = 320);
 
 /// Escapes &, <, >, " and ' for XML text and attributes.
 std::string xml_escape(const std::string& s);
