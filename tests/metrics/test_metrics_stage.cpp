@@ -311,7 +311,9 @@ void expect_contract(const json& sheet, const std::string& what) {
     const std::string st = m["status"];
     EXPECT_TRUE(st == "ok" || st == "not_computed") << what;
     EXPECT_EQ(st != "ok", m.contains("reason")) << what << ": " << m.dump();
-    if (st != "ok") EXPECT_TRUE(m["value"].is_null()) << what;
+    if (st != "ok") {
+      EXPECT_TRUE(m["value"].is_null()) << what;
+    }
   }
 }
 
