@@ -2,8 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <map>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "valvesph/core/check.hpp"
@@ -123,10 +123,11 @@ std::vector<Opening> measure_openings(TriMesh& lumen, const std::vector<OpeningS
     const OpeningSpec& s = specs[k];
     VSPH_CHECK(s.normal.norm() > 0, source << ": opening '" << s.name << "': zero normal");
     Vector3d n = s.normal.normalized();
-    bool in_minus = test.inside(s.centre - probe_mm * n), in_plus = test.inside(s.centre + probe_mm * n);
-    VSPH_CHECK(in_minus != in_plus, source << ": opening '" << s.name << "': centre "
-                                          << s.centre.transpose()
-                                          << " mm is not on a lumen opening (check the centre, normal and unit)");
+    bool in_minus = test.inside(s.centre - probe_mm * n),
+         in_plus = test.inside(s.centre + probe_mm * n);
+    VSPH_CHECK(in_minus != in_plus,
+               source << ": opening '" << s.name << "': centre " << s.centre.transpose()
+                      << " mm is not on a lumen opening (check the centre, normal and unit)");
     if (in_plus) n = -n;  // n now points out of the lumen
     const Vector3d p0 = s.centre - probe_mm * n;
     auto loops = plane_section(lumen, p0, n);
@@ -140,8 +141,8 @@ std::vector<Opening> measure_openings(TriMesh& lumen, const std::vector<OpeningS
       double d = (c - p0).norm();
       if (d < best) best = d, area = a, centroid = c;
     }
-    Opening o{s.name, s.kind, centroid + (s.centre - centroid).dot(n) * n, n, area,
-              std::sqrt(4 * area / std::numbers::pi)};
+    Opening o{s.name, s.kind, centroid + (s.centre - centroid).dot(n) * n,
+              n,      area,   std::sqrt(4 * area / std::numbers::pi)};
     // Cap: the flat patch the ray from inside along the normal first hits, grown across
     // edges while the triangle normals stay within 15 degrees of it.
     int hit = first_hit(lumen, p0, n);
@@ -153,7 +154,8 @@ std::vector<Opening> measure_openings(TriMesh& lumen, const std::vector<OpeningS
         int t = stack.back();
         stack.pop_back();
         for (int u : adj[t])
-          if (tag[u] < 0 && tri_normal(lumen, u).dot(n0) > std::cos(15.0 * std::numbers::pi / 180)) {
+          if (tag[u] < 0 &&
+              tri_normal(lumen, u).dot(n0) > std::cos(15.0 * std::numbers::pi / 180)) {
             tag[u] = static_cast<int>(k);
             stack.push_back(u);
           }
@@ -182,13 +184,17 @@ json lumen_measurements(const TriMesh& lumen, const std::vector<Opening>& openin
   for (size_t t = 0; t < lumen.tris.size(); ++t)
     if (it != lumen.cell_data.end() && it->second[t] >= 0) cap += triangle_area(lumen, t);
   const double total = surface_area(lumen);
-  json M = {{"lumen_volume", m(signed_volume(lumen), "mm3", "volume enclosed by the closed lumen surface")},
-            {"lumen_surface_area", m(total, "mm2", "area of the closed lumen surface, caps included")},
-            {"wall_area", m(total - cap, "mm2", "lumen surface area less the opening caps")},
-            {"opening_count", m(static_cast<double>(openings.size()), "1", "inlets and outlets")}};
+  json M = {
+      {"lumen_volume",
+       m(signed_volume(lumen), "mm3", "volume enclosed by the closed lumen surface")},
+      {"lumen_surface_area", m(total, "mm2", "area of the closed lumen surface, caps included")},
+      {"wall_area", m(total - cap, "mm2", "lumen surface area less the opening caps")},
+      {"opening_count", m(static_cast<double>(openings.size()), "1", "inlets and outlets")}};
   for (const auto& o : openings) {
-    M["opening_" + o.name + "_diameter"] = m(o.diameter_mm, "mm", "equivalent diameter sqrt(4 A / pi) of the opening");
-    M["opening_" + o.name + "_area"] = m(o.area_mm2, "mm2", "lumen cross-section area at the opening");
+    M["opening_" + o.name + "_diameter"] =
+        m(o.diameter_mm, "mm", "equivalent diameter sqrt(4 A / pi) of the opening");
+    M["opening_" + o.name + "_area"] =
+        m(o.area_mm2, "mm2", "lumen cross-section area at the opening");
   }
   return M;
 }
@@ -198,7 +204,8 @@ void check_aorta_size(const TriMesh& lumen, const std::string& source, const std
   const double extent = (b.col(1) - b.col(0)).maxCoeff();
   // Adult and paediatric aortic segments span a few cm to about a metre.
   VSPH_CHECK(extent >= 20 && extent <= 1000,
-             source << ": the lumen is " << extent << " mm long, implausible for an aorta (20-1000 mm)"
+             source << ": the lumen is " << extent
+                    << " mm long, implausible for an aorta (20-1000 mm)"
                     << (unit.empty() ? "" : "; is its unit really '" + unit + "'?"));
 }
 

@@ -60,7 +60,8 @@ Polyline ClosedCurve::sample(int n) const {
   return p;
 }
 
-ClosedCurve fit_closed_curve(const std::vector<Vector3d>& pts, const PlaneFrame& frame, int harmonics) {
+ClosedCurve fit_closed_curve(const std::vector<Vector3d>& pts, const PlaneFrame& frame,
+                             int harmonics) {
   // Bin means (1 degree) first so dense and sparse parts of the ring weigh alike.
   const int nb = 360;
   std::vector<Vector3d> sum(nb, Vector3d::Zero());
@@ -90,7 +91,8 @@ ClosedCurve fit_closed_curve(const std::vector<Vector3d>& pts, const PlaneFrame&
   c.frame = frame;
   // Small ridge term keeps gaps in the ring from exciting high harmonics.
   Eigen::MatrixXd AtA = A.transpose() * A;
-  for (int k = 1; k < nc; ++k) AtA(k, k) += 1e-3 * th.size() * ((k + 1) / 2) * ((k + 1) / 2) / (harmonics * harmonics);
+  for (int k = 1; k < nc; ++k)
+    AtA(k, k) += 1e-3 * th.size() * ((k + 1) / 2) * ((k + 1) / 2) / (harmonics * harmonics);
   c.coef = AtA.ldlt().solve(A.transpose() * B);
   return c;
 }

@@ -10,24 +10,36 @@ std::shared_ptr<Schema> inputs_schema() {
   labels->integer("annulus", 1, 0, 1e9, "mitral annulus")
       .integer("anterior_leaflet", 2, 0, 1e9, "mitral anterior leaflet")
       .integer("posterior_leaflet", 3, 0, 1e9, "mitral posterior leaflet")
-      .integer("papillary_anterolateral", 0, 0, 1e9, "anterolateral papillary muscle").optional()
-      .integer("papillary_posteromedial", 0, 0, 1e9, "posteromedial papillary muscle").optional()
+      .integer("papillary_anterolateral", 0, 0, 1e9, "anterolateral papillary muscle")
+      .optional()
+      .integer("papillary_posteromedial", 0, 0, 1e9, "posteromedial papillary muscle")
+      .optional()
       .integer("lumen", 1, 0, 1e9, "aortic lumen");
   auto landmarks = Schema::make("optional landmark files, CSV x_mm,y_mm,z_mm with a header line");
-  landmarks->string("annulus", "", "ordered or unordered annulus ring points").optional()
-      .string("papillary", "", "papillary muscle tip (head) points, both muscles").optional();
+  landmarks->string("annulus", "", "ordered or unordered annulus ring points")
+      .optional()
+      .string("papillary", "", "papillary muscle tip (head) points, both muscles")
+      .optional();
   auto opening = Schema::make("an aortic opening (inlet or outlet) as a plane");
-  opening->string("name", "", "opening name").required()
+  opening->string("name", "", "opening name")
+      .required()
       .string("kind", "outlet", "inlet or outlet", {"inlet", "outlet"})
-      .numbers("centre", "mm", {}, std::nullopt, std::nullopt, "a point of the opening plane near its centre").required()
-      .numbers("normal", "1", {}, std::nullopt, std::nullopt, "plane normal (either sign: the outward one is found)").required();
+      .numbers("centre", "mm", {}, std::nullopt, std::nullopt,
+               "a point of the opening plane near its centre")
+      .required()
+      .numbers("normal", "1", {}, std::nullopt, std::nullopt,
+               "plane normal (either sign: the outward one is found)")
+      .required();
   auto s = Schema::make("input data: one of phantom, label_map or surface");
-  s->string("phantom", "", "built-in phantom generated in-process", {"mitral", "aorta"}).optional()
+  s->string("phantom", "", "built-in phantom generated in-process", {"mitral", "aorta"})
+      .optional()
       .section("phantom_mitral", phantom::mitral_schema(), "mitral phantom parameters")
       .section("phantom_aorta", phantom::aorta_schema(), "aorta phantom parameters")
-      .string("label_map", "", "label map (.nii, .nii.gz, .nrrd, .seg.nrrd, .mha, .mhd), LPS mm").optional()
+      .string("label_map", "", "label map (.nii, .nii.gz, .nrrd, .seg.nrrd, .mha, .mhd), LPS mm")
+      .optional()
       .section("labels", labels, "structure -> label value")
-      .string("surface", "", "aortic lumen surface (.stl, .vtp, .vtk, .obj)").optional()
+      .string("surface", "", "aortic lumen surface (.stl, .vtp, .vtk, .obj)")
+      .optional()
       .string("unit", "mm", "length unit of the surface file", {"mm", "cm", "m"})
       .string("frame", "LPS", "frame of the surface, landmark files and openings", {"LPS", "RAS"})
       .string("surface_kind", "closed",
@@ -35,8 +47,10 @@ std::shared_ptr<Schema> inputs_schema() {
               {"closed", "open_ends"})
       .section("landmarks", landmarks, "optional landmark files")
       .string("phase", "", "phase the valve was segmented in (required for mitral label maps)",
-              {"open", "closed"}).optional()
-      .section_list("openings", opening, "aortic openings (else from the phantom, open ends or the image border)");
+              {"open", "closed"})
+      .optional()
+      .section_list("openings", opening,
+                    "aortic openings (else from the phantom, open ends or the image border)");
   return s;
 }
 
@@ -52,12 +66,17 @@ std::shared_ptr<Schema> segmentation_schema() {
       .boolean("flip_valve_axis", false, "reverse the valve axis found from the leaflets' side")
       // Papillary rule defaults: annulus-tip distance 23-27 mm (Sakai et al. 1999, J Thorac
       // Cardiovasc Surg 118:636); tips beneath the commissures, posteriorly displaced.
-      .number("papillary_depth_mm", "mm", 25.0, 5.0, 60.0, "estimated tip depth below the annulus plane")
-      .number("papillary_radius_fraction", "1", 0.6, 0.0, 1.5, "estimated tip distance from the axis / half commissural width")
-      .number("papillary_angle_deg", "deg", 20.0, -90.0, 90.0, "estimated tips rotated from the commissures towards posterior")
-      .integer("lumen_smoothing_iterations", 20, 0, 500, "windowed-sinc passes on the lumen surface")
+      .number("papillary_depth_mm", "mm", 25.0, 5.0, 60.0,
+              "estimated tip depth below the annulus plane")
+      .number("papillary_radius_fraction", "1", 0.6, 0.0, 1.5,
+              "estimated tip distance from the axis / half commissural width")
+      .number("papillary_angle_deg", "deg", 20.0, -90.0, 90.0,
+              "estimated tips rotated from the commissures towards posterior")
+      .integer("lumen_smoothing_iterations", 20, 0, 500,
+               "windowed-sinc passes on the lumen surface")
       .number("lumen_passband", "1", 0.1, 0.001, 2.0, "windowed-sinc pass band (smaller: smoother)")
-      .number("opening_probe_mm", "mm", 2.0, 0.1, 20.0, "inside/outside probe distance and cross-section depth at openings");
+      .number("opening_probe_mm", "mm", 2.0, 0.1, 20.0,
+              "inside/outside probe distance and cross-section depth at openings");
   return s;
 }
 
@@ -65,16 +84,17 @@ std::vector<fs::path> case_input_files(const Case& c, const std::map<std::string
   const Config& in = s.at("inputs");
   std::vector<fs::path> files;
   const int given = in.has("phantom") + in.has("label_map") + in.has("surface");
-  VSPH_CHECK(given == 1, c.file.string() << ": inputs: give exactly one of phantom, label_map, surface (got "
-                                         << given << ")");
+  VSPH_CHECK(given == 1, c.file.string()
+                             << ": inputs: give exactly one of phantom, label_map, surface (got "
+                             << given << ")");
   for (const char* k : {"label_map", "surface"})
     if (in.has(k)) files.push_back(c.resolve(in.string(k)));
   Config lm = in.section("landmarks");
   for (const char* k : {"annulus", "papillary"})
     if (lm.has(k)) files.push_back(c.resolve(lm.string(k)));
   for (const auto& f : files)
-    VSPH_CHECK(fs::is_regular_file(f), f.string() << ": input file named in " << c.file.string()
-                                                  << " does not exist");
+    VSPH_CHECK(fs::is_regular_file(f),
+               f.string() << ": input file named in " << c.file.string() << " does not exist");
   return files;
 }
 
@@ -82,8 +102,9 @@ StageSpec segmentation_stage() {
   StageSpec s;
   s.stage = "segmentation";
   s.tool = "valvesph-segment";
-  s.purpose = "Label maps and surfaces -> leaflet mid-surfaces, annulus, aortic lumen, landmarks "
-              "and measurements (mm, LPS).";
+  s.purpose =
+      "Label maps and surfaces -> leaflet mid-surfaces, annulus, aortic lumen, landmarks "
+      "and measurements (mm, LPS).";
   s.sections = {{"inputs", inputs_schema()}, {"segmentation", segmentation_schema()}};
   s.min_in = s.max_in = 0;
   s.case_inputs = case_input_files;

@@ -1,10 +1,8 @@
 // The one translation unit that includes ITK: label maps in any format ITK reads.
+#include <fcntl.h>
 #include <itkImage.h>
 #include <itkImageFileReader.h>
-
-#include <fcntl.h>
 #include <unistd.h>
-
 #include <zlib.h>
 
 #include <cmath>
@@ -29,7 +27,8 @@ void check_gzip_complete(const std::string& f) {
   const char* msg = gzerror(z, &err);
   std::string what = msg ? msg : "";
   gzclose(z);
-  VSPH_CHECK(n == 0 && err == Z_OK, f << ": compressed data is truncated or corrupt (" << what << ")");
+  VSPH_CHECK(n == 0 && err == Z_OK,
+             f << ": compressed data is truncated or corrupt (" << what << ")");
 }
 
 }  // namespace

@@ -147,11 +147,12 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
     if (static_cast<int>(bins[c].size()) <= r) bins[c].resize(r + 1);
     bins[c][r].sum += p;
     ++bins[c][r].n;
-    if (r < 2) out.annulus_contact[std::min(nc - 1, static_cast<int>(frame.azimuth(p) / two_pi * nc))] += 1;
+    if (r < 2)
+      out.annulus_contact[std::min(nc - 1, static_cast<int>(frame.azimuth(p) / two_pi * nc))] += 1;
     ++out.voxels;
   }
-  VSPH_CHECK(out.voxels > 0, g.source.string() << ": label " << label
-                                               << " does not touch the annulus anywhere");
+  VSPH_CHECK(out.voxels > 0, g.source.string()
+                                 << ": label " << label << " does not touch the annulus anywhere");
   // The leaflet's arc: every column outside the widest circular run of (nearly) empty ones.
   std::vector<int> total(nc, 0);
   for (int c = 0; c < nc; ++c)
@@ -169,8 +170,8 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
     int c = (first + k) % nc;
     if (used(c)) out.columns.push_back(c);
   }
-  VSPH_CHECK(out.columns.size() >= 3, g.source.string() << ": label " << label
-                                                        << " spans too few azimuths for a surface");
+  VSPH_CHECK(out.columns.size() >= 3,
+             g.source.string() << ": label " << label << " spans too few azimuths for a surface");
   // Column lengths, trimmed by a running median so single stray rows do not spike the edge.
   const int ncol = static_cast<int>(out.columns.size());
   std::vector<int> len(ncol);

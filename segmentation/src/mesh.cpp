@@ -131,7 +131,8 @@ InsideTest::InsideTest(const TriMesh& m, int bins) : m_(m), bins_(bins) {
     int j0 = std::clamp(static_cast<int>((tlo.y() - lo_.y()) / cell_.y()), 0, bins - 1);
     int j1 = std::clamp(static_cast<int>((thi.y() - lo_.y()) / cell_.y()), 0, bins - 1);
     for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) grid_[i + static_cast<size_t>(bins) * j].push_back(static_cast<int>(t));
+      for (int i = i0; i <= i1; ++i)
+        grid_[i + static_cast<size_t>(bins) * j].push_back(static_cast<int>(t));
   }
 }
 
@@ -140,7 +141,8 @@ void InsideTest::crossings(double x, double y, std::vector<double>& z) const {
   // Jitter the ray off vertices and edges by an amount far below any mesh feature.
   x += 1.234567e-7;
   y += 7.654321e-8;
-  int i = static_cast<int>((x - lo_.x()) / cell_.x()), j = static_cast<int>((y - lo_.y()) / cell_.y());
+  int i = static_cast<int>((x - lo_.x()) / cell_.x()),
+      j = static_cast<int>((y - lo_.y()) / cell_.y());
   if (i < 0 || j < 0 || i >= bins_ || j >= bins_) return;
   for (int t : grid_[i + static_cast<size_t>(bins_) * j]) {
     const auto& f = m_.tris[t];
@@ -163,7 +165,8 @@ bool InsideTest::inside(const Vector3d& p) const {
   return above % 2 == 1;
 }
 
-void InsideTest::column(double x, double y, double z0, double dz, int n, std::vector<char>& in) const {
+void InsideTest::column(double x, double y, double z0, double dz, int n,
+                        std::vector<char>& in) const {
   std::vector<double> z;
   crossings(x, y, z);
   in.assign(n, 0);
@@ -191,7 +194,8 @@ double voxelised_volume(const TriMesh& m, double h) {
   return static_cast<double>(count) * h * h * h;
 }
 
-std::vector<Polyline> plane_section(const TriMesh& m, const Vector3d& point, const Vector3d& normal) {
+std::vector<Polyline> plane_section(const TriMesh& m, const Vector3d& point,
+                                    const Vector3d& normal) {
   const Vector3d n = normal.normalized();
   std::vector<double> d(m.points.size());
   for (size_t i = 0; i < m.points.size(); ++i) {
@@ -278,7 +282,8 @@ namespace vsph::seg {
 namespace {
 
 // Closest point of triangle abc to p (Ericson 2005, Real-Time Collision Detection, 5.1.5).
-Vector3d closest_on_triangle(const Vector3d& p, const Vector3d& a, const Vector3d& b, const Vector3d& c) {
+Vector3d closest_on_triangle(const Vector3d& p, const Vector3d& a, const Vector3d& b,
+                             const Vector3d& c) {
   Vector3d ab = b - a, ac = c - a, ap = p - a;
   double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return a;
@@ -293,7 +298,8 @@ Vector3d closest_on_triangle(const Vector3d& p, const Vector3d& a, const Vector3
   double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
   double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
   double den = 1 / (va + vb + vc);
   return a + ab * (vb * den) + ac * (vc * den);
 }
@@ -312,7 +318,9 @@ std::vector<double> distances_to_mesh(const TriMesh& m, const std::vector<Vector
     Eigen::Vector3i c = ((p - lo) / h).array().floor().cast<int>();
     return Eigen::Vector3i(c.cwiseMax(0).cwiseMin(n - Eigen::Vector3i::Ones()));
   };
-  auto id = [&](const Eigen::Vector3i& c) { return c.x() + static_cast<size_t>(n.x()) * (c.y() + static_cast<size_t>(n.y()) * c.z()); };
+  auto id = [&](const Eigen::Vector3i& c) {
+    return c.x() + static_cast<size_t>(n.x()) * (c.y() + static_cast<size_t>(n.y()) * c.z());
+  };
   for (size_t t = 0; t < m.tris.size(); ++t) {
     Vector3d tlo = m.points[m.tris[t][0]], thi = tlo;
     for (int v : m.tris[t]) tlo = tlo.cwiseMin(m.points[v]), thi = thi.cwiseMax(m.points[v]);
@@ -331,11 +339,14 @@ std::vector<double> distances_to_mesh(const TriMesh& m, const std::vector<Vector
       for (int k = c.z() - r; k <= c.z() + r; ++k)
         for (int j = c.y() - r; j <= c.y() + r; ++j)
           for (int i = c.x() - r; i <= c.x() + r; ++i) {
-            if (std::max({std::abs(i - c.x()), std::abs(j - c.y()), std::abs(k - c.z())}) != r) continue;
+            if (std::max({std::abs(i - c.x()), std::abs(j - c.y()), std::abs(k - c.z())}) != r)
+              continue;
             if (i < 0 || j < 0 || k < 0 || i >= n.x() || j >= n.y() || k >= n.z()) continue;
             for (int t : grid[id({i, j, k})]) {
               const auto& f = m.tris[t];
-              double d = (closest_on_triangle(p, m.points[f[0]], m.points[f[1]], m.points[f[2]]) - p).squaredNorm();
+              double d =
+                  (closest_on_triangle(p, m.points[f[0]], m.points[f[1]], m.points[f[2]]) - p)
+                      .squaredNorm();
               best = std::min(best, d);
             }
           }

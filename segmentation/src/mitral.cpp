@@ -35,7 +35,8 @@ double column_theta(int c, int nc) { return kTwoPi * (c + 0.5) / nc; }
 
 double path_length(const TriMesh& m, const std::vector<int>& nodes) {
   double L = 0;
-  for (size_t i = 0; i + 1 < nodes.size(); ++i) L += (m.points[nodes[i + 1]] - m.points[nodes[i]]).norm();
+  for (size_t i = 0; i + 1 < nodes.size(); ++i)
+    L += (m.points[nodes[i + 1]] - m.points[nodes[i]]).norm();
   return L;
 }
 
@@ -71,14 +72,20 @@ std::vector<int> scallops(const LeafletSurface& L, const std::vector<double>& u,
   if (posterior) {
     std::vector<double> len(u.size());
     for (size_t i = 0; i < u.size(); ++i) len[i] = path_length(L.mesh, L.nodes[i]);
-    std::vector<double> sorted = len;
-    std::sort(sorted.begin(), sorted.end());
-    const double median = sorted[sorted.size() / 2];
+    // A cleft: the shortest column in the window, at least 10 % shorter than the longest
+    // columns on both sides of it (within 0.15 of the window).
     auto dip = [&](double lo, double hi, double fallback) {
-      double best = 1e300, at = fallback;
+      size_t at = u.size();
       for (size_t i = 0; i < u.size(); ++i)
-        if (u[i] >= lo && u[i] <= hi && len[i] < best) best = len[i], at = u[i];
-      return best < 0.85 * median ? at : fallback;
+        if (u[i] >= lo && u[i] <= hi && (at == u.size() || len[i] < len[at])) at = i;
+      if (at == u.size()) return fallback;
+      double left = 0, right = 0;
+      for (size_t i = 0; i < u.size(); ++i) {
+        if (u[i] >= lo - 0.15 && u[i] <= u[at]) left = std::max(left, len[i]);
+        if (u[i] <= hi + 0.15 && u[i] >= u[at]) right = std::max(right, len[i]);
+      }
+      const double rim = std::min(left, right);
+      return rim - len[at] > 0.1 * rim ? u[at] : fallback;
     };
     c1 = dip(0.2, 0.45, c1);
     c2 = dip(0.55, 0.8, c2);
@@ -127,17 +134,21 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
                   " and unit of the label map");
 
   ChartOptions co;
-  co.columns = std::clamp(static_cast<int>(std::lround(circumference / o.mesh_spacing_mm)), 36, 720);
+  co.columns =
+      std::clamp(static_cast<int>(std::lround(circumference / o.mesh_spacing_mm)), 36, 720);
   co.row_mm = o.mesh_spacing_mm;
   co.smoothing_iterations = o.smoothing_iterations;
   const int nc = co.columns;
-  R.anterior = leaflet_mid_surface(g, lab.anterior, ex.annulus_points.empty() ? lab.annulus : -1, curve, co);
-  R.posterior = leaflet_mid_surface(g, lab.posterior, ex.annulus_points.empty() ? lab.annulus : -1, curve, co);
+  R.anterior =
+      leaflet_mid_surface(g, lab.anterior, ex.annulus_points.empty() ? lab.annulus : -1, curve, co);
+  R.posterior = leaflet_mid_surface(g, lab.posterior, ex.annulus_points.empty() ? lab.annulus : -1,
+                                    curve, co);
 
   // Commissures: ends of the widest run of azimuths where the anterior leaflet is the one
   // attached to the annulus.
   std::vector<double> s(nc);
-  for (int c = 0; c < nc; ++c) s[c] = R.anterior.annulus_contact[c] - R.posterior.annulus_contact[c];
+  for (int c = 0; c < nc; ++c)
+    s[c] = R.anterior.annulus_contact[c] - R.posterior.annulus_contact[c];
   for (int pass = 0; pass < nc && std::count(s.begin(), s.end(), 0.0) > 0; ++pass) {
     std::vector<double> t = s;  // fill azimuths touching neither from their neighbours
     for (int c = 0; c < nc; ++c)
@@ -167,7 +178,9 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
     if (frame.height(p) < frame.height(horn)) horn = p;
   }
   // Posterior AP end: the posterior-arc point facing the horn across the commissural line.
-  auto inplane = [&](const Vector3d& v) { return Vector3d(v - v.dot(frame.normal) * frame.normal); };
+  auto inplane = [&](const Vector3d& v) {
+    return Vector3d(v - v.dot(frame.normal) * frame.normal);
+  };
   const Vector3d cdir = inplane(al - pm).normalized();
   Vector3d post = curve.at(th_b + 0.5 * (kTwoPi - arc));
   for (int k = 0; k <= 400; ++k) {
@@ -206,7 +219,8 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
       auto p = label_points(g, l);
       VSPH_CHECK(!p.empty(), f << ": papillary label " << l << " is absent or empty");
       // Tip: mean of the 10 % of the muscle's voxels nearest the annulus plane.
-      std::sort(p.begin(), p.end(), [&](auto& x, auto& y) { return frame.height(x) < frame.height(y); });
+      std::sort(p.begin(), p.end(),
+                [&](auto& x, auto& y) { return frame.height(x) < frame.height(y); });
       size_t m = std::max<size_t>(1, p.size() / 10);
       Vector3d t = Vector3d::Zero();
       for (size_t i = 0; i < m; ++i) t += p[i];
@@ -238,14 +252,22 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
   const double apd = (horn - post).norm(), cw = (al - pm).norm();
 
   json M = json::object();
-  M["annulus_ap_diameter"] = measurement(apd, "mm", "saddle horn to the posterior annulus point facing it across the commissural line (3D)");
-  M["annulus_commissural_width"] = measurement(cw, "mm", "anterolateral to posteromedial commissure (3D)");
-  M["annulus_circumference"] = measurement(circumference, "mm", "length of the closed 3D annulus curve");
-  M["annulus_area_3d"] = measurement(area3d, "mm2", "area of the annulus spanned by triangles from its centroid");
-  M["annulus_area_2d"] = measurement(area2d, "mm2", "area of the annulus projected on its least-squares plane");
-  M["annular_height"] = measurement(hmax - hmin, "mm", "extent of the annulus along the valve axis (saddle height)");
+  M["annulus_ap_diameter"] = measurement(
+      apd, "mm",
+      "saddle horn to the posterior annulus point facing it across the commissural line (3D)");
+  M["annulus_commissural_width"] =
+      measurement(cw, "mm", "anterolateral to posteromedial commissure (3D)");
+  M["annulus_circumference"] =
+      measurement(circumference, "mm", "length of the closed 3D annulus curve");
+  M["annulus_area_3d"] =
+      measurement(area3d, "mm2", "area of the annulus spanned by triangles from its centroid");
+  M["annulus_area_2d"] =
+      measurement(area2d, "mm2", "area of the annulus projected on its least-squares plane");
+  M["annular_height"] =
+      measurement(hmax - hmin, "mm", "extent of the annulus along the valve axis (saddle height)");
   M["sphericity_index"] = measurement(apd / cw, "1", "annulus AP diameter / commissural width");
-  M["annular_height_to_commissural_width_ratio"] = measurement((hmax - hmin) / cw, "1", "annular height / commissural width (AHCWR)");
+  M["annular_height_to_commissural_width_ratio"] =
+      measurement((hmax - hmin) / cw, "1", "annular height / commissural width (AHCWR)");
   const char* names[7] = {"", "A1", "A2", "A3", "P1", "P2", "P3"};
   for (auto* L : {&R.anterior, &R.posterior}) {
     const bool post_leaflet = L == &R.posterior;
@@ -253,15 +275,19 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
     const auto& reg = L->mesh.cell_data["region"];
     std::array<double, 7> area{};
     for (size_t t = 0; t < reg.size(); ++t) area[reg[t]] += triangle_area(L->mesh, t);
-    M[name + "_leaflet_area"] = measurement(surface_area(L->mesh), "mm2", "area of the leaflet mid-surface");
-    M[name + "_leaflet_length"] = measurement(mid_length(*L, post_leaflet ? up : ua), "mm",
-                                              "annulus to free edge along the mid-surface at the leaflet's middle (A2/P2)");
+    M[name + "_leaflet_area"] =
+        measurement(surface_area(L->mesh), "mm2", "area of the leaflet mid-surface");
+    M[name + "_leaflet_length"] =
+        measurement(mid_length(*L, post_leaflet ? up : ua), "mm",
+                    "annulus to free edge along the mid-surface at the leaflet's middle (A2/P2)");
     const auto& th = L->mesh.point_data["thickness_mm"];
     double tm = 0;
     for (double x : th) tm += x;
-    M[name + "_leaflet_segmented_thickness"] = measurement(tm / th.size(), "mm", "mean segmented leaflet thickness (voxel volume / mid-surface area)");
+    M[name + "_leaflet_segmented_thickness"] = measurement(
+        tm / th.size(), "mm", "mean segmented leaflet thickness (voxel volume / mid-surface area)");
     for (int r = post_leaflet ? 4 : 1; r <= (post_leaflet ? 6 : 3); ++r)
-      M[std::string("scallop_") + names[r] + "_area"] = measurement(area[r], "mm2", std::string("mid-surface area of Carpentier region ") + names[r]);
+      M[std::string("scallop_") + names[r] + "_area"] = measurement(
+          area[r], "mm2", std::string("mid-surface area of Carpentier region ") + names[r]);
   }
   R.measurements = M;
 
@@ -276,7 +302,8 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
       {"commissures", {{"anterolateral", vec(al)}, {"posteromedial", vec(pm)}}},
       {"saddle_horn", vec(horn)},
       {"annulus_posterior_point", vec(post)},
-      {"free_edges", {{"anterior", free_edge(R.anterior, ua)}, {"posterior", free_edge(R.posterior, up)}}},
+      {"free_edges",
+       {{"anterior", free_edge(R.anterior, ua)}, {"posterior", free_edge(R.posterior, up)}}},
       {"papillary_tips", tipj},
       {"papillary_source", tip_source},
       {"scallop_boundaries", {{"anterior", {a1, a2}}, {"posterior", {p1, p2}}}},

@@ -69,7 +69,8 @@ std::array<Vector3d, 2> cluster_two(const std::vector<Vector3d>& pts) {
   double best = -1;
   for (size_t i = 0; i < pts.size(); ++i)
     for (size_t j = i + 1; j < pts.size(); ++j)
-      if ((pts[i] - pts[j]).squaredNorm() > best) best = (pts[i] - pts[j]).squaredNorm(), a = i, b = j;
+      if ((pts[i] - pts[j]).squaredNorm() > best)
+        best = (pts[i] - pts[j]).squaredNorm(), a = i, b = j;
   std::array<Vector3d, 2> m{pts[a], pts[b]};
   for (int it = 0; it < 20; ++it) {
     std::array<Vector3d, 2> s{Vector3d::Zero(), Vector3d::Zero()};

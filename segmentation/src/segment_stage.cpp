@@ -68,31 +68,35 @@ void run_mitral(StageContext& ctx, const Config& in, const Config& sc) {
     lab.papillary_posteromedial = static_cast<int32_t>(labels.integer("papillary_posteromedial"));
   }
   if (in.has("phantom")) {
-    VSPH_CHECK(in.string("phantom") == "mitral", ctx.kase.file.string()
-                                                     << ": inputs.phantom: '" << in.string("phantom")
-                                                     << "' is not a mitral phantom (scenario mitral_structural)");
+    VSPH_CHECK(in.string("phantom") == "mitral",
+               ctx.kase.file.string() << ": inputs.phantom: '" << in.string("phantom")
+                                      << "' is not a mitral phantom (scenario mitral_structural)");
     phantom::Phantom ph = phantom::make_mitral(in.section("phantom_mitral"));
     g = from_phantom(ph.volume, "mitral phantom");
     lab = MitralLabels{};
     o.phase = ph.landmarks.value("phase", "open");
     const json& t = ph.landmarks.at("papillary_tips");
-    ex.papillary_points = {vec3(t.at("anterolateral"), "phantom tip"), vec3(t.at("posteromedial"), "phantom tip")};
+    ex.papillary_points = {vec3(t.at("anterolateral"), "phantom tip"),
+                           vec3(t.at("posteromedial"), "phantom tip")};
   } else {
-    VSPH_CHECK(in.has("label_map"), ctx.kase.file.string()
-                                        << ": inputs: a mitral case needs a phantom or a label_map");
-    VSPH_CHECK(in.has("phase"), ctx.kase.file.string()
-                                    << ": inputs.phase: required for a mitral label map (open or closed)");
+    VSPH_CHECK(in.has("label_map"),
+               ctx.kase.file.string() << ": inputs: a mitral case needs a phantom or a label_map");
+    VSPH_CHECK(in.has("phase"),
+               ctx.kase.file.string()
+                   << ": inputs.phase: required for a mitral label map (open or closed)");
     o.phase = in.string("phase");
     g = read_label_map(ctx.kase.resolve(in.string("label_map")));
   }
   const bool ras = in.string("frame") == "RAS";
   Config lm = in.section("landmarks");
   if (lm.has("annulus")) {
-    for (auto p : read_points_csv(ctx.kase.resolve(lm.string("annulus")))) ex.annulus_points.push_back(to_lps(p, ras));
+    for (auto p : read_points_csv(ctx.kase.resolve(lm.string("annulus"))))
+      ex.annulus_points.push_back(to_lps(p, ras));
   }
   if (lm.has("papillary")) {
     ex.papillary_points.clear();
-    for (auto p : read_points_csv(ctx.kase.resolve(lm.string("papillary")))) ex.papillary_points.push_back(to_lps(p, ras));
+    for (auto p : read_points_csv(ctx.kase.resolve(lm.string("papillary"))))
+      ex.papillary_points.push_back(to_lps(p, ras));
   }
   o.mesh_spacing_mm = sc.number("mesh_spacing_mm");
   o.smoothing_iterations = static_cast<int>(sc.integer("smoothing_iterations"));
@@ -117,7 +121,8 @@ void run_mitral(StageContext& ctx, const Config& in, const Config& sc) {
   ctx.summary["kind"] = "mitral";
   ctx.summary["anterior_triangles"] = R.anterior.mesh.tris.size();
   ctx.summary["posterior_triangles"] = R.posterior.mesh.tris.size();
-  ctx.summary["mid_surface_inside_label_fraction"] = {R.inside_fraction_anterior, R.inside_fraction_posterior};
+  ctx.summary["mid_surface_inside_label_fraction"] = {R.inside_fraction_anterior,
+                                                      R.inside_fraction_posterior};
   ctx.summary["papillary_source"] = R.landmarks["papillary_source"];
 }
 
@@ -126,11 +131,12 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
   std::vector<OpeningSpec> specs;
   std::string source, unit;
   const bool ras = in.string("frame") == "RAS";
-  SurfaceOptions so{static_cast<int>(sc.integer("lumen_smoothing_iterations")), sc.number("lumen_passband")};
+  SurfaceOptions so{static_cast<int>(sc.integer("lumen_smoothing_iterations")),
+                    sc.number("lumen_passband")};
   if (in.has("phantom")) {
-    VSPH_CHECK(in.string("phantom") == "aorta", ctx.kase.file.string()
-                                                    << ": inputs.phantom: '" << in.string("phantom")
-                                                    << "' is not an aorta phantom (scenario aortic_fsi)");
+    VSPH_CHECK(in.string("phantom") == "aorta",
+               ctx.kase.file.string() << ": inputs.phantom: '" << in.string("phantom")
+                                      << "' is not an aorta phantom (scenario aortic_fsi)");
     phantom::Phantom ph = phantom::make_aorta(in.section("phantom_aorta"));
     LabelGrid g = from_phantom(ph.volume, "aorta phantom");
     source = "aorta phantom";
@@ -142,7 +148,8 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     LabelGrid g = read_label_map(ctx.kase.resolve(in.string("label_map")));
     source = g.source.string();
     const int32_t label = static_cast<int32_t>(in.section("labels").integer("lumen"));
-    VSPH_CHECK(g.count_label(label) > 0, source << ": lumen label " << label << " is absent or empty");
+    VSPH_CHECK(g.count_label(label) > 0,
+               source << ": lumen label " << label << " is absent or empty");
     log::info() << "segment: lumen label map " << g.size.transpose() << " voxels";
     lumen = label_surface(g, label, so);
     if (in.sections("openings").empty()) {
@@ -150,7 +157,8 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
       InsideTest inside(lumen);
       const double probe = sc.number("opening_probe_mm");
       for (const auto& s : openings_at_image_border(g, label)) {
-        if (inside.inside(s.centre - probe * s.normal) && !inside.inside(s.centre + probe * s.normal))
+        if (inside.inside(s.centre - probe * s.normal) &&
+            !inside.inside(s.centre + probe * s.normal))
           specs.push_back(s);
         else
           log::warn() << source << ": label patch on the image border at " << s.centre.transpose()
@@ -163,10 +171,12 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     } else {
       specs = declared_openings(in, ras);
     }
-    VSPH_CHECK(!specs.empty(), source << ": the lumen does not leave the image and the case declares no openings");
+    VSPH_CHECK(!specs.empty(),
+               source << ": the lumen does not leave the image and the case declares no openings");
   } else {
-    VSPH_CHECK(in.has("surface"), ctx.kase.file.string()
-                                      << ": inputs: an aortic case needs a phantom, label_map or surface");
+    VSPH_CHECK(in.has("surface"),
+               ctx.kase.file.string()
+                   << ": inputs: an aortic case needs a phantom, label_map or surface");
     fs::path f = ctx.kase.resolve(in.string("surface"));
     source = f.string();
     unit = in.string("unit");
@@ -177,11 +187,13 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     EdgeStats es = edge_stats(lumen);
     if (in.string("surface_kind") == "closed") {
       VSPH_CHECK(es.boundary == 0 && es.non_manifold == 0,
-                 source << ": surface is not closed (" << es.boundary << " boundary edges, " << es.non_manifold
+                 source << ": surface is not closed (" << es.boundary << " boundary edges, "
+                        << es.non_manifold
                         << " non-manifold edges); cap it or set inputs.surface_kind to open_ends");
     } else {
       auto loops = boundary_loops(lumen);
-      VSPH_CHECK(!loops.empty(), source << ": surface_kind is open_ends but the surface has no open ends");
+      VSPH_CHECK(!loops.empty(),
+                 source << ": surface_kind is open_ends but the surface has no open ends");
       std::vector<OpeningSpec> found;
       for (const auto& l : loops) {
         std::vector<Vector3d> pts;
@@ -191,12 +203,14 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
         for (auto& p : pts) c += p;
         c /= double(pts.size());
         Vector3d n = Vector3d::Zero();
-        for (size_t i = 0; i < pts.size(); ++i) n += (pts[i] - c).cross(pts[(i + 1) % pts.size()] - c);
+        for (size_t i = 0; i < pts.size(); ++i)
+          n += (pts[i] - c).cross(pts[(i + 1) % pts.size()] - c);
         found.push_back({"", "outlet", c, n});
       }
       cap_loops(lumen, loops);
       VSPH_CHECK(is_closed(lumen), source << ": surface is not closed after capping its open ends");
-      std::sort(found.begin(), found.end(), [](auto& a, auto& b) { return a.normal.norm() > b.normal.norm(); });
+      std::sort(found.begin(), found.end(),
+                [](auto& a, auto& b) { return a.normal.norm() > b.normal.norm(); });
       for (size_t i = 0; i < found.size(); ++i) {
         found[i].name = i == 0 ? "inlet" : "outlet_" + std::to_string(i);
         found[i].kind = i == 0 ? "inlet" : "outlet";
@@ -205,11 +219,13 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     }
     if (signed_volume(lumen) < 0) flip_orientation(lumen);
     if (!in.sections("openings").empty()) specs = declared_openings(in, ras);
-    VSPH_CHECK(!specs.empty(), source << ": a closed surface needs its openings declared in inputs.openings");
+    VSPH_CHECK(!specs.empty(),
+               source << ": a closed surface needs its openings declared in inputs.openings");
   }
   check_aorta_size(lumen, source, unit);
   VSPH_CHECK(is_closed(lumen), source << ": the lumen surface is not watertight");
-  std::vector<Opening> openings = measure_openings(lumen, specs, sc.number("opening_probe_mm"), source);
+  std::vector<Opening> openings =
+      measure_openings(lumen, specs, sc.number("opening_probe_mm"), source);
 
   fs::create_directories(ctx.out / "structures");
   write_vtp(lumen, ctx.out / "structures" / "lumen.vtp");

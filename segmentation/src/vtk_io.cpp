@@ -1,8 +1,10 @@
 // The one translation unit that includes VTK: surface readers/writers and the label surface.
+#include "valvesph/segmentation/vtk_io.hpp"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkDataArray.h>
 #include <vtkCleanPolyData.h>
+#include <vtkDataArray.h>
 #include <vtkDiscreteFlyingEdges3D.h>
 #include <vtkDoubleArray.h>
 #include <vtkImageData.h>
@@ -24,7 +26,6 @@
 #include <cctype>
 
 #include "valvesph/core/check.hpp"
-#include "valvesph/segmentation/vtk_io.hpp"
 
 namespace vsph::seg {
 namespace {
@@ -51,7 +52,9 @@ TriMesh to_mesh(vtkPolyData* pd) {
   vtkIdType n;
   const vtkIdType* ids;
   while (polys->GetNextCell(n, ids))
-    if (n == 3) m.tris.push_back({static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2])});
+    if (n == 3)
+      m.tris.push_back(
+          {static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2])});
   // Single-component fields travel along: point fields as double, cell fields as int.
   for (int a = 0; a < pd->GetPointData()->GetNumberOfArrays(); ++a) {
     vtkDataArray* arr = pd->GetPointData()->GetArray(a);
@@ -64,7 +67,8 @@ TriMesh to_mesh(vtkPolyData* pd) {
       vtkDataArray* arr = pd->GetCellData()->GetArray(a);
       if (!arr || !arr->GetName() || arr->GetNumberOfComponents() != 1) continue;
       auto& v = m.cell_data[arr->GetName()];
-      for (vtkIdType i = 0; i < arr->GetNumberOfTuples(); ++i) v.push_back(static_cast<int>(arr->GetTuple1(i)));
+      for (vtkIdType i = 0; i < arr->GetNumberOfTuples(); ++i)
+        v.push_back(static_cast<int>(arr->GetTuple1(i)));
     }
   return m;
 }
@@ -119,8 +123,8 @@ TriMesh read_surface(const std::filesystem::path& path) {
     VSPH_FAIL(f << ": unsupported surface format '" << e << "' (use .stl, .vtp, .vtk or .obj)");
   }
   reader->Update();
-  VSPH_CHECK(reader->GetErrorCode() == 0, f << ": cannot read surface (VTK error code "
-                                             << reader->GetErrorCode() << ")");
+  VSPH_CHECK(reader->GetErrorCode() == 0,
+             f << ": cannot read surface (VTK error code " << reader->GetErrorCode() << ")");
   Ptr<vtkPolyData> pd = clean_triangles(reader->GetOutputPort());
   TriMesh m = to_mesh(pd);
   VSPH_CHECK(!m.tris.empty(), f << ": no triangles read (file empty, truncated or not a surface)");

@@ -21,8 +21,8 @@ TEST(SegmentBench, Ct512x512x250LumenUnderAMinute) {
     // branches leaving through the top slice; ascending/descending leave through the bottom.
     std::ofstream f(img, std::ios::binary);
     f << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
-      << "ElementSpacing = " << sx << " " << sx << " " << sz << "\nDimSize = " << nx << " " << ny << " " << nz
-      << "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n";
+      << "ElementSpacing = " << sx << " " << sx << " " << sz << "\nDimSize = " << nx << " " << ny
+      << " " << nz << "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n";
     std::vector<char> slice(static_cast<size_t>(nx) * ny);
     const double cx = 180, cy = 180, R = 50, za = 150;  // mm; arch top at z = 213.5 < 249
     for (int k = 0; k < nz; ++k) {
@@ -32,7 +32,8 @@ TEST(SegmentBench, Ct512x512x250LumenUnderAMinute) {
           const double x = i * sx, y = j * sx;
           bool in = false;
           // Ascending (y = cy - R, radius 15) and descending (y = cy + R, radius 12) below za.
-          if (z <= za) in = std::hypot(x - cx, y - (cy - R)) < 15 || std::hypot(x - cx, y - (cy + R)) < 12;
+          if (z <= za)
+            in = std::hypot(x - cx, y - (cy - R)) < 15 || std::hypot(x - cx, y - (cy + R)) < 12;
           // Arch: torus of radius R in the x = cx plane above za.
           if (!in && z > za) {
             double rho = std::hypot(y - cy, z - za);
@@ -46,7 +47,8 @@ TEST(SegmentBench, Ct512x512x250LumenUnderAMinute) {
       f.write(slice.data(), static_cast<std::streamsize>(slice.size()));
     }
   }
-  json kase = {{"id", "bench"}, {"scenario", "aortic_fsi"}, {"inputs", {{"label_map", img.string()}}}};
+  json kase = {
+      {"id", "bench"}, {"scenario", "aortic_fsi"}, {"inputs", {{"label_map", img.string()}}}};
   auto t0 = std::chrono::steady_clock::now();
   std::ofstream(d / "case.json") << kase.dump(2);
   std::string cmd = std::string(VALVESPH_BIN_DIR) + "/valvesph-segment --threads 2 --case " +

@@ -14,9 +14,13 @@ namespace segtest {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-inline fs::path shared(const std::string& rel) { return fs::path(VALVESPH_SHARED_DIR) / "data" / rel; }
+inline fs::path shared(const std::string& rel) {
+  return fs::path(VALVESPH_SHARED_DIR) / "data" / rel;
+}
 
-inline fs::path tmp_root() { return fs::temp_directory_path() / ("vsph_seg_" + std::to_string(::getpid())); }
+inline fs::path tmp_root() {
+  return fs::temp_directory_path() / ("vsph_seg_" + std::to_string(::getpid()));
+}
 // Removes this process's scratch folders when the test program ends.
 inline struct TmpCleanup {
   ~TmpCleanup() {
@@ -40,9 +44,9 @@ struct RunResult {
 /// Writes `kase` to dir/case.json and runs valvesph-segment --out dir/out.
 inline RunResult run_segment(const json& kase, const fs::path& dir) {
   std::ofstream(dir / "case.json") << kase.dump(2);
-  std::string cmd = std::string(VALVESPH_BIN_DIR) + "/valvesph-segment --case " + (dir / "case.json").string() +
-                    " --out " + (dir / "out").string() + " --log-level error 2> " + (dir / "err.txt").string() +
-                    " > /dev/null";
+  std::string cmd = std::string(VALVESPH_BIN_DIR) + "/valvesph-segment --case " +
+                    (dir / "case.json").string() + " --out " + (dir / "out").string() +
+                    " --log-level error 2> " + (dir / "err.txt").string() + " > /dev/null";
   int st = std::system(cmd.c_str());
   std::ifstream e(dir / "err.txt");
   std::stringstream ss;

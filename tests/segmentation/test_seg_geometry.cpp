@@ -23,7 +23,8 @@ TriMesh box(double a, double b, double c, int n) {
   auto face = [&](Vector3d o, Vector3d u, Vector3d v) {
     int base = static_cast<int>(m.points.size());
     for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) m.points.push_back(o + u * (double(i) / n) + v * (double(j) / n));
+      for (int i = 0; i <= n; ++i)
+        m.points.push_back(o + u * (double(i) / n) + v * (double(j) / n));
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         int p = base + i + (n + 1) * j;

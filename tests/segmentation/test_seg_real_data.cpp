@@ -15,9 +15,11 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path shared(const std::string& rel) { return fs::path(VALVESPH_SHARED_DIR) / "data" / rel; }
-#define NEED(path)                                                                   \
+#define NEED(path) \
   if (!fs::exists(path)) GTEST_SKIP() << "shared data absent: " << (path).string()
-double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
+double mean(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
 }  // namespace
 
 // The MR angiography aorta: our surface of the thresholded level-set label against vmtk's own
@@ -53,7 +55,8 @@ TEST(SegRealData, PapillaryRuleOnSecondPatient) {
   // The axis found from the saddle must point to the ventricle, where the real tips are.
   EXPECT_GT(L.axis_frame.height(real[0]), 10.0);
   EXPECT_GT(L.axis_frame.height(real[1]), 10.0);
-  auto est = estimate_papillary_tips(L.axis_frame, L.commissure_a, L.commissure_b, L.posterior_dir, PapillaryRule{});
+  auto est = estimate_papillary_tips(L.axis_frame, L.commissure_a, L.commissure_b, L.posterior_dir,
+                                     PapillaryRule{});
   double d00 = (est[0] - real[0]).norm(), d11 = (est[1] - real[1]).norm();
   double d01 = (est[0] - real[1]).norm(), d10 = (est[1] - real[0]).norm();
   double e0 = d00, e1 = d11;

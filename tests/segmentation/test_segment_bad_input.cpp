@@ -13,7 +13,8 @@ using namespace segtest;
 namespace {
 
 // Runs the case and checks the failure contract; returns the message.
-std::string expect_failure(const json& kase, const std::string& name, const std::string& must_contain) {
+std::string expect_failure(const json& kase, const std::string& name,
+                           const std::string& must_contain) {
   fs::path d = tmp_dir(name);
   auto r = run_segment(kase, d);
   EXPECT_NE(r.rc, 0) << name;
@@ -24,11 +25,14 @@ std::string expect_failure(const json& kase, const std::string& name, const std:
 }
 
 json mitral_case(const fs::path& map, json labels = json::object()) {
-  return {{"id", "bad"}, {"scenario", "mitral_structural"},
+  return {{"id", "bad"},
+          {"scenario", "mitral_structural"},
           {"inputs", {{"label_map", map.string()}, {"labels", labels}, {"phase", "open"}}}};
 }
 
-json aorta_case(const json& inputs) { return {{"id", "bad"}, {"scenario", "aortic_fsi"}, {"inputs", inputs}}; }
+json aorta_case(const json& inputs) {
+  return {{"id", "bad"}, {"scenario", "aortic_fsi"}, {"inputs", inputs}};
+}
 
 // A 16^3 MetaImage with a block of label 1 and the given spacing text.
 fs::path write_mha(const fs::path& dir, const std::string& spacing) {
@@ -39,12 +43,14 @@ fs::path write_mha(const fs::path& dir, const std::string& spacing) {
     << "ElementDataFile = LOCAL\n";
   for (int k = 0; k < 16; ++k)
     for (int j = 0; j < 16; ++j)
-      for (int i = 0; i < 16; ++i) f.put(i > 3 && i < 12 && j > 3 && j < 12 && k > 3 && k < 12 ? 1 : 0);
+      for (int i = 0; i < 16; ++i)
+        f.put(i > 3 && i < 12 && j > 3 && j < 12 && k > 3 && k < 12 ? 1 : 0);
   return p;
 }
 
 fs::path mitral_phantom_file(const fs::path& dir) {
-  return vsph::phantom::write_phantom("mitral", vsph::phantom::mitral_schema()->load(json::object(), "p"), dir);
+  return vsph::phantom::write_phantom(
+      "mitral", vsph::phantom::mitral_schema()->load(json::object(), "p"), dir);
 }
 
 }  // namespace
@@ -70,16 +76,19 @@ TEST(SegmentBadInput, TruncatedNiftiGz) {
 TEST(SegmentBadInput, DeclaredLabelAbsent) {
   fs::path d = tmp_dir("label_src");
   fs::path img = mitral_phantom_file(d);
-  std::string e = expect_failure(mitral_case(img, {{"anterior_leaflet", 9}}), "label_absent", "label 9");
+  std::string e =
+      expect_failure(mitral_case(img, {{"anterior_leaflet", 9}}), "label_absent", "label 9");
   EXPECT_NE(e.find(img.string()), std::string::npos) << e;
-  expect_failure(aorta_case({{"label_map", img.string()}, {"labels", {{"lumen", 7}}}}), "lumen_absent", "label 7");
+  expect_failure(aorta_case({{"label_map", img.string()}, {"labels", {{"lumen", 7}}}}),
+                 "lumen_absent", "label 7");
 }
 
 TEST(SegmentBadInput, ZeroAndNanSpacing) {
   for (const char* sp : {"0 1 1", "nan 1 1"}) {
     fs::path d = tmp_dir(std::string("spacing_src_") + sp[0]);
     fs::path img = write_mha(d, sp);
-    expect_failure(aorta_case({{"label_map", img.string()}}), std::string("spacing_") + sp[0], img.string());
+    expect_failure(aorta_case({{"label_map", img.string()}}), std::string("spacing_") + sp[0],
+                   img.string());
   }
 }
 
@@ -93,16 +102,18 @@ TEST(SegmentBadInput, OpenSurfaceThatShouldBeClosed) {
     for (int k = 0; k < 10; ++k) {
       auto P = [&](int a, int z) {
         double t = 2 * M_PI * a / n;
-        return std::to_string(10 * std::cos(t)) + " " + std::to_string(10 * std::sin(t)) + " " + std::to_string(10.0 * z);
+        return std::to_string(10 * std::cos(t)) + " " + std::to_string(10 * std::sin(t)) + " " +
+               std::to_string(10.0 * z);
       };
       for (auto tri : {std::array<std::string, 3>{P(i, k), P(i + 1, k), P(i + 1, k + 1)},
                        std::array<std::string, 3>{P(i, k), P(i + 1, k + 1), P(i, k + 1)}})
-        f << "facet normal 0 0 0\nouter loop\nvertex " << tri[0] << "\nvertex " << tri[1] << "\nvertex " << tri[2]
-          << "\nendloop\nendfacet\n";
+        f << "facet normal 0 0 0\nouter loop\nvertex " << tri[0] << "\nvertex " << tri[1]
+          << "\nvertex " << tri[2] << "\nendloop\nendfacet\n";
     }
   f << "endsolid tube\n";
   f.close();
-  expect_failure(aorta_case({{"surface", stl.string()}, {"unit", "mm"}}), "open_surface", "not closed");
+  expect_failure(aorta_case({{"surface", stl.string()}, {"unit", "mm"}}), "open_surface",
+                 "not closed");
 }
 
 TEST(SegmentBadInput, ImplausibleSizeForDeclaredUnit) {
@@ -116,7 +127,10 @@ TEST(SegmentBadInput, ImplausibleSizeForDeclaredUnit) {
 }
 
 TEST(SegmentBadInput, InputsGiveExactlyOneSource) {
-  expect_failure(aorta_case(json::object()), "no_input", "exactly one of phantom, label_map, surface");
-  expect_failure({{"id", "bad"}, {"scenario", "mitral_structural"}, {"inputs", {{"phantom", "mitral"}, {"unknown_key", 1}}}},
+  expect_failure(aorta_case(json::object()), "no_input",
+                 "exactly one of phantom, label_map, surface");
+  expect_failure({{"id", "bad"},
+                  {"scenario", "mitral_structural"},
+                  {"inputs", {{"phantom", "mitral"}, {"unknown_key", 1}}}},
                  "unknown_key", "unknown_key");
 }

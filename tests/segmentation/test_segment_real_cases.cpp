@@ -33,7 +33,9 @@ TEST(SegmentRealCases, Mitral008PlausibleMeasurements) {
   auto r = run_segment(example("mitral_008", "label_map", "mitral/mv_3dtee_008_gt.nii.gz"), d);
   ASSERT_EQ(r.rc, 0) << r.err;
   json M = read_json(d / "out" / "measurements.json");
-  for (auto& [k, v] : M.items()) std::cout << "  008 " << k << " = " << v["value"] << " " << v["unit"].get<std::string>() << "\n";
+  for (auto& [k, v] : M.items())
+    std::cout << "  008 " << k << " = " << v["value"] << " " << v["unit"].get<std::string>()
+              << "\n";
   for (const char* k : {"annulus_ap_diameter", "annulus_commissural_width"}) {
     EXPECT_GT(value(M, k), 20.0) << k;
     EXPECT_LT(value(M, k), 60.0) << k;
@@ -44,14 +46,16 @@ TEST(SegmentRealCases, Mitral008PlausibleMeasurements) {
     EXPECT_GT(value(M, k), 300.0) << k;
     EXPECT_LT(value(M, k), 2000.0) << k;
   }
-  for (const char* s : {"A1", "A2", "A3", "P1", "P2", "P3"}) EXPECT_GT(value(M, std::string("scallop_") + s + "_area"), 10.0) << s;
+  for (const char* s : {"A1", "A2", "A3", "P1", "P2", "P3"})
+    EXPECT_GT(value(M, std::string("scallop_") + s + "_area"), 10.0) << s;
   json L = read_json(d / "out" / "landmarks.json");
   EXPECT_EQ(L["phase"], "closed");
   Vector3d al = v3(L["commissures"]["anterolateral"]), pm = v3(L["commissures"]["posteromedial"]);
   EXPECT_GT((al - pm).norm(), 20.0);
   // Mid-surface nodes inside their own label (annulus nodes excepted: they sit on label 1).
   auto g = vsph::seg::read_label_map(shared("mitral/mv_3dtee_008_gt.nii.gz"));
-  for (auto [file, label] : {std::pair{"anterior_leaflet.vtp", 2}, std::pair{"posterior_leaflet.vtp", 3}}) {
+  for (auto [file, label] :
+       {std::pair{"anterior_leaflet.vtp", 2}, std::pair{"posterior_leaflet.vtp", 3}}) {
     vsph::seg::TriMesh m = vsph::seg::read_surface(d / "out" / "structures" / file);
     size_t in = 0, n = 0;
     for (const auto& p : m.points) {
@@ -60,8 +64,10 @@ TEST(SegmentRealCases, Mitral008PlausibleMeasurements) {
       in += l == label;
       ++n;
     }
-    std::cout << "  008 " << file << ": " << 100.0 * in / n << " % of mid-surface nodes inside label " << label << "\n";
-    EXPECT_GT(double(in) / n, 0.85) << file;  // labels are 3-5 voxels thick; smoothing may graze the edge
+    std::cout << "  008 " << file << ": " << 100.0 * in / n
+              << " % of mid-surface nodes inside label " << label << "\n";
+    EXPECT_GT(double(in) / n, 0.85)
+        << file;  // labels are 3-5 voxels thick; smoothing may graze the edge
     std::set<int> regions(m.cell_data["region"].begin(), m.cell_data["region"].end());
     EXPECT_EQ(regions.size(), 3u) << file;
   }
@@ -71,7 +77,8 @@ TEST(SegmentRealCases, Mitral008PlausibleMeasurements) {
 // enclosed volume equal to a ray-parity voxel count of the same surface at 0.25 mm (error of
 // the count ~ area * h / 10 here, well under 1 %; tolerance 1 %).
 TEST(SegmentRealCases, AorticArchOpeningsAndVolume) {
-  if (!fs::exists(shared("aorta/aortic_arch_5outlets_cm.stl"))) GTEST_SKIP() << "shared data absent";
+  if (!fs::exists(shared("aorta/aortic_arch_5outlets_cm.stl")))
+    GTEST_SKIP() << "shared data absent";
   fs::path d = tmp_dir("arch");
   auto r = run_segment(example("aortic_arch", "surface", "aorta/aortic_arch_5outlets_cm.stl"), d);
   ASSERT_EQ(r.rc, 0) << r.err;

@@ -21,9 +21,13 @@ double value(const json& m, const std::string& k) { return m.at(k).at("value").g
 }  // namespace
 
 TEST(SegmentStage, MitralPhantomMeasuredEqualsRequested) {
-  json params = {{"annulus_ap_mm", 34.0}, {"annulus_cw_mm", 42.0}, {"saddle_height_mm", 8.0},
-                 {"anterior_length_mm", 22.0}, {"posterior_length_mm", 15.0}};
-  json kase = {{"id", "mp"}, {"scenario", "mitral_structural"},
+  json params = {{"annulus_ap_mm", 34.0},
+                 {"annulus_cw_mm", 42.0},
+                 {"saddle_height_mm", 8.0},
+                 {"anterior_length_mm", 22.0},
+                 {"posterior_length_mm", 15.0}};
+  json kase = {{"id", "mp"},
+               {"scenario", "mitral_structural"},
                {"inputs", {{"phantom", "mitral"}, {"phantom_mitral", params}}}};
   fs::path d = tmp_dir("mitral_phantom");
   auto r = run_segment(kase, d);
@@ -33,11 +37,12 @@ TEST(SegmentStage, MitralPhantomMeasuredEqualsRequested) {
   EXPECT_NEAR(value(M, "annulus_ap_diameter"), 34.0, vox);
   EXPECT_NEAR(value(M, "annulus_commissural_width"), 42.0, vox);
   EXPECT_NEAR(value(M, "annular_height"), 8.0, vox);
-  EXPECT_NEAR(value(M, "anterior_leaflet_length"), 22.0, 2 * vox);  // the leaflet starts off the annulus tube
+  EXPECT_NEAR(value(M, "anterior_leaflet_length"), 22.0,
+              2 * vox);  // the leaflet starts off the annulus tube
   EXPECT_NEAR(value(M, "posterior_leaflet_length"), 15.0, 2 * vox);
   EXPECT_NEAR(value(M, "anterior_leaflet_segmented_thickness"), 2.0, vox);
-  for (const char* k : {"annulus_circumference", "annulus_area_3d", "annulus_area_2d", "sphericity_index",
-                        "anterior_leaflet_area", "posterior_leaflet_area"})
+  for (const char* k : {"annulus_circumference", "annulus_area_3d", "annulus_area_2d",
+                        "sphericity_index", "anterior_leaflet_area", "posterior_leaflet_area"})
     EXPECT_GT(value(M, k), 0) << k;
   EXPECT_GE(value(M, "annulus_area_3d"), value(M, "annulus_area_2d"));
 
@@ -56,19 +61,22 @@ TEST(SegmentStage, MitralPhantomMeasuredEqualsRequested) {
 
   // Mid-surfaces: open, inside their labels, all six scallops present.
   auto ph = vsph::phantom::make_mitral(vsph::phantom::mitral_schema()->load(params, "p"));
-  for (auto [file, label] : {std::pair{"anterior_leaflet.vtp", 2}, std::pair{"posterior_leaflet.vtp", 3}}) {
+  for (auto [file, label] :
+       {std::pair{"anterior_leaflet.vtp", 2}, std::pair{"posterior_leaflet.vtp", 3}}) {
     vsph::seg::TriMesh m = vsph::seg::read_surface(d / "out" / "structures" / file);
     EXPECT_GT(vsph::seg::edge_stats(m).boundary, 0u) << file;
     size_t in = 0;
     for (const auto& p : m.points) {
       Vector3d c = (p - ph.volume.origin_mm) / ph.volume.spacing_mm;
       int i = std::lround(c.x()), j = std::lround(c.y()), k = std::lround(c.z());
-      in += ph.volume.labels[ph.volume.index(i, j, k)] == label || ph.volume.labels[ph.volume.index(i, j, k)] == 1;
+      in += ph.volume.labels[ph.volume.index(i, j, k)] == label ||
+            ph.volume.labels[ph.volume.index(i, j, k)] == 1;
     }
     EXPECT_GT(double(in) / m.points.size(), 0.9) << file;
   }
   EXPECT_TRUE(fs::exists(d / "out" / "structures" / "annulus.vtp"));
-  for (const char* s : {"A1", "A2", "A3", "P1", "P2", "P3"}) EXPECT_GT(value(M, std::string("scallop_") + s + "_area"), 20.0) << s;
+  for (const char* s : {"A1", "A2", "A3", "P1", "P2", "P3"})
+    EXPECT_GT(value(M, std::string("scallop_") + s + "_area"), 20.0) << s;
   EXPECT_TRUE(fs::exists(d / "out" / "manifest.json"));
 }
 

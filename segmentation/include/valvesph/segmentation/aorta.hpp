@@ -11,7 +11,7 @@
 namespace vsph::seg {
 
 struct OpeningSpec {
-  std::string name, kind;  // kind: inlet or outlet
+  std::string name, kind;   // kind: inlet or outlet
   Vector3d centre, normal;  // mm; the normal's sign is found from the surface
 };
 

@@ -29,6 +29,7 @@ struct ClosedCurve {
   Vector3d at(double theta) const;
   Polyline sample(int n) const;
 };
-ClosedCurve fit_closed_curve(const std::vector<Vector3d>& pts, const PlaneFrame& frame, int harmonics);
+ClosedCurve fit_closed_curve(const std::vector<Vector3d>& pts, const PlaneFrame& frame,
+                             int harmonics);
 
 }  // namespace vsph::seg

@@ -13,17 +13,19 @@ struct LabelGrid {
   Eigen::Vector3d spacing{1, 1, 1};  // mm
   Eigen::Vector3d origin{0, 0, 0};   // mm, LPS
   Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();
-  std::vector<int32_t> labels;  // x fastest
+  std::vector<int32_t> labels;   // x fastest
   std::filesystem::path source;  // file it came from (for error messages)
 
   size_t count() const { return labels.size(); }
   size_t index(int i, int j, int k) const {
     return static_cast<size_t>(i) +
-           static_cast<size_t>(size.x()) * (static_cast<size_t>(j) + static_cast<size_t>(size.y()) * k);
+           static_cast<size_t>(size.x()) *
+               (static_cast<size_t>(j) + static_cast<size_t>(size.y()) * k);
   }
   Eigen::Vector3i ijk(size_t idx) const {
     const size_t nx = size.x(), ny = size.y();
-    return {static_cast<int>(idx % nx), static_cast<int>((idx / nx) % ny), static_cast<int>(idx / (nx * ny))};
+    return {static_cast<int>(idx % nx), static_cast<int>((idx / nx) % ny),
+            static_cast<int>(idx / (nx * ny))};
   }
   bool inside(int i, int j, int k) const {
     return i >= 0 && j >= 0 && k >= 0 && i < size.x() && j < size.y() && k < size.z();

@@ -11,21 +11,21 @@
 namespace vsph::seg {
 
 struct ChartOptions {
-  int columns = 120;             // azimuth bins around the annulus
-  double row_mm = 1.0;           // geodesic-distance bin
-  int smoothing_iterations = 10; // Taubin smoothing passes on the chart grid
-  double chart_shift = 0.6;      // chart axis moved from the annulus centre, away from the
-                                 // leaflet's attachment, by this fraction of their distance
+  int columns = 120;              // azimuth bins around the annulus
+  double row_mm = 1.0;            // geodesic-distance bin
+  int smoothing_iterations = 10;  // Taubin smoothing passes on the chart grid
+  double chart_shift = 0.6;       // chart axis moved from the annulus centre, away from the
+                                  // leaflet's attachment, by this fraction of their distance
 };
 
 struct LeafletSurface {
-  TriMesh mesh;                          // point data thickness_mm; normals towards the atrium
-  std::vector<int> columns;              // chart azimuth columns used, increasing azimuth
-  std::vector<std::vector<int>> nodes;   // per used column: mesh points, annulus to free edge
-  std::vector<int> tri_column;           // per triangle: position in `columns` of its cell
-  std::vector<double> annulus_contact;   // per azimuth column of the annulus frame (not the
-                                         // leaflet's chart): voxels next to the annulus
-  size_t voxels = 0;                     // voxels of the label reached from the annulus
+  TriMesh mesh;                         // point data thickness_mm; normals towards the atrium
+  std::vector<int> columns;             // chart azimuth columns used, increasing azimuth
+  std::vector<std::vector<int>> nodes;  // per used column: mesh points, annulus to free edge
+  std::vector<int> tri_column;          // per triangle: position in `columns` of its cell
+  std::vector<double> annulus_contact;  // per azimuth column of the annulus frame (not the
+                                        // leaflet's chart): voxels next to the annulus
+  size_t voxels = 0;                    // voxels of the label reached from the annulus
 };
 
 /// `annulus` must be fitted in `axis_frame` (normal = valve axis, atrium to ventricle).

@@ -63,7 +63,8 @@ class InsideTest {
 double voxelised_volume(const TriMesh& m, double h);
 
 /// Cross-section of a mesh by a plane: closed loops of the intersection, ordered.
-std::vector<Polyline> plane_section(const TriMesh& m, const Vector3d& point, const Vector3d& normal);
+std::vector<Polyline> plane_section(const TriMesh& m, const Vector3d& point,
+                                    const Vector3d& normal);
 /// Area and centroid of a planar closed loop (area of its projection on the plane).
 double loop_area(const Polyline& loop, const Vector3d& normal, Vector3d* centroid = nullptr);
 double polyline_length(const Polyline& p);
