@@ -2,13 +2,12 @@
 // 1 and 2 threads, and the share of the step spent in the contact search. Run on demand
 // (label bench); prints figures, asserts nothing about speed.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <utility>
-
-#include <omp.h>
 
 #include "synthetic_valve.hpp"
 #include "valvesph/structure/scenario.hpp"
@@ -38,15 +37,16 @@ TEST(BenchStructure, ParticleStepsPerSecond) {
     for (int threads : {1, 2}) {
       omp_set_num_threads(threads);
       json j = {{"start_fraction", 0.3}, {"mass_scaling", 100.0}};
-      if (!contact) j.update({{"leaflet_contact", false}, {"self_contact", false},
-                              {"chordae_contact", false}});
+      if (!contact)
+        j.update({{"leaflet_contact", false}, {"self_contact", false}, {"chordae_contact", false}});
       MitralModel m(set, options_from_config(schema()->load(j, "solver.structure"), "open"));
       m.advance();  // first touch
       const auto [r, per_cpu] = rate(m, steps);
-      std::printf("bench structure: %zu particles, contact %s, %d thread(s): %.3g particle-steps/s "
-                  "wall, %.3g per CPU-s (dt %.3g s at mass scaling 100; %.3g s unscaled)\n",
-                  m.leaflets().size(), contact ? "on " : "off", threads, r, per_cpu,
-                  m.dt_limit(), m.dt_limit() / 10.0);
+      std::printf(
+          "bench structure: %zu particles, contact %s, %d thread(s): %.3g particle-steps/s "
+          "wall, %.3g per CPU-s (dt %.3g s at mass scaling 100; %.3g s unscaled)\n",
+          m.leaflets().size(), contact ? "on " : "off", threads, r, per_cpu, m.dt_limit(),
+          m.dt_limit() / 10.0);
     }
   }
 }

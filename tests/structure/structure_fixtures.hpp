@@ -5,8 +5,8 @@
 namespace vsph::structure::testing {
 
 /// A box of nx x ny x nz particles on a cubic lattice of spacing dp starting at origin + dp/2.
-inline void add_box(SolidBody& b, const Vec3& origin, int nx, int ny, int nz, double dp,
-                    double rho, int32_t body = 0, int32_t bond = 0) {
+inline void add_box(SolidBody& b, const Vec3& origin, int nx, int ny, int nz, double dp, double rho,
+                    int32_t body = 0, int32_t bond = 0) {
   const double V = dp * dp * dp;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)

@@ -40,8 +40,16 @@ inline ParticleSet make_synthetic_valve(const SyntheticValve& v) {
         const double n[3] = {cos(th) * er[0], cos(th) * er[1], sin(th)};  // out of the cone
         for (int layer = 0; layer < 3; ++layer) {
           const double off = (1 - layer) * v.dp;  // layer 0 outermost: faces the ventricle
-          P p{r * er[0] + off * n[0], r * er[1] + off * n[1], z + off * n[2], n[0], n[1], n[2],
-              layer, leaflet, 0, 0};
+          P p{r * er[0] + off * n[0],
+              r * er[1] + off * n[1],
+              z + off * n[2],
+              n[0],
+              n[1],
+              n[2],
+              layer,
+              leaflet,
+              0,
+              0};
           const int third = std::min(2, int(3.0 * ip / (nphi + 1)));
           p.region = (leaflet == 0 ? kRegionA1 : kRegionP1) + third;
           if (is <= 1) p.flags |= kFlagFixed | kFlagAnnulus;
@@ -128,8 +136,8 @@ inline ParticleSet make_synthetic_valve(const SyntheticValve& v) {
                     {"valve_axis", {0.0, 0.0, 1.0}},
                     {"annulus_centre", {0.0, 0.0, 0.0}},
                     {"phase", "open"},
-                    {"papillary_tips", {{tips[0][0], tips[0][1], tips[0][2]},
-                                        {tips[1][0], tips[1][1], tips[1][2]}}}};
+                    {"papillary_tips",
+                     {{tips[0][0], tips[0][1], tips[0][2]}, {tips[1][0], tips[1][1], tips[1][2]}}}};
   return set;
 }
 

@@ -56,9 +56,10 @@ TEST(BlockCollision, NoInterpenetrationAndMomentumConserved) {
   Vec3 v0 = Vec3::Zero(), v1 = Vec3::Zero();
   for (size_t i = 0; i < b.size(); ++i) (i < n0 ? v0 : v1) += b.v[i] / double(n0);
   const double drift = (b.momentum() - p0).norm() / pscale;
-  std::printf("block collision: dt=%.3e s, %zu contact steps, closest %.3f delta_c, momentum "
-              "drift %.2e, block speeds after %.3f / %.3f m/s\n",
-              dt, contact_steps, closest / dp, drift, v0.x(), v1.x());
+  std::printf(
+      "block collision: dt=%.3e s, %zu contact steps, closest %.3f delta_c, momentum "
+      "drift %.2e, block speeds after %.3f / %.3f m/s\n",
+      dt, contact_steps, closest / dp, drift, v0.x(), v1.x());
   EXPECT_GT(contact_steps, 5u) << "the blocks never touched";
   EXPECT_GT(closest, 0.9 * dp);
   EXPECT_LT(drift, 0.01);

@@ -114,9 +114,10 @@ TEST(CantileverPlate, PeriodConvergesToPlateTheory) {
   const double extrapolated = (b.period * r * r - a.period) / (r * r - 1.0);
   const double ee = std::abs(extrapolated - T0) / T0;
   for (const auto& [layers, run, err] : {std::tuple{4, a, ea}, std::tuple{6, b, eb}})
-    std::printf("cantilever plate H/dp=%d: %zu particles, dt=%.3e s, %zu steps, T=%.5f s, "
-                "plate theory %.5f s, error %.2f %%\n",
-                layers, run.particles, run.dt, run.steps, run.period, T0, 100 * err);
+    std::printf(
+        "cantilever plate H/dp=%d: %zu particles, dt=%.3e s, %zu steps, T=%.5f s, "
+        "plate theory %.5f s, error %.2f %%\n",
+        layers, run.particles, run.dt, run.steps, run.period, T0, 100 * err);
   std::printf("cantilever plate: observed order %.2f, extrapolated T=%.5f s, error %.2f %%\n",
               order, extrapolated, 100 * ee);
   ASSERT_GT(a.period, 0.0);

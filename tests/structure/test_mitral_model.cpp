@@ -46,9 +46,12 @@ TEST(MitralModel, PrimaryAndTraumaticMrChangeOnlyTheP1P2Chords) {
 
 TEST(MitralModel, SecondaryMrDilatesAnnulusAndMovesTips) {
   const ParticleSet set = make_synthetic_valve({});
-  MitralModel m(set, options({{"pathology", "secondary_mr"}, {"annulus_dilation", 1.2},
-                              {"pathology_ramp", 1e-4}, {"papillary_amplitude", 0.0},
-                              {"papillary_apical", 4.0}, {"papillary_lateral", 2.0},
+  MitralModel m(set, options({{"pathology", "secondary_mr"},
+                              {"annulus_dilation", 1.2},
+                              {"pathology_ramp", 1e-4},
+                              {"papillary_amplitude", 0.0},
+                              {"papillary_apical", 4.0},
+                              {"papillary_lateral", 2.0},
                               {"mass_scaling", 100.0}}));
   const std::vector<Vec3> tips0 = m.papillary_tips(0.0);
   while (m.time() < 2e-4) m.advance();
@@ -60,8 +63,8 @@ TEST(MitralModel, SecondaryMrDilatesAnnulusAndMovesTips) {
       EXPECT_NEAR(b.x[i].z(), b.X[i].z(), 1e-12);
     }
   const std::vector<Vec3> tips = m.papillary_tips(m.time());
-  EXPECT_NEAR(tips[0].z() - tips0[0].z(), 4e-3, 1e-9);            // apical (+z)
-  EXPECT_NEAR(tips[0].y() - tips0[0].y(), 2e-3, 1e-9);            // lateral (away from axis)
+  EXPECT_NEAR(tips[0].z() - tips0[0].z(), 4e-3, 1e-9);  // apical (+z)
+  EXPECT_NEAR(tips[0].y() - tips0[0].y(), 2e-3, 1e-9);  // lateral (away from axis)
   EXPECT_NEAR(tips[1].y() - tips0[1].y(), -2e-3, 1e-9);
 }
 
@@ -99,8 +102,8 @@ TEST(MitralModel, BadInputsAreNamed) {
 
 TEST(MitralModel, ExampleCaseSectionsLoad) {
   for (const char* ex : {"mitral_phantom", "mitral_008"}) {
-    const json j = read_json_file(std::string(VALVESPH_SOURCE_DIR) + "/examples/" + ex +
-                                  "/case.json");
+    const json j =
+        read_json_file(std::string(VALVESPH_SOURCE_DIR) + "/examples/" + ex + "/case.json");
     ASSERT_TRUE(j.contains("solver") && j["solver"].contains("structure")) << ex;
     const Config c = schema()->load(j["solver"]["structure"], "solver.structure");
     EXPECT_EQ(c.string("pathology"), "healthy") << ex;

@@ -70,8 +70,11 @@ double mean_edge_radius(const ParticleSet& s) {
 }  // namespace
 
 TEST(MitralSyntheticRun, EarlySystoleClosesWithoutPenetration) {
-  const json section = {{"start_fraction", 0.24}, {"duration", 0.03}, {"mass_scaling", 400.0},
-                        {"output_interval", 0.005}, {"chord_slack", 0.85}};
+  const json section = {{"start_fraction", 0.24},
+                        {"duration", 0.03},
+                        {"mass_scaling", 400.0},
+                        {"output_interval", 0.005},
+                        {"chord_slack", 0.85}};
   const RunOut r = run_case("healthy", section);
   ResultsReader rr(r.dir / "solver" / "results.h5");
   ASSERT_GE(rr.steps(), 6u);
@@ -93,13 +96,14 @@ TEST(MitralSyntheticRun, EarlySystoleClosesWithoutPenetration) {
   h5::Handle file = h5::open_file(r.dir / "solver" / "results.h5");
   h5::Handle g = h5::open_group(file.id(), step_group(rr.steps() - 1));
   const json sc = json::parse(h5::attr_string(g.id(), "scalars"));
-  std::printf("synthetic valve: %s steps, dt %.3e s, free-edge radius %.2f -> %.2f mm, "
-              "closest leaflets %.2f dp, max chord force %.3f N, dp %.1f mmHg, %.3g "
-              "particle-steps/s\n",
-              r.summary["structure"]["steps"].dump().c_str(),
-              r.summary["structure"]["dt_max_s"].get<double>(), r0 * 1e3, r1 * 1e3,
-              closest / dp, fmax, sc["transvalvular_pressure"].get<double>() / 133.322,
-              r.summary["structure"]["particle_steps_per_s"].get<double>());
+  std::printf(
+      "synthetic valve: %s steps, dt %.3e s, free-edge radius %.2f -> %.2f mm, "
+      "closest leaflets %.2f dp, max chord force %.3f N, dp %.1f mmHg, %.3g "
+      "particle-steps/s\n",
+      r.summary["structure"]["steps"].dump().c_str(),
+      r.summary["structure"]["dt_max_s"].get<double>(), r0 * 1e3, r1 * 1e3, closest / dp, fmax,
+      sc["transvalvular_pressure"].get<double>() / 133.322,
+      r.summary["structure"]["particle_steps_per_s"].get<double>());
   EXPECT_LT(r1, 0.95 * r0) << "leaflets did not move towards closure";
   EXPECT_GT(closest, 0.8 * dp) << "leaflets interpenetrated";
   EXPECT_GT(fmax, 0.0) << "no chord in tension";

@@ -44,8 +44,7 @@ TEST(NeoHookean, ObjectiveUnderRotation) {
   const Mat3 Q = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   // P(QF) = Q P(F) and sigma(QF) = Q sigma(F) Q^T
   EXPECT_LT((m.first_piola(Q * F) - Q * m.first_piola(F)).norm(), 1e-9 * m.first_piola(F).norm());
-  EXPECT_LT((m.cauchy(Q * F) - Q * m.cauchy(F) * Q.transpose()).norm(),
-            1e-9 * m.cauchy(F).norm());
+  EXPECT_LT((m.cauchy(Q * F) - Q * m.cauchy(F) * Q.transpose()).norm(), 1e-9 * m.cauchy(F).norm());
 }
 
 TEST(NeoHookean, MatchesEnergyDerivative) {

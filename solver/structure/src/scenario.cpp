@@ -156,8 +156,12 @@ void run(StageContext& ctx, const Config& c) {
   for (size_t k = 0; k < times.size(); ++k) frames.push_back({times[k], step_group(k), &layout});
   write_xdmf(ctx.out / "results.xdmf", "results.h5", frames, true);
 
-  for (size_t i = 0; i < model.leaflets().size(); ++i)
-    max_stress = std::max(max_stress, model.leaflets().P[i].norm());
+  for (size_t i = 0; i < model.leaflets().size(); ++i) {
+    const SolidBody& b = model.leaflets();
+    const Mat3 sig = b.P[i] * b.F[i].transpose() / b.F[i].determinant();
+    const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (sig + sig.transpose()));
+    max_stress = std::max(max_stress, eig.eigenvalues().maxCoeff());
+  }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   ctx.summary["structure"] = {
@@ -170,8 +174,15 @@ void run(StageContext& ctx, const Config& c) {
       {"outputs", times.size()},
       {"wall_s", wall},
       {"particle_steps_per_s", wall > 0 ? double(steps * model.leaflets().size()) / wall : 0.0},
-      {"threads", solver::thread_count()}};
+      {"threads", solver::thread_count()},
+      {"final_max_principal_stress_pa", max_stress}};
   log::info() << "structure: " << steps << " steps in " << wall << " s";
 }
+
+void declare(Schema& solver) {
+  solver.section("structure", schema(), "leaflet mechanics of the mitral_structural scenario");
+}
+
+void run_scenario(StageContext& ctx) { run(ctx, ctx.section("solver").section("structure")); }
 
 }  // namespace vsph::structure

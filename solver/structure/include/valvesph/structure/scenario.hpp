@@ -21,4 +21,9 @@ MitralOptions options_from_config(const Config& structure, const std::string& ph
 /// ctx.out/results.h5 + results.xdmf, fills ctx.summary.
 void run(StageContext& ctx, const Config& structure);
 
+/// valvesph-solve's scenario-table hooks: adds "structure" to the solver schema, and runs with
+/// the resolved solver.structure section.
+void declare(Schema& solver);
+void run_scenario(StageContext& ctx);
+
 }  // namespace vsph::structure
