@@ -57,7 +57,7 @@ TEST(Hydrostatic, BottomPressureAndNoPenetration) {
     xmin = std::min(xmin, x[3 * i]);
     xmax = std::max(xmax, x[3 * i]);
     // Bottom layer away from the side walls.
-    if (x[3 * i + 2] < dp && x[3 * i] > 3 * dp && x[3 * i] < W - 3 * dp) psum += pr[i], ++np;
+    if (x[3 * i + 2] < dp && x[3 * i] > 2 * dp && x[3 * i] < W - 2 * dp) psum += pr[i], ++np;
   }
   // The lowest fluid layer sits dp/2 above the wall surface: compare with rho g (H - dp/2).
   const double p_ref = rho0 * g * (H - 0.5 * dp);

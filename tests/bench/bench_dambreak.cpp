@@ -1,0 +1,130 @@
+// DualSPHysics 3-D dam-break example (CaseDambreak), for speed: tank 1.6 x 0.67 x 0.4 m, water
+// column 0.4 x 0.67 x 0.3 m, obstacle 0.12 x 0.12 x 0.45 m at (0.9, 0.24, 0), dp = 0.0085 m,
+// Wendland, h = sqrt(3) dp, c0 = 33.7 m/s, gamma 7, artificial viscosity 0.1, density
+// diffusion 0.1 (Fourtakas), positions in double, pair arithmetic in float. Boundary particles
+// on the tank faces and the obstacle (one layer, as DualSPHysics' boxfill). Prints steps/s,
+// particle-steps/s, bytes/particle, pair and candidate counts on 1 and 2 threads.
+// Steps: VALVESPH_BENCH_STEPS (default 20). Reference (issue 5): DualSPHysics 5.4 CPU, 2.73
+// steps/s on 2 threads, 1.54 on 1; 21.2 M pairs/step, 128,310 fluid particles.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "valvesph/solver/fluid/fluid_model.hpp"
+#include "valvesph/solver/integrator.hpp"
+#include "valvesph/solver/parallel.hpp"
+
+using namespace vsph::solver;
+
+namespace {
+
+long rss_kb() {
+  std::ifstream f("/proc/self/status");
+  std::string k;
+  while (f >> k)
+    if (k == "VmRSS:") {
+      long v;
+      f >> v;
+      return v;
+    }
+  return -1;
+}
+
+void add_points(System& s, int b, const std::vector<double>& p) {
+  size_t first = s.store.append(b, p.size() / 3);
+  std::copy(p.begin(), p.end(), s.store.real("position") + 3 * first);
+}
+
+System build() {
+  const double dp = 0.0085, L = 1.6, W = 0.67, H = 0.4;
+  System s;
+  s.store.add_body("fluid", "fluid");
+  s.store.add_body("wall", "boundary");
+  s.store.add_real("position", 3, "m");
+  const long nx = std::lround(std::floor(L / dp)), ny = std::lround(std::floor(W / dp)),
+             nz = std::lround(std::floor(H / dp));
+  std::vector<double> fl, wl;
+  // Fluid: lattice points strictly inside the tank, x <= 0.4, z <= 0.3.
+  for (long k = 1; k * dp <= 0.3 + 1e-9; ++k)
+    for (long j = 1; j < ny + (ny * dp < W - 1e-9 ? 1 : 0) && j * dp < W - 1e-9; ++j)
+      for (long i = 1; i * dp <= 0.4 + 1e-9; ++i) fl.insert(fl.end(), {i * dp, j * dp, k * dp});
+  // Tank faces: bottom, the four sides (open top).
+  for (long k = 0; k <= nz; ++k)
+    for (long j = 0; j <= ny; ++j)
+      for (long i = 0; i <= nx; ++i) {
+        bool face = k == 0 || i == 0 || i == nx || j == 0 || j == ny;
+        if (face) wl.insert(wl.end(), {i * dp, j * dp, k * dp});
+      }
+  // Obstacle surfaces (not its base).
+  const double ox = 0.9, oy = 0.24, os = 0.12, oh = 0.45;
+  const long mx = std::lround(os / dp), mz = std::lround(std::floor(oh / dp));
+  for (long k = 1; k <= mz; ++k)
+    for (long j = 0; j <= mx; ++j)
+      for (long i = 0; i <= mx; ++i) {
+        bool face = i == 0 || i == mx || j == 0 || j == mx || k == mz;
+        if (face) wl.insert(wl.end(), {ox + i * dp * os / (mx * dp), oy + j * dp * os / (mx * dp), k * dp});
+      }
+  add_points(s, 0, fl);
+  add_points(s, 1, wl);
+  Domain d;
+  d.lo = {-0.05, -0.05, -0.05};
+  d.hi = {L + 0.05, W + 0.05, 1.0};
+  s.spacing = dp;
+  s.configure(d, std::sqrt(3.0) * dp);
+  s.gravity = {0, 0, -9.81};
+  return s;
+}
+
+}  // namespace
+
+TEST(Bench, DualSphysicsDamBreak) {
+  const int steps = std::getenv("VALVESPH_BENCH_STEPS") ? std::atoi(std::getenv("VALVESPH_BENCH_STEPS")) : 20;
+  for (int threads : {1, 2}) {
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#endif
+    System s = build();
+    fluid::FluidParams p;
+    p.eos.rho0 = 1000;
+    p.eos.c0 = 33.7;
+    p.viscosity = 0.0;
+    p.terms.laminar = false;
+    p.terms.alpha = 0.1;
+    p.terms.delta = 0.1;
+    p.terms.density_diffusion = "fourtakas2019";
+    p.single_precision = true;
+    auto* fm = static_cast<fluid::FluidModel*>(&s.add(std::make_unique<fluid::FluidModel>(p)));
+    Symplectic integ;
+    integ.setup(s);
+    const BodyRange& f = s.store.body("fluid");
+    // Candidates and pairs per evaluation, counted once.
+    size_t cand = 0;
+    const double* x = s.store.real("position");
+    for (size_t i = f.begin; i < f.end; ++i) cand += s.grid.candidates(x + 3 * i, kAllBodies);
+    fm->count_pairs(true);
+    integ.evaluate(s);
+    const long long pairs = fm->stats().pairs;
+    fm->count_pairs(false);
+    integ.step(s);  // warm-up
+    auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < steps; ++k) integ.step(s);
+    double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    size_t bytes = 0;
+    for (const FieldInfo& fi : s.store.fields())
+      bytes += static_cast<size_t>(fi.components) * (fi.integer ? 4 : 8);
+    const size_t n = s.store.size(), nf = f.size();
+    std::printf(
+        "dam break, %d thread(s): %zu particles (%zu fluid), %d symplectic steps (2 force "
+        "evaluations each) in %.2f s: %.2f steps/s, %.3g particle-steps/s; fluid pairs per "
+        "evaluation %.1f M (%.1f per fluid particle), candidates %.1f M; store %zu bytes/"
+        "particle; resident %.1f MB; dt %.3g s\n",
+        threads, n, nf, steps, wall, steps / wall, steps * double(n) / wall, pairs / 1e6,
+        double(pairs) / nf, cand / 1e6, bytes, rss_kb() / 1024.0, s.dt);
+    EXPECT_GT(pairs, 0);
+  }
+}

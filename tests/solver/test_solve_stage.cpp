@@ -1,0 +1,112 @@
+// valvesph-solve end to end on a tiny water tank (scenario aortic_fsi with gravity): results.h5
+// + results.xdmf + checkpoint.h5 with WSS on the walls, --resume continuing a finished run gives
+// bit-identical results to the uninterrupted run, bad input gives one-line errors.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "valvesph/core/manifest.hpp"
+#include "valvesph/core/results.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path work() {
+  fs::path d = fs::temp_directory_path() / ("vsph_solve_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+// A particles folder: a 6 x 6 x 6 block of water in a closed box of wall particles.
+fs::path particles(const fs::path& root) {
+  const double dp = 0.01;
+  vsph::ParticleSet set;
+  set.attributes["spacing"] = dp;
+  std::vector<double> fl, wl;
+  for (int k = -3; k < 12; ++k)
+    for (int j = -3; j < 9; ++j)
+      for (int i = -3; i < 9; ++i) {
+        bool inside = i >= 0 && i < 6 && j >= 0 && j < 6 && k >= 0;
+        double p[3] = {(i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp};
+        if (inside && k < 6) fl.insert(fl.end(), p, p + 3);
+        if (!inside) wl.insert(wl.end(), p, p + 3);
+      }
+  auto& f = set.add_body("fluid", "fluid", fl.size() / 3);
+  f.add("position", 3, "m").real = fl;
+  std::vector<double> m(fl.size() / 3, 1000 * dp * dp * dp);
+  f.add("mass", 1, "kg").real = m;
+  set.add_body("wall", "boundary", wl.size() / 3).add("position", 3, "m").real = wl;
+  fs::path dir = root / "particles";
+  fs::create_directories(dir);
+  vsph::write_particles_file(dir / "particles.h5", set);
+  vsph::Manifest man;
+  man.stage = "particles";
+  man.status = "ok";
+  man.outputs = vsph::hash_outputs(dir);
+  man.write(dir);
+  return dir;
+}
+
+fs::path write_case(const fs::path& root, const std::string& name, double end,
+                    const std::string& extra = "") {
+  fs::path c = root / (name + ".json");
+  std::ofstream(c) << R"({"id": "tank", "scenario": "aortic_fsi", "solver": {
+    "time": {"end_time": )" << end << R"(, "output_interval": 10, "checkpoint_interval": 0.02},
+    "fluid": {"density": 1000, "viscosity": 1, "max_speed": 1.0, "gravity": [0, 0, -9.81],
+              "turbulence": "none", "density_diffusion": "fourtakas2019")"
+                   << extra << R"(}}})";
+  return c;
+}
+
+int solve(const std::string& args) {
+  std::string cmd = std::string(VALVESPH_BIN_DIR) + "/valvesph-solve --threads 1 --log-level "
+                    "error " + args + " > /dev/null 2>&1";
+  return std::system(cmd.c_str()) == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+TEST(SolveStage, RunsResumesIdenticallyAndRejectsBadInput) {
+  fs::path root = work();
+  fs::path in = particles(root);
+  // Uninterrupted run to 0.04 s.
+  ASSERT_EQ(solve("--case " + write_case(root, "full", 0.04).string() + " --in " + in.string() +
+                  " --out " + (root / "full").string()), 0);
+  for (const char* f : {"results.h5", "results.xdmf", "checkpoint.h5", "manifest.json"})
+    EXPECT_TRUE(fs::exists(root / "full" / f)) << f;
+  vsph::ResultsReader a(root / "full" / "results.h5");
+  ASSERT_EQ(a.steps(), 5u);
+  auto last = a.step(4);
+  EXPECT_TRUE(last.body("wall").has("wss"));
+  EXPECT_TRUE(last.body("fluid").has("pressure"));
+  EXPECT_FALSE(last.body("fluid").has("wss"));
+  // The same run in two parts: to 0.02 s, then resumed to 0.04 s.
+  fs::path part = root / "part";
+  ASSERT_EQ(solve("--case " + write_case(root, "half", 0.02).string() + " --in " + in.string() +
+                  " --out " + part.string()), 0);
+  ASSERT_EQ(solve("--case " + write_case(root, "full2", 0.04).string() + " --in " + in.string() +
+                  " --out " + part.string() + " --resume"), 0);
+  vsph::ResultsReader b(part / "results.h5");
+  ASSERT_EQ(b.steps(), a.steps());
+  for (size_t k = 0; k < a.steps(); ++k) EXPECT_EQ(a.times()[k], b.times()[k]);
+  auto last_b = b.step(4);
+  for (const char* body : {"fluid", "wall"})
+    for (const auto& f : last.body(body).fields) {
+      const auto& g = last_b.body(body).at(f.name);
+      EXPECT_EQ(f.real, g.real) << body << "." << f.name;
+      EXPECT_EQ(f.ints, g.ints) << body << "." << f.name;
+    }
+  // Bad input: unknown key, unknown term, missing --in; no output folder is left.
+  EXPECT_NE(solve("--case " + write_case(root, "bad1", 0.01, R"(, "colour": 1)").string() +
+                  " --in " + in.string() + " --out " + (root / "bad1").string()), 0);
+  EXPECT_NE(solve("--case " + write_case(root, "bad2", 0.01, R"(, "density_diffusion": "x")").string() +
+                  " --in " + in.string() + " --out " + (root / "bad2").string()), 0);
+  EXPECT_NE(solve("--case " + write_case(root, "bad3", 0.01).string() + " --out " +
+                  (root / "bad3").string()), 0);
+  EXPECT_FALSE(fs::exists(root / "bad1"));
+  EXPECT_FALSE(fs::exists(root / "bad3"));
+  fs::remove_all(root);
+}
