@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 
 #include "seg_test_util.hpp"
@@ -105,4 +106,53 @@ TEST(SegmentStage, AortaPhantomOpeningsAndVolume) {
   EXPECT_NEAR(v_surf / v_vox, 1.0, 0.02);
   json M = read_json(d / "out" / "measurements.json");
   EXPECT_LT(value(M, "wall_area"), value(M, "lumen_surface_area"));
+}
+
+// Papillary tips from labels (the most atrial tenth of each muscle's voxels) and from a
+// landmark file (two clusters of head points), on the phantom label map with stamped muscles.
+TEST(SegmentStage, PapillaryTipsFromLabelsAndLandmarkFile) {
+  auto ph = vsph::phantom::make_mitral(vsph::phantom::mitral_schema()->load(json::object(), "p"));
+  const Vector3d al = v3(ph.landmarks["papillary_tips"]["anterolateral"]);
+  const Vector3d pm = v3(ph.landmarks["papillary_tips"]["posteromedial"]);
+  const double r = 3.0;  // mm, muscle head radius
+  ph.volume.stamp_sphere(al, r, 4);
+  ph.volume.stamp_sphere(pm, r, 5);
+  fs::path d = tmp_dir("papillary");
+  vsph::phantom::write_nifti(ph.volume, d / "valve.nii.gz");
+  json kase = {{"id", "pap"},
+               {"scenario", "mitral_structural"},
+               {"inputs",
+                {{"label_map", (d / "valve.nii.gz").string()},
+                 {"phase", "open"},
+                 {"labels", {{"papillary_anterolateral", 4}, {"papillary_posteromedial", 5}}}}}};
+  auto res = run_segment(kase, d);
+  ASSERT_EQ(res.rc, 0) << res.err;
+  json L = read_json(d / "out" / "landmarks.json");
+  EXPECT_EQ(L["papillary_source"], "labels");
+  // The tip is the muscle's atrial end: within the head radius of the sphere centre.
+  EXPECT_LT((v3(L["papillary_tips"]["anterolateral"]) - al).norm(), r);
+  EXPECT_LT((v3(L["papillary_tips"]["posteromedial"]) - pm).norm(), r);
+  EXPECT_GT(v3(L["papillary_tips"]["anterolateral"]).z(), al.z());  // atrium is +z
+
+  // Landmark file: four head points around each tip, listed posteromedial first.
+  fs::path d2 = tmp_dir("papillary_csv");
+  {
+    std::ofstream f(d2 / "tips.csv");
+    f << "x_mm,y_mm,z_mm\n";
+    for (const Vector3d& c : {pm, al})
+      for (const Vector3d& o :
+           {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, -1, 0)}) {
+        Vector3d p = c + o;
+        f << p.x() << "," << p.y() << "," << p.z() << "\n";
+      }
+  }
+  kase["inputs"]["labels"] = json::object();
+  kase["inputs"]["landmarks"] = {{"papillary", (d2 / "tips.csv").string()}};
+  res = run_segment(kase, d2);
+  ASSERT_EQ(res.rc, 0) << res.err;
+  L = read_json(d2 / "out" / "landmarks.json");
+  EXPECT_EQ(L["papillary_source"], "landmark_file");
+  EXPECT_LT((v3(L["papillary_tips"]["anterolateral"]) - al).norm(),
+            1e-4);  // CSV written with 6 digits
+  EXPECT_LT((v3(L["papillary_tips"]["posteromedial"]) - pm).norm(), 1e-4);
 }
