@@ -47,6 +47,13 @@ Metric read_metric(const json& j, const std::string& where) {
     VSPH_CHECK(j["time_s"].is_number(), w << ": time_s: expected a number or null");
     m.time_s = j["time_s"].get<double>();
   }
+  if (j.contains("region") && j["region"].is_string()) m.region = j["region"].get<std::string>();
+  if (j.contains("window_s") && !j["window_s"].is_null()) {
+    const json& w = j["window_s"];
+    VSPH_CHECK(w.is_array() && w.size() == 2 && w[0].is_number() && w[1].is_number(),
+               where << ": window_s: expected [t0, t1]");
+    m.window_s = std::make_pair(w[0].get<double>(), w[1].get<double>());
+  }
   return m;
 }
 

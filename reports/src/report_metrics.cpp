@@ -15,6 +15,14 @@ std::string unit_cell(const std::string& u) {
   return u.empty() || u == "1" ? "1 (dimensionless)" : html_escape(u);
 }
 
+// The time of a value, or the window a time integral covers.
+std::string time_cell(const Metric& m) {
+  if (m.time_s) return format_number(*m.time_s);
+  if (m.window_s)
+    return format_number(m.window_s->first) + "&ndash;" + format_number(m.window_s->second);
+  return "";
+}
+
 }  // namespace
 
 std::string metrics_section(ReportBuild& b) {
@@ -53,9 +61,12 @@ std::string metrics_section(ReportBuild& b) {
       s += "<tr class=\"metric" + std::string(flag ? " flag" : "") + "\" data-metric=\"" +
            html_escape(m.name) + "\" data-unit=\"" + html_escape(m.unit) + "\" data-status=\"" +
            m.status + "\"><td><code>" + html_escape(m.name) + "</code></td><td class=\"num\">" +
-           value + "</td><td>" + unit_cell(m.unit) + "</td><td class=\"num\">" +
-           (m.time_s ? format_number(*m.time_s) : "") + "</td><td>" + ref + "</td><td>" + gr +
-           "</td><td>" + html_escape(m.definition) + "</td></tr>";
+           value + "</td><td>" + unit_cell(m.unit) + "</td><td class=\"num\">" + time_cell(m) +
+           "</td><td>" + ref + "</td><td>" + gr + "</td><td>" + html_escape(m.definition) +
+           (m.region.empty()
+                ? ""
+                : " <span class=\"note\">(in region " + html_escape(m.region) + ")</span>") +
+           "</td></tr>";
     }
     s += "</tbody></table>";
   }

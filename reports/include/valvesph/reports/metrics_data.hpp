@@ -18,6 +18,8 @@ struct Metric {
   std::optional<double> time_s;  // when the value was taken (null: not a point in time)
   std::string status;            // "ok" or "not_computed"
   std::string reason;            // why not computed
+  std::string region;            // optional: the region where a maximum sits
+  std::optional<std::pair<double, double>> window_s;  // optional: cycle a time integral covers
   bool is_number() const { return value.is_number(); }
 };
 
