@@ -196,3 +196,33 @@ TEST(Contact, PlasticCollisionWithFrictionConservesMomentum) {
   apply_contact(b, s, 1e-6, flag, pres);
   EXPECT_EQ(b.v[0], v0);
 }
+
+TEST(Contact, ChordObstacleStopsLeafletParticleAndReportsImpulse) {
+  SolidBody b;
+  b.add(Vec3(0, 0, 0), 1e-9, 1e-6, 0);
+  b.add(Vec3(5e-3, 0, 0), 1e-9, 1e-6, 0);  // the chord's anchor, far away
+  b.resize_derived();
+  b.v[0] = Vec3(0.5, 0, 0);
+  ContactObstacles obs;
+  obs.x = {Vec3(0.8e-3, 0, 0)};
+  obs.v = {Vec3::Zero()};
+  obs.mass = {1e-6};
+  obs.group = {0};
+  const std::vector<int32_t> anchor{1};
+  ContactSettings s;
+  s.distance = 1e-3;
+  s.exclusion = 2e-3;
+  s.between_bodies = s.self_contact = false;  // only leaflet-chordae contact
+  std::vector<int32_t> flag;
+  std::vector<double> pres;
+  apply_contact(b, s, 1e-6, flag, pres, &obs, &anchor);
+  EXPECT_NEAR(b.v[0].x(), obs.v[0].x(), 1e-12);     // plastic: common normal velocity
+  EXPECT_NEAR(obs.impulse[0].x(), 0.25e-6, 1e-15);  // reduced mass 0.5e-6 x 0.5 m/s
+  EXPECT_EQ(flag[0], 1);
+  // a particle within the exclusion radius of the chord's own anchor ignores that chord
+  b.X[1] = Vec3(1e-3, 0, 0);
+  b.v[0] = Vec3(0.5, 0, 0);
+  obs.v[0].setZero();
+  apply_contact(b, s, 1e-6, flag, pres, &obs, &anchor);
+  EXPECT_EQ(b.v[0].x(), 0.5);
+}
