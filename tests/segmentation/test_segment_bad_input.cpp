@@ -101,7 +101,7 @@ TEST(SegmentBadInput, OpenSurfaceThatShouldBeClosed) {
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 10; ++k) {
       auto P = [&](int a, int z) {
-        double t = 2 * M_PI * a / n;
+        double t = 2 * M_PI * (a % n) / n;
         return std::to_string(10 * std::cos(t)) + " " + std::to_string(10 * std::sin(t)) + " " +
                std::to_string(10.0 * z);
       };

@@ -3,9 +3,11 @@
 // docs/contracts.md "segmentation/".
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "seg_test_util.hpp"
 #include "valvesph/phantom/phantoms.hpp"
@@ -19,6 +21,8 @@ using Eigen::Vector3d;
 namespace {
 Vector3d v3(const json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 double value(const json& m, const std::string& k) { return m.at(k).at("value").get<double>(); }
+// Half the side of a regular n-gon of circumradius R.
+double R_side(double R, int n) { return R * std::sin(M_PI / n); }
 }  // namespace
 
 TEST(SegmentStage, MitralPhantomMeasuredEqualsRequested) {
@@ -155,4 +159,51 @@ TEST(SegmentStage, PapillaryTipsFromLabelsAndLandmarkFile) {
   EXPECT_LT((v3(L["papillary_tips"]["anterolateral"]) - al).norm(),
             1e-4);  // CSV written with 6 digits
   EXPECT_LT((v3(L["papillary_tips"]["posteromedial"]) - pm).norm(), 1e-4);
+}
+
+// An open tube (surface_kind open_ends): its two boundary loops become the openings, capped.
+TEST(SegmentStage, OpenEndedSurfaceIsCappedAtItsLoops) {
+  fs::path d = tmp_dir("open_ends");
+  {
+    std::ofstream f(d / "tube.stl");
+    f << "solid tube\n";
+    const int n = 48;
+    const double R = 10, H = 60;
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 12; ++k) {
+        auto P = [&](int a, int z) {
+          double t = 2 * M_PI * (a % n) / n;
+          std::ostringstream s;
+          s.precision(12);
+          s << R * std::cos(t) << " " << R * std::sin(t) << " " << H / 12 * z;
+          return s.str();
+        };
+        for (auto tri : {std::array<std::string, 3>{P(i, k), P(i + 1, k), P(i + 1, k + 1)},
+                         std::array<std::string, 3>{P(i, k), P(i + 1, k + 1), P(i, k + 1)}})
+          f << "facet normal 0 0 0\nouter loop\nvertex " << tri[0] << "\nvertex " << tri[1]
+            << "\nvertex " << tri[2] << "\nendloop\nendfacet\n";
+      }
+    f << "endsolid tube\n";
+  }
+  json kase = {
+      {"id", "tube"},
+      {"scenario", "aortic_fsi"},
+      {"inputs",
+       {{"surface", (d / "tube.stl").string()}, {"unit", "mm"}, {"surface_kind", "open_ends"}}}};
+  auto res = run_segment(kase, d);
+  ASSERT_EQ(res.rc, 0) << res.err;
+  json L = read_json(d / "out" / "landmarks.json");
+  ASSERT_EQ(L["openings"].size(), 2u);
+  // Polygon of 48 sides: area = (n/2) R^2 sin(2 pi / n).
+  const double area = 24 * 100 * std::sin(2 * M_PI / 48);
+  for (const auto& o : L["openings"]) {
+    EXPECT_NEAR(o["area_mm2"].get<double>(), area, 1e-6 * area);
+    Vector3d c = v3(o["centre"]), n = v3(o["normal"]);
+    EXPECT_NEAR(std::abs(n.z()), 1.0, 1e-9);
+    EXPECT_GT(n.z() * (c.z() - 30.0), 0) << "normal must point away from the tube's middle";
+  }
+  json M = read_json(d / "out" / "measurements.json");
+  EXPECT_NEAR(value(M, "lumen_volume"), area * 60.0, 1e-6 * area * 60);
+  EXPECT_NEAR(value(M, "wall_area"), 48 * 2 * R_side(10.0, 48) * 60.0,
+              1e-6 * value(M, "wall_area"));
 }
