@@ -207,3 +207,34 @@ TEST(SegmentStage, OpenEndedSurfaceIsCappedAtItsLoops) {
   EXPECT_NEAR(value(M, "wall_area"), 48 * 2 * R_side(10.0, 48) * 60.0,
               1e-6 * value(M, "wall_area"));
 }
+
+// Annulus from a landmark file instead of the label: same measurements within one voxel.
+TEST(SegmentStage, AnnulusFromLandmarkFile) {
+  auto ph = vsph::phantom::make_mitral(vsph::phantom::mitral_schema()->load(json::object(), "p"));
+  fs::path d = tmp_dir("annulus_csv");
+  vsph::phantom::write_nifti(ph.volume, d / "valve.nii.gz");
+  {
+    // The phantom's annulus: a = 19, anterior b = 13, posterior b = 17, saddle height 6 (defaults).
+    std::ofstream f(d / "annulus.csv");
+    f.precision(10);
+    f << "x_mm,y_mm,z_mm\n";
+    for (int i = 0; i < 450; ++i) {
+      double t = 2 * M_PI * i / 450, b = std::sin(t) < 0 ? 13.0 : 17.0;
+      f << 19 * std::cos(t) << "," << b * std::sin(t) << "," << -3 * std::cos(2 * t) << "\n";
+    }
+  }
+  json kase = {{"id", "ann"},
+               {"scenario", "mitral_structural"},
+               {"inputs",
+                {{"label_map", (d / "valve.nii.gz").string()},
+                 {"phase", "open"},
+                 {"labels", {{"annulus", 99}}},
+                 {"landmarks", {{"annulus", (d / "annulus.csv").string()}}}}}};
+  auto res = run_segment(kase, d);
+  ASSERT_EQ(res.rc, 0) << res.err;
+  json M = read_json(d / "out" / "measurements.json");
+  EXPECT_NEAR(value(M, "annulus_ap_diameter"), 30.0, 0.5);
+  EXPECT_NEAR(value(M, "annulus_commissural_width"), 38.0, 0.5);
+  EXPECT_NEAR(value(M, "annular_height"), 6.0, 0.5);
+  EXPECT_NEAR(value(M, "anterior_leaflet_length"), 23.0, 1.0);
+}
