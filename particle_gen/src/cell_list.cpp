@@ -1,15 +1,25 @@
 #include "valvesph/particle_gen/cell_list.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace vsph::pgen {
 
 CellList::CellList(const std::vector<Vec3>& points, double cell) : points_(points), cell_(cell) {
-  cells_.reserve(points.size() / 4 + 16);
-  for (size_t i = 0; i < points.size(); ++i)
-    cells_[key(coord(points[i].x()), coord(points[i].y()), coord(points[i].z()))].push_back(
-        static_cast<uint32_t>(i));
+  std::vector<std::pair<uint64_t, uint32_t>> keyed(points.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < long(points.size()); ++i)
+    keyed[i] = {key(coord(points[i].x()), coord(points[i].y()), coord(points[i].z())), uint32_t(i)};
+  std::sort(keyed.begin(), keyed.end());
+  order_.resize(points.size());
+  cells_.reserve(points.size() / 8 + 16);
+  for (size_t q = 0; q < keyed.size(); ++q) {
+    order_[q] = keyed[q].second;
+    if (q == 0 || keyed[q].first != keyed[q - 1].first)
+      cells_[keyed[q].first] = {uint32_t(q), uint32_t(q)};
+    cells_[keyed[q].first].second = uint32_t(q + 1);
+  }
 }
 
 double CellList::nearest_distance(const Vec3& p, long self) const {

@@ -93,6 +93,10 @@ LeafletSet build_leaflet(const TriMesh& m, int leaflet_id, const LeafletOptions&
       const auto& tr = m.tris[h.face];
       t = h.bary[0] * m.point_thickness[tr[0]] + h.bary[1] * m.point_thickness[tr[1]] +
           h.bary[2] * m.point_thickness[tr[2]];
+      VSPH_CHECK(t > 0, m.name << ": segmented thickness_mm is " << t * 1e3 << " at ("
+                               << h.point.x() * 1e3 << ", " << h.point.y() * 1e3 << ", "
+                               << h.point.z() * 1e3
+                               << ") mm (use particles.leaflets.thickness_source declared)");
     }
     s.thickness.push_back(t);
     s.region.push_back(m.cell_region.empty() ? kRegionNone : m.cell_region[h.face]);

@@ -1,6 +1,7 @@
 #include "valvesph/particle_gen/lumen.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "valvesph/core/check.hpp"
@@ -143,17 +144,27 @@ size_t relax_near_wall(std::vector<Vec3>& fluid, const std::vector<Vec3>& fixed,
                        double orient, double dp, double h, int iterations) {
   if (iterations <= 0 || fluid.empty()) return 0;
   const double v = dp * dp * dp;
-  // Mobile: fluid particles within 3h of a fixed (wall) particle.
-  std::vector<uint32_t> mobile;
+  // Mobile: fluid within 3h of a fixed particle; their neighbours (within 5h) take part.
+  std::vector<uint32_t> mobile, local_of(fluid.size(), UINT32_MAX);
+  std::vector<Vec3> all;
+  std::vector<double> vol;
+  std::vector<char> near_surface;
   {
-    CellList fcl(fixed, 3 * h);
-    for (size_t i = 0; i < fluid.size(); ++i)
-      if (fcl.nearest_distance(fluid[i]) < 3 * h) mobile.push_back(uint32_t(i));
+    CellList fcl(fixed, 5 * h);
+    for (size_t i = 0; i < fluid.size(); ++i) {
+      const double d = fcl.nearest_distance(fluid[i]);
+      if (d >= 5 * h) continue;
+      local_of[i] = uint32_t(all.size());
+      if (d < 3 * h) {
+        mobile.push_back(uint32_t(all.size()));
+        near_surface.push_back(d < 3 * dp);
+      }
+      all.push_back(fluid[i]);
+      vol.push_back(v);
+    }
   }
   if (mobile.empty()) return 0;
-  std::vector<Vec3> all(fluid);
   all.insert(all.end(), fixed.begin(), fixed.end());
-  std::vector<double> vol(fluid.size(), v);
   vol.insert(vol.end(), fixed_volume.begin(), fixed_volume.end());
   std::vector<Vec3> step(mobile.size());
   const double min_depth = 0.25 * dp, clip = 0.1 * dp;
@@ -177,18 +188,20 @@ size_t relax_near_wall(std::vector<Vec3>& fluid, const std::vector<Vec3>& fixed,
     for (long m = 0; m < long(mobile.size()); ++m) {
       const Vec3 y = all[mobile[m]] + step[m];
       // Keep the particle inside the lumen, at least dp / 4 from its surface.
-      const SurfaceHit hit = lumen.closest(y);
-      if (hit.distance < 2 * dp) {
-        const bool inside = (hit.point - y).dot(orient * lumen.normal_at(hit)) > 0;
-        if (!inside) continue;
-        // Too close to the surface: accept only moves that go deeper.
-        if (hit.distance < min_depth && hit.distance <= lumen.closest(all[mobile[m]]).distance)
-          continue;
+      if (near_surface[m]) {
+        const SurfaceHit hit = lumen.closest(y);
+        if (hit.distance < 2 * dp) {
+          if ((hit.point - y).dot(orient * lumen.normal_at(hit)) <= 0) continue;  // outside
+          // Too close to the surface: accept only moves that go deeper.
+          if (hit.distance < min_depth && hit.distance <= lumen.closest(all[mobile[m]]).distance)
+            continue;
+        }
       }
       all[mobile[m]] = y;
     }
   }
-  for (size_t i = 0; i < fluid.size(); ++i) fluid[i] = all[i];
+  for (size_t i = 0; i < fluid.size(); ++i)
+    if (local_of[i] != UINT32_MAX) fluid[i] = all[local_of[i]];
   return mobile.size();
 }
 
@@ -233,7 +246,16 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
   // Cap triangles (the flat discs closing each opening) carry no wall particles.
   std::vector<bool> wall_face(mesh.tris.size(), true);
   std::vector<size_t> cap_count(openings.size(), 0);
-  for (size_t f = 0; f < mesh.tris.size(); ++f) {
+  const bool tagged = !mesh.cell_opening.empty();  // the segmentation marked its caps
+  for (size_t f = 0; f < mesh.tris.size() && tagged; ++f) {
+    const int o = mesh.cell_opening[f];
+    if (o < 0) continue;
+    VSPH_CHECK(size_t(o) < openings.size(), mesh.name << ": opening_id " << o << " of triangle "
+                                                      << f << " names no opening in landmarks.json");
+    wall_face[f] = false;
+    ++cap_count[o];
+  }
+  for (size_t f = 0; f < mesh.tris.size() && !tagged; ++f) {
     const Vec3 c = (mesh.points[mesh.tris[f][0]] + mesh.points[mesh.tris[f][1]] +
                     mesh.points[mesh.tris[f][2]]) / 3.0;
     const Vec3 n = S.face_normal(int(f));
@@ -257,7 +279,14 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
   L.lumen_area = masked_area(S, &wall_face);
 
   // Fluid lattice and buffers.
+  auto t0 = std::chrono::steady_clock::now();
+  auto lap = [&t0](const char* what) {
+    const auto t = std::chrono::steady_clock::now();
+    log::info() << "particles: " << what << " " << std::chrono::duration<double>(t - t0).count() << " s";
+    t0 = t;
+  };
   const std::vector<Vec3> lattice = fluid_lattice(S, dp);
+  lap("fluid lattice");
   std::vector<Vec3> fl, inb, outb;
   std::vector<int> in_id, out_id;
   const double depth = opt.buffer_layers * dp;
@@ -297,6 +326,7 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
   so.iterations = opt.wall_iterations;
   so.samples_per_spacing = 2;
   const SurfaceSamples ss = sample_surface(W, so);
+  lap("wall surface distribution");
   const size_t ns = ss.points.size();
   std::vector<Vec3> wp(ns * L.wall_layers), wn(ns * L.wall_layers);
   std::vector<char> ok(ns * L.wall_layers, 0);
@@ -384,7 +414,9 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
         fixed.push_back(p);
         fv.push_back(dp * dp * dp);
       }
+    lap("wall layers");
     relax_near_wall(fl, fixed, fv, S, orient, dp, opt.h, opt.fluid_relaxation_iterations);
+    lap("near-wall relaxation");
     L.fluid = fluid_like("fluid", fl, {}, dp, opt.fluid_density, 0);
   }
   w.attributes["layers"] = L.wall_layers;

@@ -20,6 +20,7 @@ TriMesh submesh(const TriMesh& m, const std::vector<bool>& keep) {
     }
     out.tris.push_back(t);
     if (!m.cell_region.empty()) out.cell_region.push_back(m.cell_region[f]);
+    if (!m.cell_opening.empty()) out.cell_opening.push_back(m.cell_opening[f]);
   }
   return out;
 }

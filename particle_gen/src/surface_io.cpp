@@ -67,10 +67,8 @@ TriMesh read_surface(const fs::path& path, double to_metres) {
   if (vtkDataArray* th = t->GetPointData()->GetArray("thickness_mm")) {
     m.point_thickness.resize(np);
     for (vtkIdType i = 0; i < np; ++i) {
-      const double v = th->GetTuple1(i);
-      VSPH_CHECK(v > 0, path.string() << ": thickness_mm of point " << i << " is " << v
-                                      << " (must be > 0)");
-      m.point_thickness[i] = v * 1e-3;
+      // Checked where it is used (thickness_source segmented): borders may carry 0.
+      m.point_thickness[i] = th->GetTuple1(i) * 1e-3;
     }
   }
   // Cell data of polygons survive triangulation (each triangle inherits its polygon's value).
@@ -82,6 +80,12 @@ TriMesh read_surface(const fs::path& path, double to_metres) {
     VSPH_CHECK(static_cast<size_t>(nc) == m.tris.size(),
                path.string() << ": region array does not match the triangles");
     m.cell_region = std::move(all);
+  }
+  if (vtkDataArray* op = t->GetCellData()->GetArray("opening_id")) {
+    VSPH_CHECK(static_cast<size_t>(t->GetNumberOfCells()) == m.tris.size(),
+               path.string() << ": opening_id array does not match the triangles");
+    m.cell_opening.resize(m.tris.size());
+    for (size_t i = 0; i < m.tris.size(); ++i) m.cell_opening[i] = int(op->GetTuple1(vtkIdType(i)));
   }
   return m;
 }

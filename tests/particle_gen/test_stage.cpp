@@ -115,7 +115,7 @@ TEST(ParticlesStage, SharedNativeAorticLeafletsInATube) {
     GTEST_SKIP() << "shared data not found at " << av << " (needs ../shared/data)";
   const fs::path root = temp_dir("stage_native");
   const fs::path seg = root / "seg";
-  write_segmentation(seg, {tube(13e-3, 40e-3, 96, 40)}, tube_landmarks(13e-3, 40e-3));
+  write_segmentation(seg, {tube(13e-3, 20e-3, 96, 20)}, tube_landmarks(13e-3, 20e-3));
   json surfaces = json::array();
   for (int k = 1; k <= 3; ++k)
     surfaces.push_back({{"path", (av / ("simplified_av_leaflet_" + std::to_string(k) + "_0_5mm.stl")).string()}});

@@ -23,7 +23,8 @@ class CellList {
         for (long dz = -1; dz <= 1; ++dz) {
           auto it = cells_.find(key(cx + dx, cy + dy, cz + dz));
           if (it == cells_.end()) continue;
-          for (uint32_t j : it->second) {
+          for (uint32_t q = it->second.first; q < it->second.second; ++q) {
+            const uint32_t j = order_[q];
             const double d2 = (points_[j] - p).squaredNorm();
             if (d2 <= r2) f(j, d2);
           }
@@ -41,7 +42,8 @@ class CellList {
   }
   const std::vector<Vec3>& points_;
   double cell_;
-  std::unordered_map<uint64_t, std::vector<uint32_t>> cells_;
+  std::vector<uint32_t> order_;  // point indices sorted by cell
+  std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> cells_;  // cell -> range in order_
 };
 
 /// Smallest distance between two points of the set (0 for fewer than two points is avoided:

@@ -16,6 +16,7 @@ struct TriMesh {
   std::vector<std::array<int, 3>> tris;
   std::vector<double> point_thickness;  // m, per point (empty: none in the file)
   std::vector<int> cell_region;         // RegionTag per triangle (empty: none)
+  std::vector<int> cell_opening;        // lumen: opening index of cap triangles, -1 wall (or empty)
 };
 
 /// The mesh restricted to the triangles with keep[f] true (points renumbered, data kept).
