@@ -59,6 +59,7 @@ void Symplectic::evaluate(System& s) {
 
 void Symplectic::step(System& s) {
   for (auto& m : s.models) m->begin_step(s);
+  s.eval_time = s.time;
   evaluate(s);
   double dt = control_.dt_fixed;
   if (dt <= 0.0) {
@@ -94,6 +95,7 @@ void Symplectic::step(System& s) {
       });
     }
   }
+  s.eval_time = s.time + 0.5 * dt;
   evaluate(s);
   // Corrector: full step from t^n with the rates at t^{n+1/2}.
   {

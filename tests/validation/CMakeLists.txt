@@ -5,3 +5,5 @@ valvesph_add_test(NAME solver_validation_hydrostatic LABEL validation
   SOURCES test_hydrostatic.cpp LIBS valvesph_solver TIMEOUT 200)
 valvesph_add_test(NAME solver_validation_dambreak LABEL validation
   SOURCES test_dambreak.cpp LIBS valvesph_solver TIMEOUT 200)
+valvesph_add_test(NAME solver_validation_womersley LABEL validation
+  SOURCES test_womersley.cpp LIBS valvesph_solver TIMEOUT 200)

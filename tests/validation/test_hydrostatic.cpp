@@ -10,7 +10,7 @@
 using namespace vsph::solver;
 
 TEST(Hydrostatic, BottomPressureAndNoPenetration) {
-  const double H = 0.3, W = 0.18, dp = H / 10, g = 9.81, rho0 = 1000;
+  const double H = 0.3, W = 0.16, dp = H / 15, g = 9.81, rho0 = 1000;
   System s;
   testcase::init_store(s);
   const double depth = 9 * dp;  // periodic y: three cells of 2h

@@ -60,6 +60,7 @@ struct System {
   double time = 0.0;
   long step = 0;
   double dt = 0.0;  // step used by the last step
+  double eval_time = 0.0;  // time of the state being evaluated (t^n, then t^n + dt/2)
   int32_t next_id = 0;  // the "id" field of the next particle a model creates
 
   /// Appends `count` particles to body b with fresh ids; returns the first index.
