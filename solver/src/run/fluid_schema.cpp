@@ -34,7 +34,7 @@ void declare_fluid(Schema& s) {
   in->number("cycle", "s", 0.8, 0.1, 5.0, "cardiac cycle length");
   in->number("peak_time", "s", 0.1, 0.0, 5.0, "time of peak systole in the cycle");
   in->number("systole", "s", 0.3, 0.05, 5.0, "length of ejection (aortic waveform)");
-  in->string("profile", "plug", "velocity profile over the inlet", {"plug", "parabolic", "womersley"});
+  in->string("profile", "plug", "velocity profile over the inlet", {"plug", "parabolic"});
   s.section("inlet", in, "inlet boundary (buffer zone, Tafuni et al. 2018)");
 
   auto out = Schema::make("outlets");
