@@ -114,6 +114,20 @@ TEST(Bench, DualSphysicsDamBreak) {
     auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < steps; ++k) integ.step(s);
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Where the time goes: the sort (cell keys + permutation of every field) against whole
+    // evaluations (sort + pressure + the fused force loop).
+    auto t1 = std::chrono::steady_clock::now();
+    for (int k = 0; k < 3; ++k) s.grid.sort(s.store);
+    auto t2 = std::chrono::steady_clock::now();
+    for (int k = 0; k < 3; ++k) integ.evaluate(s);
+    auto t3 = std::chrono::steady_clock::now();
+    const double t_sort = std::chrono::duration<double>(t2 - t1).count() / 3,
+                 t_eval = std::chrono::duration<double>(t3 - t2).count() / 3;
+    std::printf("  per evaluation: %.3f s, of which sort %.3f s (%.0f %%), forces %.3f s "
+                "(%.0f %%; %.1f M pairs/s); per step %.0f %% in the two evaluations\n",
+                t_eval, t_sort, 100 * t_sort / t_eval, t_eval - t_sort,
+                100 * (t_eval - t_sort) / t_eval, pairs / (t_eval - t_sort) / 1e6,
+                100 * 2 * t_eval / (wall / steps));
     size_t bytes = 0;
     for (const FieldInfo& fi : s.store.fields())
       bytes += static_cast<size_t>(fi.components) * (fi.integer ? 4 : 8);

@@ -35,7 +35,8 @@ void declare_fluid(Schema& s) {
   in->number("peak_time", "s", 0.1, 0.0, 5.0, "time of peak systole in the cycle");
   in->number("systole", "s", 0.3, 0.05, 5.0, "length of ejection (aortic waveform)");
   in->string("profile", "plug", "velocity profile over the inlet", {"plug", "parabolic"});
-  s.section("inlet", in, "inlet boundary (buffer zone, Tafuni et al. 2018)");
+  s.section("inlet", in, "inlet boundary; NOT YET USED: buffer zones are not implemented, a "
+            "particle set with inlet_buffer is rejected");
 
   auto out = Schema::make("outlets");
   out->string("model", "pressure", "outlet condition: fixed pressure or RCR Windkessel",
@@ -50,7 +51,8 @@ void declare_fluid(Schema& s) {
               "Windkessel: total compliance, m^3/Pa (about 1.3 mL/mmHg), split in proportion to "
               "outlet area");
   out->number("initial_pressure", "mmHg", 80.0, 0.0, 200.0, "Windkessel: initial distal pressure");
-  s.section("outlets", out, "outlet boundaries (buffer zones)");
+  s.section("outlets", out, "outlet boundaries; NOT YET USED: buffer zones are not implemented, a "
+            "particle set with outlet_buffer is rejected");
 }
 
 }  // namespace vsph::solver
