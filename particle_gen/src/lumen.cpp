@@ -235,12 +235,18 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
                  << " particles across its " << op.diameter * 1e3 << " mm diameter, minimum "
                  << opt.min_across << " (particles.min_particles_across)");
     const double dc = S.closest(op.centre).distance;
-    VSPH_CHECK(dc <= std::max(dp, 0.1 * op.diameter),
+    VSPH_CHECK(dc <= std::max(2 * dp, 0.25 * op.diameter),
                w << ": plane does not cut " << mesh.name << " (centre " << dc * 1e3
                  << " mm from the surface)");
-    VSPH_CHECK(S.inside(op.centre - op.normal * dp) && !S.inside(op.centre + op.normal * dp),
-               w << ": plane does not cut " << mesh.name
-                 << " (normal does not point out of the lumen at the centre)");
+    // Lumen just inside the plane and none just outside it (a few probe depths: caps of real
+    // surfaces are not exactly flat).
+    bool in = false, out = false;
+    for (double s : {0.5 * dp, dp, 2 * dp, 0.1 * op.diameter, 0.2 * op.diameter}) {
+      in = in || S.inside(op.centre - op.normal * s);
+      out = out || !S.inside(op.centre + op.normal * s);
+    }
+    VSPH_CHECK(in && out, w << ": plane does not cut " << mesh.name
+                            << " (no lumen inside the plane or the normal points into the lumen)");
   }
 
   // Cap triangles (the flat discs closing each opening) carry no wall particles.

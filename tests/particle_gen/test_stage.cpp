@@ -137,3 +137,58 @@ TEST(ParticlesStage, SharedNativeAorticLeafletsInATube) {
   }
   fs::remove_all(root);
 }
+
+namespace {
+// Runs valvesph-segment then valvesph-particles on a case; skips without the segment stage.
+void chain(const std::string& tag, const json& inputs, const std::string& scenario,
+           const json& particles) {
+  const fs::path seg_exe = kBin / "valvesph-segment";
+  if (!fs::exists(seg_exe)) GTEST_SKIP() << "valvesph-segment not built in " << kBin;
+  const fs::path root = temp_dir("chain_" + tag);
+  json c{{"id", tag}, {"scenario", scenario}, {"inputs", inputs}, {"particles", particles}};
+  std::ofstream(root / "case.json") << c.dump(2);
+  const std::string cmd = seg_exe.string() + " --case " + (root / "case.json").string() +
+                          " --out " + (root / "seg").string() + " > " +
+                          (root / "seg.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(root / "seg.txt");
+  ASSERT_EQ(run(root / "case.json", root / "seg", root / "p", root / "log.txt"), 0)
+      << slurp(root / "log.txt");
+  const auto m = Manifest::read(root / "p");
+  ASSERT_TRUE(m);
+  if (scenario == "aortic_fsi") {
+    // Fluid + buffers represent the lumen volume within 2 %.
+    EXPECT_NEAR(m->summary["aorta"]["fluid_volume_over_lumen"].get<double>(), 1.0, 0.02);
+  } else {
+    EXPECT_EQ(m->summary["counts"]["chordae"], 156);
+    EXPECT_GT(m->summary["leaflets"]["anterior_leaflet"]["annulus_columns"].get<int>(), 0);
+  }
+  fs::remove_all(root);
+}
+}  // namespace
+
+TEST(ParticlesChain, MitralPhantom) {
+  chain("mitral_phantom", {{"phantom", "mitral"}}, "mitral_structural", {{"spacing_mm", 0.8}});
+}
+
+TEST(ParticlesChain, AortaPhantom) {
+  chain("aorta_phantom", {{"phantom", "aorta"}}, "aortic_fsi",
+        {{"spacing_mm", 1.5}, {"aorta", {{"fluid_relaxation_iterations", 10}}}});
+}
+
+// The example cases' inputs (paths made absolute), with a coarse particles section.
+json example_inputs(const std::string& name) {
+  const fs::path dir = fs::path(VALVESPH_SOURCE_DIR) / "examples" / name;
+  json in = read_json_file((dir / "case.json").string())["inputs"];
+  for (const char* k : {"label_map", "surface"})
+    if (in.contains(k)) in[k] = (dir / in[k].get<std::string>()).lexically_normal().string();
+  return in;
+}
+
+TEST(ParticlesChain, SharedEchoMitralAndArch) {
+  const fs::path d = fs::path(VALVESPH_SHARED_DIR) / "data";
+  if (!fs::exists(d / "mitral" / "mv_3dtee_008_gt.nii.gz"))
+    GTEST_SKIP() << "shared data not found at " << d << " (needs ../shared/data)";
+  chain("mitral_008", example_inputs("mitral_008"), "mitral_structural", {{"spacing_mm", 0.8}});
+  chain("aortic_arch", example_inputs("aortic_arch"), "aortic_fsi",
+        {{"spacing_mm", 1.2}, {"aorta", {{"fluid_relaxation_iterations", 10}}}});
+}
