@@ -166,7 +166,8 @@ Chordae build_chordae(const std::vector<LeafletSet>& sets, const std::vector<siz
     str.ints[j] = a.strut ? 1 : 0;
   }
   b.attributes["model"] = "f = K (L - p L0) for L >= p L0, else 0 (mitral SPH paper eq. 7)";
-  b.attributes["rest_length"] = "rest_length_factor x anchor-to-tip distance at the segmented phase";
+  b.attributes["rest_length"] =
+      "rest_length_factor x anchor-to-tip distance at the segmented phase";
   b.attributes["diameter"] = opt.diameter;
   b.attributes["papillary_tips"] = {{opt.tips[0].x(), opt.tips[0].y(), opt.tips[0].z()},
                                     {opt.tips[1].x(), opt.tips[1].y(), opt.tips[1].z()}};

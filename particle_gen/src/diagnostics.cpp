@@ -14,8 +14,9 @@ std::vector<double> kernel_sums(const std::vector<Vec3>& at, const std::vector<V
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < long(at.size()); ++i) {
     double acc = 0;
-    cl.for_neighbours(at[i], 2 * h,
-                      [&](uint32_t j, double d2) { acc += volumes[j] * wendland_c2(std::sqrt(d2), h); });
+    cl.for_neighbours(at[i], 2 * h, [&](uint32_t j, double d2) {
+      acc += volumes[j] * wendland_c2(std::sqrt(d2), h);
+    });
     s[i] = acc;
   }
   return s;

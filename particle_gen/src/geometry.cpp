@@ -275,7 +275,8 @@ double PolylineIndex::arclength(const Vec3& p) const {
   VSPH_CHECK(!empty(), "arc length on an empty polyline");
   auto [cp, it] = impl_->tree->closest_point_and_primitive(to_cgal(p));
   const size_t i = static_cast<size_t>(it - impl_->segs.cbegin());
-  return impl_->start_arclength[i] + std::sqrt(CGAL::to_double(CGAL::squared_distance(it->source(), cp)));
+  return impl_->start_arclength[i] +
+         std::sqrt(CGAL::to_double(CGAL::squared_distance(it->source(), cp)));
 }
 
 }  // namespace vsph::pgen

@@ -11,9 +11,9 @@ namespace vsph::pgen {
 namespace {
 
 Vec3 point_mm(const json& j, const std::string& where) {
-  VSPH_CHECK(j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() &&
-                 j[2].is_number(),
-             where << ": expected [x, y, z] in mm");
+  VSPH_CHECK(
+      j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number(),
+      where << ": expected [x, y, z] in mm");
   return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()) * 1e-3;
 }
 

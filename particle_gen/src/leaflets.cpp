@@ -58,10 +58,10 @@ LeafletSet build_leaflet(const TriMesh& m, int leaflet_id, const LeafletOptions&
     for (size_t i = 0; i < l.size(); ++i) perimeter += (l[(i + 1) % l.size()] - l[i]).norm();
   const double width = 2 * s.surface_area / perimeter;
   VSPH_CHECK(width / opt.spacing >= opt.min_across,
-             m.name << ": spacing " << opt.spacing * 1e3 << " mm too coarse: "
-                    << width / opt.spacing << " particles across (width 2 area / perimeter = "
-                    << width * 1e3 << " mm), minimum " << opt.min_across
-                    << " (particles.min_particles_across)");
+             m.name << ": spacing " << opt.spacing * 1e3
+                    << " mm too coarse: " << width / opt.spacing
+                    << " particles across (width 2 area / perimeter = " << width * 1e3
+                    << " mm), minimum " << opt.min_across << " (particles.min_particles_across)");
   if (opt.thickness <= 0)
     VSPH_CHECK(m.point_thickness.size() == m.points.size(),
                m.name << ": thickness_source is segmented but the surface has no thickness_mm");
@@ -78,9 +78,8 @@ LeafletSet build_leaflet(const TriMesh& m, int leaflet_id, const LeafletOptions&
     hits[c] = surf.closest(ss.points[c]);
     mean += ss.area[c] * surf.normal_at(hits[c]);
   }
-  const double sign = (opt.ventricle_dir.squaredNorm() > 0 && mean.dot(opt.ventricle_dir) < 0)
-                          ? -1.0
-                          : 1.0;
+  const double sign =
+      (opt.ventricle_dir.squaredNorm() > 0 && mean.dot(opt.ventricle_dir) < 0) ? -1.0 : 1.0;
   PolylineIndex border(loops, true);
   const double band = opt.edge_band > 0 ? opt.edge_band : opt.spacing;
   for (size_t c = 0; c < ss.points.size(); ++c) {

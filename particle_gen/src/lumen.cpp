@@ -101,7 +101,8 @@ std::vector<Vec3> fluid_lattice(const SurfaceIndex& lumen, double dp) {
   }
   // Cell-centred lattice on the bounding box: each point represents a dp^3 cube.
   const Vec3 o = lo + Vec3::Constant(0.5 * dp);
-  const long nx = long(std::ceil((hi.x() - lo.x()) / dp)), ny = long(std::ceil((hi.y() - lo.y()) / dp)),
+  const long nx = long(std::ceil((hi.x() - lo.x()) / dp)),
+             ny = long(std::ceil((hi.y() - lo.y()) / dp)),
              nz = long(std::ceil((hi.z() - lo.z()) / dp));
   std::vector<std::vector<Vec3>> lines(size_t(ny) * nz);
   std::vector<char> odd(lines.size(), 0);
@@ -118,7 +119,8 @@ std::vector<Vec3> fluid_lattice(const SurfaceIndex& lumen, double dp) {
     }
     auto& out = lines[l];
     for (size_t q = 0; q + 1 < t.size(); q += 2) {
-      const long i0 = std::max(0L, long(std::ceil(t[q] / dp))), i1 = std::min(nx - 1, long(std::floor(t[q + 1] / dp)));
+      const long i0 = std::max(0L, long(std::ceil(t[q] / dp))),
+                 i1 = std::min(nx - 1, long(std::floor(t[q + 1] / dp)));
       for (long i = i0; i <= i1; ++i) out.emplace_back(start.x() + i * dp, start.y(), start.z());
     }
   }
@@ -235,9 +237,9 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
                  << " particles across its " << op.diameter * 1e3 << " mm diameter, minimum "
                  << opt.min_across << " (particles.min_particles_across)");
     const double dc = S.closest(op.centre).distance;
-    VSPH_CHECK(dc <= std::max(2 * dp, 0.25 * op.diameter),
-               w << ": plane does not cut " << mesh.name << " (centre " << dc * 1e3
-                 << " mm from the surface)");
+    VSPH_CHECK(dc <= std::max(2 * dp, 0.25 * op.diameter), w << ": plane does not cut " << mesh.name
+                                                             << " (centre " << dc * 1e3
+                                                             << " mm from the surface)");
     // Lumen just inside the plane and none just outside it (a few probe depths: caps of real
     // surfaces are not exactly flat).
     bool in = false, out = false;
@@ -257,13 +259,15 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
     const int o = mesh.cell_opening[f];
     if (o < 0) continue;
     VSPH_CHECK(size_t(o) < openings.size(), mesh.name << ": opening_id " << o << " of triangle "
-                                                      << f << " names no opening in landmarks.json");
+                                                      << f
+                                                      << " names no opening in landmarks.json");
     wall_face[f] = false;
     ++cap_count[o];
   }
   for (size_t f = 0; f < mesh.tris.size() && !tagged; ++f) {
     const Vec3 c = (mesh.points[mesh.tris[f][0]] + mesh.points[mesh.tris[f][1]] +
-                    mesh.points[mesh.tris[f][2]]) / 3.0;
+                    mesh.points[mesh.tris[f][2]]) /
+                   3.0;
     const Vec3 n = S.face_normal(int(f));
     for (size_t o = 0; o < openings.size(); ++o) {
       const Opening& op = openings[o];
@@ -278,9 +282,10 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
     }
   }
   for (size_t o = 0; o < openings.size(); ++o)
-    VSPH_CHECK(cap_count[o] > 0, "landmarks.json: openings[" << o << "] '" << openings[o].name
-                                 << "': plane does not cut " << mesh.name
-                                 << " (no flat cap triangles in the opening plane)");
+    VSPH_CHECK(cap_count[o] > 0, "landmarks.json: openings["
+                                     << o << "] '" << openings[o].name << "': plane does not cut "
+                                     << mesh.name
+                                     << " (no flat cap triangles in the opening plane)");
   for (bool w : wall_face) L.cap_faces += !w;
   L.lumen_area = masked_area(S, &wall_face);
 
@@ -288,7 +293,8 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
   auto t0 = std::chrono::steady_clock::now();
   auto lap = [&t0](const char* what) {
     const auto t = std::chrono::steady_clock::now();
-    log::info() << "particles: " << what << " " << std::chrono::duration<double>(t - t0).count() << " s";
+    log::info() << "particles: " << what << " " << std::chrono::duration<double>(t - t0).count()
+                << " s";
     t0 = t;
   };
   const std::vector<Vec3> lattice = fluid_lattice(S, dp);
@@ -384,7 +390,8 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
       kept_p.push_back(p);
       kept_n.push_back(wn[q]);
       kept_layer.push_back(k);
-      kept_region.push_back(wall_mesh.cell_region.empty() ? kRegionNone : wall_mesh.cell_region[ss.face[s]]);
+      kept_region.push_back(wall_mesh.cell_region.empty() ? kRegionNone
+                                                          : wall_mesh.cell_region[ss.face[s]]);
       kept_v.push_back(ss.area[s] * dp);
     }
   }

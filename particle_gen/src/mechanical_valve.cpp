@@ -30,20 +30,20 @@ MechanicalValve build_mechanical_valve(const MechanicalValveOptions& o) {
   VSPH_CHECK(Ri > 0, "mechanical_valve: housing_thickness_mm " << o.housing_thickness * 1e3
                                                                << " exceeds the radius");
   const double Rl = Ri - o.clearance, g = 0.5 * o.clearance, yh = o.hinge_offset * Ri;
-  VSPH_CHECK(yh > g && yh < Rl, "mechanical_valve: hinge_offset " << o.hinge_offset
-                                                                  << " puts the hinge off the leaflet");
+  VSPH_CHECK(yh > g && yh < Rl, "mechanical_valve: hinge_offset "
+                                    << o.hinge_offset << " puts the hinge off the leaflet");
   VSPH_CHECK(o.closed_angle < o.open_angle, "mechanical_valve: closed_angle_deg "
                                                 << o.closed_angle * 180 / M_PI
                                                 << " must be below open_angle_deg");
   const double theta = o.initial_angle >= 0 ? o.initial_angle : o.closed_angle;
-  VSPH_CHECK(theta >= o.closed_angle - 1e-12 && theta <= o.open_angle + 1e-12,
-             "mechanical_valve: initial_angle_deg " << theta * 180 / M_PI
-                                                    << " outside the angle stops");
+  VSPH_CHECK(
+      theta >= o.closed_angle - 1e-12 && theta <= o.open_angle + 1e-12,
+      "mechanical_valve: initial_angle_deg " << theta * 180 / M_PI << " outside the angle stops");
   const double across = 2 * Rl / dp;
   VSPH_CHECK(o.leaflet_thickness >= 0.25 * dp || o.layers >= 1,
              "mechanical_valve: leaflet thickness too thin");
-  VSPH_CHECK(across >= 8, "mechanical_valve: spacing " << dp * 1e3 << " mm too coarse: "
-                                                        << across << " particles across the leaflet");
+  VSPH_CHECK(across >= 8, "mechanical_valve: spacing " << dp * 1e3 << " mm too coarse: " << across
+                                                       << " particles across the leaflet");
 
   std::vector<Cell> cells;
   // Housing: cylindrical cells r dr dphi dz (exact ring volume), at least `layers` radially.
@@ -176,8 +176,9 @@ MechanicalValve build_mechanical_valve(const MechanicalValveOptions& o) {
                   {"angle_closed_deg", o.closed_angle * 180 / M_PI},
                   {"angle_open_deg", o.open_angle * 180 / M_PI},
                   {"angle_initial_deg", theta * 180 / M_PI},
-                  {"angle_definition", "leaflet plane against the valve plane; a positive "
-                                       "rotation about hinge_axis opens"},
+                  {"angle_definition",
+                   "leaflet plane against the valve plane; a positive "
+                   "rotation about hinge_axis opens"},
                   {"centre", vec(o.centre)},
                   {"axis", vec(ez)},
                   {"diameter", o.diameter},

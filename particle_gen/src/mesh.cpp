@@ -14,7 +14,8 @@ TriMesh submesh(const TriMesh& m, const std::vector<bool>& keep) {
       if (id < 0) {
         id = static_cast<int>(out.points.size());
         out.points.push_back(m.points[m.tris[f][q]]);
-        if (!m.point_thickness.empty()) out.point_thickness.push_back(m.point_thickness[m.tris[f][q]]);
+        if (!m.point_thickness.empty())
+          out.point_thickness.push_back(m.point_thickness[m.tris[f][q]]);
       }
       t[q] = id;
     }

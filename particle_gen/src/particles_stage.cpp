@@ -115,7 +115,8 @@ void mitral(const SegmentationInputs& in, const Config& cfg, const Common& c, Pa
       fixed += (f & kFlagAnnulus) != 0;
       free += (f & kFlagFreeEdge) != 0;
     }
-    VSPH_CHECK(fixed > 0, s.name << ": no particle within " << mm(lc.has("edge_band_mm") ? lc.si("edge_band_mm") : c.dp)
+    VSPH_CHECK(fixed > 0, s.name << ": no particle within "
+                                 << mm(lc.has("edge_band_mm") ? lc.si("edge_band_mm") : c.dp)
                                  << " mm of an annulus border (check landmarks annulus)");
     ls[s.name]["annulus_columns"] = fixed;
     ls[s.name]["free_edge_columns"] = free;
@@ -234,21 +235,22 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
       const double a = mc.si("hinge_orientation_deg");
       mo.hinge_dir = std::cos(a) * e0 + std::sin(a) * flow.cross(e0);
       VSPH_CHECK(mo.diameter <= inlet.diameter + c.dp,
-                 "particles.aortic_valve.mechanical.diameter_mm: " << mm(mo.diameter)
-                     << " mm does not fit inlet '" << inlet.name << "' (" << mm(inlet.diameter)
-                     << " mm)");
+                 "particles.aortic_valve.mechanical.diameter_mm: "
+                     << mm(mo.diameter) << " mm does not fit inlet '" << inlet.name << "' ("
+                     << mm(inlet.diameter) << " mm)");
       VSPH_CHECK(lumen.inside(mo.centre), "particles.aortic_valve.inlet_offset_mm: valve centre "
                                               << mm(off) << " mm from inlet '" << inlet.name
                                               << "' lies outside the lumen");
       if (inlet.diameter > mo.diameter + 2 * c.dp)
-        log::warn() << "particles: mechanical valve " << mm(mo.diameter) << " mm leaves a gap to the "
-                    << mm(inlet.diameter) << " mm inlet (no sewing cuff is generated)";
+        log::warn() << "particles: mechanical valve " << mm(mo.diameter)
+                    << " mm leaves a gap to the " << mm(inlet.diameter)
+                    << " mm inlet (no sewing cuff is generated)";
       MechanicalValve mv = build_mechanical_valve(mo);
       solid = body_positions(mv.body);
       json parts = json::array();
       for (const auto& p : mv.parts) parts.push_back({{"name", p.name}, {"mass_g", p.mass * 1e3}});
-      s["mechanical_valve"] = {{"particles", mv.body.count}, {"parts", parts},
-                               {"centre_mm", vec(mo.centre * 1e3)}};
+      s["mechanical_valve"] = {
+          {"particles", mv.body.count}, {"parts", parts}, {"centre_mm", vec(mo.centre * 1e3)}};
       set.bodies.push_back(std::move(mv.body));
     } else {
       const Config nc = vc.section("native");
@@ -261,14 +263,15 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
         meshes.push_back(read_surface(kase->resolve(sc.string("path")), f));
       }
       if (meshes.empty()) meshes = in.aortic_leaflets;
-      VSPH_CHECK(!meshes.empty(), "particles.aortic_valve.native.surfaces: empty and the "
-                                  "segmentation has no structures/aortic_leaflet_*.vtp");
+      VSPH_CHECK(!meshes.empty(),
+                 "particles.aortic_valve.native.surfaces: empty and the "
+                 "segmentation has no structures/aortic_leaflet_*.vtp");
       const auto sc = nc.numbers_si("source_centre_mm");
       const auto sa = nc.numbers("source_axis");
       VSPH_CHECK(sc.size() == 3 && sa.size() == 3,
                  "particles.aortic_valve.native: source_centre_mm and source_axis need 3 values");
-      const double off = vc.has("inlet_offset_mm") ? vc.si("inlet_offset_mm")
-                                                   : lo.buffer_layers * c.dp + 2 * c.h;
+      const double off =
+          vc.has("inlet_offset_mm") ? vc.si("inlet_offset_mm") : lo.buffer_layers * c.dp + 2 * c.h;
       const Vec3 centre = inlet.centre + flow * off;
       std::vector<LeafletSet> sets;
       std::vector<Vec3> placed;
@@ -277,9 +280,9 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
         place_mesh(mid, Vec3(sc[0], sc[1], sc[2]), Vec3(sa[0], sa[1], sa[2]), centre, flow,
                    nc.number("scale"));
         LeafletOptions o = leaflet_options(lc, c);
-        o.thickness = nc.has("thickness_mm")     ? nc.si("thickness_mm")
+        o.thickness = nc.has("thickness_mm")         ? nc.si("thickness_mm")
                       : !mid.point_thickness.empty() ? -1.0
-                                                      : o.thickness;
+                                                     : o.thickness;
         o.ventricle_dir = -flow;  // the ventricular face looks upstream
         double rmax = 0;
         for (const auto& p : mid.points) {
@@ -291,7 +294,7 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
         o.classify = [centre, flow, rmax, band](const Vec3& q) {
           const Vec3 r = q - centre;
           return (r - flow * flow.dot(r)).norm() >= rmax - band ? int(kFlagFixed | kFlagAnnulus)
-                                                                 : int(kFlagFreeEdge);
+                                                                : int(kFlagFreeEdge);
         };
         LeafletSet ls = build_leaflet(mid, int(i), o);
         trim_columns(ls, placed, c.dc);
@@ -315,7 +318,8 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
   if (removed) s["fluid_removed_by_valve"] = removed;
 
   const double cell = c.dp * c.dp * c.dp;
-  const double fluid_vol = double(lp.fluid.count + lp.inlet_buffer.count + lp.outlet_buffer.count) * cell;
+  const double fluid_vol =
+      double(lp.fluid.count + lp.inlet_buffer.count + lp.outlet_buffer.count) * cell;
   s["fluid_volume_mm3"] = fluid_vol * 1e9;
   s["fluid_volume_over_lumen"] = fluid_vol / lp.lumen_volume;
   json per_open = json::array();
@@ -352,7 +356,8 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
   }
   if (!near.empty()) {
     const KernelSums k = summarise(kernel_sums(near, all, vol, c.h));
-    s["near_wall_kernel_sum"] = {{"min", k.min}, {"max", k.max}, {"mean", k.mean}, {"particles", k.count}};
+    s["near_wall_kernel_sum"] = {
+        {"min", k.min}, {"max", k.max}, {"mean", k.mean}, {"particles", k.count}};
   }
   s["min_distance_fluid_wall_mm"] =
       mm(smallest_distance(body_positions(lp.fluid), body_positions(lp.wall), 4 * c.dp));
@@ -360,8 +365,12 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
 
   json op = json::array();
   for (const auto& o : L.openings)
-    op.push_back({{"name", o.name}, {"kind", o.kind}, {"centre", vec(o.centre)},
-                  {"normal", vec(o.normal)}, {"area", o.area}, {"diameter", o.diameter}});
+    op.push_back({{"name", o.name},
+                  {"kind", o.kind},
+                  {"centre", vec(o.centre)},
+                  {"normal", vec(o.normal)},
+                  {"area", o.area},
+                  {"diameter", o.diameter}});
   set.attributes["openings"] = op;
   for (Body* b : {&lp.fluid, &lp.wall, &lp.inlet_buffer, &lp.outlet_buffer})
     set.bodies.insert(set.bodies.begin(), std::move(*b));

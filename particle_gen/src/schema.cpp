@@ -8,8 +8,10 @@ std::shared_ptr<Schema> leaflets_schema() {
   auto s = Schema::make("leaflet particles (mitral and native aortic)");
   s->integer("layers", 3, 1, 15, "particle layers through the thickness (paper: 3)")
       .number("thickness_mm", "mm", 1.0, 0.05, 10, "declared leaflet thickness (paper: 1 mm)")
-      .number("anterior_thickness_mm", "mm", 0, 0.05, 10, "anterior leaflet thickness").optional()
-      .number("posterior_thickness_mm", "mm", 0, 0.05, 10, "posterior leaflet thickness").optional()
+      .number("anterior_thickness_mm", "mm", 0, 0.05, 10, "anterior leaflet thickness")
+      .optional()
+      .number("posterior_thickness_mm", "mm", 0, 0.05, 10, "posterior leaflet thickness")
+      .optional()
       .string("thickness_source", "declared",
               "declared: thickness_mm (or per leaflet); segmented: point data thickness_mm",
               {"declared", "segmented"})

@@ -31,7 +31,9 @@ Dense dense_samples(const SurfaceIndex& s, const SamplerOptions& opt) {
     // Centroids of the k^2 sub-triangles of a barycentric grid: exact area weights.
     for (int i = 0; i < k; ++i)
       for (int j = 0; i + j < k; ++j) {
-        auto at = [&](double u, double v) { return Vec3(a + (b - a) * (u / k) + (c - a) * (v / k)); };
+        auto at = [&](double u, double v) {
+          return Vec3(a + (b - a) * (u / k) + (c - a) * (v / k));
+        };
         d.p.push_back(at(i + 1.0 / 3, j + 1.0 / 3));
         d.w.push_back(w);
         if (i + j <= k - 2) {
@@ -119,7 +121,8 @@ SurfaceSamples sample_surface(const SurfaceIndex& surface, const SamplerOptions&
   if (d.p.empty()) return out;
   double total = 0;
   for (double w : d.w) total += w;
-  const size_t target = std::max<size_t>(1, size_t(std::llround(total / (opt.spacing * opt.spacing))));
+  const size_t target =
+      std::max<size_t>(1, size_t(std::llround(total / (opt.spacing * opt.spacing))));
 
   // Bisection on the Poisson radius so that the seed count meets the target.
   double lo = 0.5 * opt.spacing, hi = 2.0 * opt.spacing;

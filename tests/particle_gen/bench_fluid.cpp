@@ -31,9 +31,11 @@ TEST(Bench, OneMillionFluidParticles) {
   o.spacing = dp;
   o.h = 1.4 * dp;
   const auto t3 = std::chrono::steady_clock::now();
-  LumenParticles lp = build_lumen(t, {Opening{"inlet", "inlet", Vec3(0, 0, 0), Vec3(0, 0, -1), 0, 2 * R},
-                                      Opening{"outlet", "outlet", Vec3(0, 0, L), Vec3(0, 0, 1), 0, 2 * R}},
-                                  o);
+  LumenParticles lp =
+      build_lumen(t,
+                  {Opening{"inlet", "inlet", Vec3(0, 0, 0), Vec3(0, 0, -1), 0, 2 * R},
+                   Opening{"outlet", "outlet", Vec3(0, 0, L), Vec3(0, 0, 1), 0, 2 * R}},
+                  o);
   const double all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t3).count();
   std::cout << "[bench] whole lumen (fluid " << lp.fluid.count << ", buffers "
             << lp.inlet_buffer.count + lp.outlet_buffer.count << ", wall " << lp.wall.count

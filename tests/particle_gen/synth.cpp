@@ -50,18 +50,20 @@ json mitral_landmarks(const MitralGeometry& g, bool with_tips) {
     fa.push_back(mm(cone(g, rad(g.a0 + (g.a1 - g.a0) * i / 40.0), 1)));
     fp.push_back(mm(cone(g, rad(g.p0 + (g.p1 - g.p0) * i / 40.0), 1)));
   }
-  json j{{"units", "mm"},
-         {"frame", "LPS"},
-         {"phase", "open"},
-         {"valve_axis", {0, 0, 1}},
-         {"annulus_centre", {0, 0, 0}},
-         {"annulus", ring},
-         {"free_edges", {{"anterior", fa}, {"posterior", fp}}},
-         {"commissures",
-          {{"anterolateral", mm(cone(g, rad(75), 0))}, {"posteromedial", mm(cone(g, rad(-75), 0))}}}};
+  json j{
+      {"units", "mm"},
+      {"frame", "LPS"},
+      {"phase", "open"},
+      {"valve_axis", {0, 0, 1}},
+      {"annulus_centre", {0, 0, 0}},
+      {"annulus", ring},
+      {"free_edges", {{"anterior", fa}, {"posterior", fp}}},
+      {"commissures",
+       {{"anterolateral", mm(cone(g, rad(75), 0))}, {"posteromedial", mm(cone(g, rad(-75), 0))}}}};
   if (with_tips)
-    j["papillary_tips"] = {{"anterolateral", mm(Vec3(6e-3 * std::cos(rad(75)), 6e-3 * std::sin(rad(75)), 30e-3))},
-                           {"posteromedial", mm(Vec3(6e-3 * std::cos(rad(-75)), 6e-3 * std::sin(rad(-75)), 30e-3))}};
+    j["papillary_tips"] = {
+        {"anterolateral", mm(Vec3(6e-3 * std::cos(rad(75)), 6e-3 * std::sin(rad(75)), 30e-3))},
+        {"posteromedial", mm(Vec3(6e-3 * std::cos(rad(-75)), 6e-3 * std::sin(rad(-75)), 30e-3))}};
   j["papillary_source"] = "landmark_file";
   return j;
 }
@@ -71,7 +73,8 @@ TriMesh tube(double R, double L, int n, int m) {
   t.name = "lumen";
   for (int j = 0; j <= m; ++j)
     for (int i = 0; i < n; ++i)
-      t.points.emplace_back(R * std::cos(2 * M_PI * i / n), R * std::sin(2 * M_PI * i / n), L * j / m);
+      t.points.emplace_back(R * std::cos(2 * M_PI * i / n), R * std::sin(2 * M_PI * i / n),
+                            L * j / m);
   auto id = [&](int i, int j) { return j * n + (i % n); };
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < n; ++i) {
@@ -96,10 +99,18 @@ json tube_landmarks(double R, double L) {
           {"frame", "LPS"},
           {"phase", "open"},
           {"openings",
-           {{{"name", "inlet"}, {"kind", "inlet"}, {"centre", {0, 0, 0}}, {"normal", {0, 0, -1}},
-             {"diameter_mm", d}, {"area_mm2", M_PI * d * d / 4}},
-            {{"name", "outlet"}, {"kind", "outlet"}, {"centre", {0, 0, L * 1e3}}, {"normal", {0, 0, 1}},
-             {"diameter_mm", d}, {"area_mm2", M_PI * d * d / 4}}}}};
+           {{{"name", "inlet"},
+             {"kind", "inlet"},
+             {"centre", {0, 0, 0}},
+             {"normal", {0, 0, -1}},
+             {"diameter_mm", d},
+             {"area_mm2", M_PI * d * d / 4}},
+            {{"name", "outlet"},
+             {"kind", "outlet"},
+             {"centre", {0, 0, L * 1e3}},
+             {"normal", {0, 0, 1}},
+             {"diameter_mm", d},
+             {"area_mm2", M_PI * d * d / 4}}}}};
 }
 
 TriMesh thin_sheet(double w, double d, double t, int n) {
@@ -113,7 +124,8 @@ TriMesh thin_sheet(double w, double d, double t, int n) {
     auto id = [&](int i, int j) { return base + j * (n + 1) + i; };
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
-        std::array<int, 3> a{id(i, j), id(i, j + 1), id(i + 1, j + 1)}, b{id(i, j), id(i + 1, j + 1), id(i + 1, j)};
+        std::array<int, 3> a{id(i, j), id(i, j + 1), id(i + 1, j + 1)},
+            b{id(i, j), id(i + 1, j + 1), id(i + 1, j)};
         if (flip) {
           std::swap(a[1], a[2]);
           std::swap(b[1], b[2]);

@@ -76,8 +76,10 @@ TEST(Leaflets, LayerCountsPositionsVolumesAndFlags) {
   json summary;
   const double dp = 0.6e-3;
   ParticleSet set = generate_particles(
-      in, config({{"spacing_mm", 0.6}, {"chordae", {{"count", 0}}},
-                  {"leaflets", {{"anterior_thickness_mm", 0.69}, {"posterior_thickness_mm", 0.51}}}}),
+      in,
+      config({{"spacing_mm", 0.6},
+              {"chordae", {{"count", 0}}},
+              {"leaflets", {{"anterior_thickness_mm", 0.69}, {"posterior_thickness_mm", 0.51}}}}),
       "mitral_structural", nullptr, summary);
   const Body& b = set.body("leaflets");
   const auto& lay = b.at("layer").ints;
@@ -107,7 +109,8 @@ TEST(Leaflets, LayerCountsPositionsVolumesAndFlags) {
     const double mesh_area = mids[id].area();
     EXPECT_NEAR(v, mesh_area * thick[id], 0.01 * mesh_area * thick[id]) << id;
     EXPECT_NEAR(summary["leaflets"][id == 0 ? "anterior_leaflet" : "posterior_leaflet"]
-                       ["represented_area_mm2"].get<double>(),
+                       ["represented_area_mm2"]
+                           .get<double>(),
                 mesh_area * 1e6, 1e-6 * mesh_area * 1e6);
   }
   size_t annulus = 0, free = 0;
@@ -186,9 +189,11 @@ TEST(BadInput, CoarseSpacingMissingTipsAreOneLineErrors) {
   }
   SegmentationInputs notips = mitral_inputs(g, false);
   try {
-    generate_particles(notips, config({{"spacing_mm", 0.8}}), "mitral_structural", nullptr, summary);
+    generate_particles(notips, config({{"spacing_mm", 0.8}}), "mitral_structural", nullptr,
+                       summary);
     FAIL() << "chordae without papillary tips accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("papillary_tips.anterolateral"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("papillary_tips.anterolateral"), std::string::npos)
+        << e.what();
   }
 }

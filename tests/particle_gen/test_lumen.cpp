@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <iostream>
 #include <fstream>
+#include <iostream>
 #include <set>
 
 #include "synth.hpp"
@@ -115,7 +115,9 @@ TEST(Lumen, OpeningPlaneThatMissesTheLumenIsAnError) {
 
 namespace {
 // Integrals over the circular segment y >= g of the disc of radius R.
-double seg_area(double R, double g) { return R * R * std::acos(g / R) - g * std::sqrt(R * R - g * g); }
+double seg_area(double R, double g) {
+  return R * R * std::acos(g / R) - g * std::sqrt(R * R - g * g);
+}
 double seg_y(double R, double g) { return 2.0 / 3.0 * std::pow(R * R - g * g, 1.5); }
 double seg_x2(double R, double g) {
   auto F = [R](double y) {
@@ -182,7 +184,8 @@ TEST(NativeAortic, ThinSheetMidSurfaceAndThickness) {
   ASSERT_FALSE(mid.tris.empty());
   double area = 0;
   for (const auto& t : mid.tris)
-    area += 0.5 * (mid.points[t[1]] - mid.points[t[0]]).cross(mid.points[t[2]] - mid.points[t[0]]).norm();
+    area += 0.5 *
+            (mid.points[t[1]] - mid.points[t[0]]).cross(mid.points[t[2]] - mid.points[t[0]]).norm();
   EXPECT_NEAR(area, 80e-6, 1e-9);
   for (size_t v = 0; v < mid.points.size(); ++v) {
     EXPECT_NEAR(mid.points[v].y(), 0.0, 1e-9);

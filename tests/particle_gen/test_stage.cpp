@@ -87,7 +87,8 @@ TEST(ParticlesStage, BadInputsFailWithOneLineAndNoOutput) {
   const fs::path seg2 = mitral_seg(root);
   const fs::path k2 = write_case(root / "c2", "mitral_structural", {{"spacing_mm", 5.0}});
   EXPECT_NE(run(k2, seg2, root / "out2", root / "log2.txt"), 0);
-  EXPECT_NE(slurp(root / "log2.txt").find("too coarse"), std::string::npos) << slurp(root / "log2.txt");
+  EXPECT_NE(slurp(root / "log2.txt").find("too coarse"), std::string::npos)
+      << slurp(root / "log2.txt");
   EXPECT_FALSE(fs::exists(root / "out2" / "particles.h5"));
   fs::remove_all(root);
 }
@@ -96,8 +97,8 @@ TEST(ParticlesStage, TubeWithMechanicalValve) {
   const fs::path root = temp_dir("stage_mech");
   const fs::path seg = root / "seg";
   write_segmentation(seg, {tube(12.5e-3, 40e-3, 96, 40)}, tube_landmarks(12.5e-3, 40e-3));
-  const fs::path kase = write_case(root, "aortic_fsi",
-                                   {{"spacing_mm", 0.8}, {"aortic_valve", {{"kind", "mechanical"}}}});
+  const fs::path kase = write_case(
+      root, "aortic_fsi", {{"spacing_mm", 0.8}, {"aortic_valve", {{"kind", "mechanical"}}}});
   ASSERT_EQ(run(kase, seg, root / "p", root / "log.txt"), 0) << slurp(root / "log.txt");
   const ParticleSet s = read_particles_file(root / "p" / "particles.h5");
   ASSERT_TRUE(s.has("mechanical_valve"));
@@ -118,11 +119,12 @@ TEST(ParticlesStage, SharedNativeAorticLeafletsInATube) {
   write_segmentation(seg, {tube(13e-3, 20e-3, 96, 20)}, tube_landmarks(13e-3, 20e-3));
   json surfaces = json::array();
   for (int k = 1; k <= 3; ++k)
-    surfaces.push_back({{"path", (av / ("simplified_av_leaflet_" + std::to_string(k) + "_0_5mm.stl")).string()}});
-  const fs::path kase = write_case(
-      root, "aortic_fsi",
-      {{"spacing_mm", 0.5},
-       {"aortic_valve", {{"kind", "native"}, {"native", {{"surfaces", surfaces}}}}}});
+    surfaces.push_back(
+        {{"path", (av / ("simplified_av_leaflet_" + std::to_string(k) + "_0_5mm.stl")).string()}});
+  const fs::path kase =
+      write_case(root, "aortic_fsi",
+                 {{"spacing_mm", 0.5},
+                  {"aortic_valve", {{"kind", "native"}, {"native", {{"surfaces", surfaces}}}}}});
   ASSERT_EQ(run(kase, seg, root / "p", root / "log.txt"), 0) << slurp(root / "log.txt");
   const ParticleSet s = read_particles_file(root / "p" / "particles.h5");
   const Body& b = s.body("leaflets");

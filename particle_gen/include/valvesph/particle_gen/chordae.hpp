@@ -27,9 +27,9 @@ struct ChordOptions {
 };
 
 struct Chordae {
-  Body springs;                    // "chordae", kind "chord"
-  std::optional<Body> chain;       // "chordae_particles", kind "chord_particles"
-  std::vector<size_t> anchors;     // leaflet particle indices (for the anchor flag)
+  Body springs;                 // "chordae", kind "chord"
+  std::optional<Body> chain;    // "chordae_particles", kind "chord_particles"
+  std::vector<size_t> anchors;  // leaflet particle indices (for the anchor flag)
 };
 
 /// `sets` and `offsets` as given to leaflets_body (leaflet 0 anterior, 1 posterior).

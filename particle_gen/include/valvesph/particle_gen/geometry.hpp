@@ -9,9 +9,9 @@
 namespace vsph::pgen {
 
 struct SurfaceHit {
-  Vec3 point;          // closest point on the surface
-  int face = -1;       // triangle index in the source TriMesh
-  Vec3 bary;           // barycentric coordinates of `point` in that triangle
+  Vec3 point;     // closest point on the surface
+  int face = -1;  // triangle index in the source TriMesh
+  Vec3 bary;      // barycentric coordinates of `point` in that triangle
   double distance = 0;
 };
 

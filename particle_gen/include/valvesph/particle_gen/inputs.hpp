@@ -14,16 +14,16 @@ namespace fs = std::filesystem;
 
 struct Opening {
   std::string name;
-  std::string kind;  // "inlet" or "outlet"
-  Vec3 centre;       // m
-  Vec3 normal;       // unit, out of the lumen
-  double area = 0;   // m^2 (0: unknown)
+  std::string kind;     // "inlet" or "outlet"
+  Vec3 centre;          // m
+  Vec3 normal;          // unit, out of the lumen
+  double area = 0;      // m^2 (0: unknown)
   double diameter = 0;  // m
 };
 
 struct Landmarks {
   fs::path file;
-  std::string phase;  // "open" or "closed" ("" unknown)
+  std::string phase;               // "open" or "closed" ("" unknown)
   std::optional<Vec3> valve_axis;  // atrium -> ventricle (mitral), unit
   std::optional<Vec3> annulus_centre;
   std::vector<Vec3> annulus;  // ordered closed ring

@@ -14,8 +14,8 @@ namespace vsph::pgen {
 struct LeafletOptions {
   double spacing = 0;
   int layers = 3;
-  double thickness = 1e-3;      // declared thickness (m); <= 0: the mesh's point thickness
-  double edge_band = 0;         // border band (m)
+  double thickness = 1e-3;  // declared thickness (m); <= 0: the mesh's point thickness
+  double edge_band = 0;     // border band (m)
   int iterations = 30;
   int min_across = 4;
   Vec3 ventricle_dir = Vec3::Zero();  // the ventricular face's normal points this way on average
@@ -29,13 +29,13 @@ struct LeafletSet {
   std::string name;
   int leaflet_id = 0;
   int layers = 3;
-  double surface_area = 0;  // mid-surface area (m^2)
-  std::vector<Vec3> mid;        // column points on the mid-surface
-  std::vector<Vec3> normal;     // unit, towards the ventricle
-  std::vector<double> area;     // represented mid-surface area per column
+  double surface_area = 0;   // mid-surface area (m^2)
+  std::vector<Vec3> mid;     // column points on the mid-surface
+  std::vector<Vec3> normal;  // unit, towards the ventricle
+  std::vector<double> area;  // represented mid-surface area per column
   std::vector<double> thickness;
   std::vector<int> region;
-  std::vector<int> flags;       // kFlagFixed|kFlagAnnulus, kFlagFreeEdge per column
+  std::vector<int> flags;  // kFlagFixed|kFlagAnnulus, kFlagFreeEdge per column
 
   size_t columns() const { return mid.size(); }
   Vec3 position(size_t c, int k) const;

@@ -37,9 +37,10 @@ LumenParticles build_lumen(const TriMesh& lumen, const std::vector<Opening>& ope
 
 /// Near-wall relaxation of the fluid lattice: particles within 3h of the wall move down the
 /// gradient of the Shepard sum sum_j V_j W_ij (fluid, buffers and wall as neighbours; only
-/// `fluid` moves; `orient` = +1 when the lumen's normals point outwards, else -1; Jacobi steps clipped to 0.1 dp), staying at least dp / 4 inside `lumen`; this
-/// replaces the lattice's staircase next to the wall by a uniform number density (the
-/// particle-relaxation idea of Zhu, Zhang & Hu 2021, CPC 258). Returns the particles moved.
+/// `fluid` moves; `orient` = +1 when the lumen's normals point outwards, else -1; Jacobi steps
+/// clipped to 0.1 dp), staying at least dp / 4 inside `lumen`; this replaces the lattice's
+/// staircase next to the wall by a uniform number density (the particle-relaxation idea of Zhu,
+/// Zhang & Hu 2021, CPC 258). Returns the particles moved.
 size_t relax_near_wall(std::vector<Vec3>& fluid, const std::vector<Vec3>& fixed,
                        const std::vector<double>& fixed_volume, const class SurfaceIndex& lumen,
                        double orient, double dp, double h, int iterations);

@@ -21,7 +21,7 @@ struct MechanicalValveOptions {
   double closed_angle = 30 * M_PI / 180, open_angle = 85 * M_PI / 180, initial_angle = -1;
   double density = 2000;
   Vec3 centre = Vec3::Zero();
-  Vec3 axis = Vec3::UnitZ();     // downstream (flow) direction
+  Vec3 axis = Vec3::UnitZ();       // downstream (flow) direction
   Vec3 hinge_dir = Vec3::UnitX();  // hinge axis direction (perpendicular to axis)
 };
 

@@ -18,7 +18,7 @@ struct SurfaceSamples {
 struct SamplerOptions {
   double spacing = 0;
   int iterations = 30;
-  double samples_per_spacing = 3;  // dense sample edge = spacing / this
+  double samples_per_spacing = 3;                // dense sample edge = spacing / this
   const std::vector<bool>* face_mask = nullptr;  // sample only these triangles (null: all)
 };
 
