@@ -95,6 +95,18 @@ bool finished(const fs::path& stage_dir) {
   }
 }
 
+// The case's own `pipeline` section: a case may declare the last stage it runs (for example
+// while a later stage cannot yet handle its inputs), with the reason shown to the user.
+std::shared_ptr<Schema> pipeline_schema() {
+  std::vector<std::string> names;
+  for (const auto& s : stages()) names.push_back(s.name);
+  auto sc = Schema::make("pipeline");
+  sc->string("last_stage", names.back(), "last stage this case runs; later ones are not run",
+             names)
+      .string("reason", "", "why the case stops early (shown by the driver)");
+  return sc;
+}
+
 std::string seconds(double s) {
   std::ostringstream os;
   os.precision(s < 10 ? 2 : 3);
@@ -131,6 +143,21 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
   rec.case_id = c.id;
   rec.case_file = out.case_file;
   const json content = case_content(c.raw);
+  std::size_t last = opt.to;
+  std::string stop_note;
+  try {
+    Config pc = c.config("pipeline", *pipeline_schema());
+    for (std::size_t i = 0; i < stages().size(); ++i)
+      if (stages()[i].name == pc.string("last_stage") && i < last) {
+        last = i;
+        stop_note = "the case stops after " + stages()[i].name +
+                    (pc.string("reason").empty() ? "" : ": " + pc.string("reason"));
+      }
+  } catch (const Error& e) {
+    out.error = e.what();
+    report(tag + "FAILED: " + out.error);
+    return out;
+  }
 
   for (std::size_t i = 0; i < opt.from; ++i) {
     const StageInfo& s = stages()[i];
@@ -145,6 +172,11 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
 
   for (std::size_t i = opt.from; i <= opt.to; ++i) {
     const StageInfo& s = stages()[i];
+    if (i > last) {
+      report(tag + s.name + ": not run (" + stop_note + ")");
+      out.stages.push_back({s.name, "not_requested"});
+      continue;
+    }
     StageOutcome so;
     so.stage = s.name;
     if (out.failed()) {

@@ -54,6 +54,19 @@ std::vector<std::string> ran(const fs::path& case_dir, std::size_t n) {
   return v;
 }
 
+// The driver logic, not the physics, is under test: keep each solve to a few milliseconds of
+// simulated time so the whole test stays within CI's budget.
+void shorten_solve(const fs::path& c, double duration_s) {
+  edit_json(c, [&](json& j) {
+    if (j["scenario"] != "mitral_structural") return;
+    json& s = j["solver"]["structure"];
+    s.erase("cycles");
+    s["duration"] = duration_s;
+    s["output_interval"] = duration_s / 4;
+    s["mass_scaling"] = 100.0;
+  });
+}
+
 }  // namespace
 
 TEST(PipelineRealStages, PhantomEndToEndAndReruns) {
@@ -63,6 +76,7 @@ TEST(PipelineRealStages, PhantomEndToEndAndReruns) {
   fs::path d = fresh_dir("real_phantom");
   fs::path ex = copy_examples(d);
   fs::path c = ex / "mitral_phantom/case.json", out = d / "out", cd = out / "mitral_phantom";
+  shorten_solve(c, 0.01);
   Shell r = sh(run_cmd(c, out, n));
   ASSERT_EQ(r.rc, 0) << r.out;
   for (std::size_t i = 0; i < n; ++i) {
@@ -117,6 +131,7 @@ TEST(PipelineRealStages, AKilledSolverResumesAndMatches) {
   fs::path d = fresh_dir("real_kill");
   fs::path ex = copy_examples(d);
   fs::path c = ex / "mitral_phantom/case.json";
+  shorten_solve(c, 0.02);
   // Uninterrupted reference first (it also tells how long the solver takes).
   auto t0 = std::chrono::steady_clock::now();
   Shell r = sh(q(driver()) + " run " + q(c) + " --out " + q(d / "whole") +
@@ -174,6 +189,16 @@ TEST(PipelineRealStages, RealDataCase) {
   const std::size_t n = built_stages();
   if (n == 0) GTEST_SKIP() << "valvesph-segment is not built in " << kBin;
   fs::path d = fresh_dir("real_data");
+  // A copy of the example with its label map path made absolute and a short solve.
+  fs::path copy = d / "mitral_008.json";
+  fs::copy_file(c, copy);
+  edit_json(copy, [&](json& j) {
+    j["inputs"]["label_map"] = (c.parent_path() / j["inputs"]["label_map"].get<std::string>())
+                                   .lexically_normal()
+                                   .string();
+  });
+  shorten_solve(copy, 0.004);
+  c = copy;
   Shell r = sh(run_cmd(c, d / "out", n));
   ASSERT_EQ(r.rc, 0) << r.out;
   for (std::size_t i = 0; i < n; ++i)

@@ -178,3 +178,23 @@ TEST(PipeRunCase, ThreadsAreSharedBetweenJobs) {
   EXPECT_EQ(threads_per_job(2, 8), 1);
   EXPECT_GE(threads_per_job(0, 1), 1);
 }
+
+TEST(PipeRunCase, ACaseMayDeclareItsLastStage) {
+  Fixture f("last_stage");
+  fs::path c = write_case(f.dir, "p01",
+                          {{"pipeline", {{"last_stage", "particles"}, {"reason", "no buffers yet"}}}});
+  CaseOutcome r = f.run(c);
+  EXPECT_FALSE(r.failed()) << r.error;
+  EXPECT_EQ(outcomes(r), (V{"segmentation=ran", "particles=ran", "solver=not_requested",
+                            "metrics=not_requested", "report=not_requested"}));
+  EXPECT_FALSE(fs::exists(f.out / "p01" / "solver"));
+  bool said = false;
+  for (const auto& l : f.lines)
+    said = said || l == "p01: solver: not run (the case stops after particles: no buffers yet)";
+  EXPECT_TRUE(said);
+  fs::path bad = write_case(f.dir, "p02", {{"pipeline", {{"last_stage", "postprocess"}}}});
+  r = f.run(bad);
+  EXPECT_TRUE(r.failed());
+  EXPECT_NE(r.error.find("pipeline.last_stage: \"postprocess\" is not one of"), std::string::npos)
+      << r.error;
+}

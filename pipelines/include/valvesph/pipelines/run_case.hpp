@@ -22,7 +22,8 @@ struct RunOptions {
 
 struct StageOutcome {
   std::string stage;
-  std::string outcome;  // ran, skipped, failed, not_available, not_run (after a failure)
+  std::string outcome;  // ran, skipped, failed, not_available, not_run (after a failure),
+                        // not_requested (after the case's pipeline.last_stage)
   std::string error;
   double wall_s = 0.0;
   fs::path log;
