@@ -122,7 +122,8 @@ TEST(SegmentBadInput, ImplausibleSizeForDeclaredUnit) {
   for (const char* unit : {"mm", "m"}) {
     std::string e = expect_failure(aorta_case({{"surface", stl.string()}, {"unit", unit}}),
                                    std::string("unit_") + unit, "implausible");
-    EXPECT_NE(e.find(stl.string()), std::string::npos) << e;
+    // The stage names the file by its normalised path (the shared folder may be "../shared").
+    EXPECT_NE(e.find(stl.lexically_normal().string()), std::string::npos) << e;
   }
 }
 
