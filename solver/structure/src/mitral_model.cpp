@@ -279,6 +279,7 @@ ParticleSet MitralModel::snapshot() const {
   L.add("leaflet_id", 1, "1", true);
   L.add("region", 1, "1", true);
   L.add("flags", 1, "1", true);
+  L.add("volume", 1, "m^3");  // reference volume (constant in total-Lagrangian SPH)
   Field& x = L.at("position");
   Field& v = L.at("velocity");
   Field& F = L.at("deformation_gradient");
@@ -305,6 +306,7 @@ ParticleSet MitralModel::snapshot() const {
     lid.ints[i] = leaflet_id_[i];
     reg.ints[i] = region_[i];
     fl.ints[i] = flags_[i];
+    L.at("volume").real[i] = body_.volume[i];
   }
   Body& C = s.add_body("chordae", "chord", chords_.size());
   C.add("force", 1, "N");
