@@ -38,6 +38,9 @@ struct Engines {
         ex(copy_examples(dir)),
         csv(ex / "cohort/cohort.csv") {
     fs::create_symlink(driver(), bin / "valvesph");
+    // The fake stages run every stage, so the aorta example's declared early stop (the real
+    // solver has no open boundaries yet) is lifted here; the Snakefile does not read it.
+    edit_json(ex / "aorta_phantom/case.json", [](json& j) { j.erase("pipeline"); });
   }
   ~Engines() { fs::remove_all(dir); }
   Shell batch(const fs::path& out, int jobs = 2) const {

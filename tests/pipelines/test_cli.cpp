@@ -102,7 +102,11 @@ TEST(PipeCli, DemoRunsWhatIsBuiltAndSaysWhereOutputsAre) {
   Shell r = cli("demo --out " + q(out) + " --threads 1");
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("valvesph demo: outputs in " + out.string() + "/"), std::string::npos);
-  EXPECT_NE(r.out.find("    solver: " + (out / "aorta_phantom/solver").string() + "/"),
+  EXPECT_NE(r.out.find("    solver: " + (out / "mitral_phantom/solver").string() + "/"),
+            std::string::npos)
+      << r.out;
+  // The aorta phantom's case declares pipeline.last_stage = particles.
+  EXPECT_NE(r.out.find("aorta_phantom: solver: not run (the case stops after particles"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("    metrics: not available"), std::string::npos) << r.out;
