@@ -35,4 +35,23 @@ inline void init_store(System& s) {
   s.store.add_real("position", 3, "m");
 }
 
+/// A water column (body 0, fluid_w x fluid_h) in a tank open at the top (body 1: three wall
+/// layers below and beside, tank_w wide, walls up to wall_top), periodic across a 9 dp slab
+/// in y, under gravity g along -z; the domain reaches domain_top.
+inline void add_tank_slab(System& s, double fluid_w, double fluid_h, double tank_w,
+                          double wall_top, double domain_top, double dp, double g) {
+  init_store(s);
+  const double depth = 9 * dp;  // periodic y: three cells of 2h
+  add_lattice(s, 0, {0, 0, 0}, {fluid_w, depth, fluid_h}, dp);
+  add_lattice(s, 1, {-3 * dp, 0, -3 * dp}, {tank_w + 3 * dp, depth, wall_top}, dp,
+              [&](const double* p) { return p[0] < 0 || p[0] > tank_w || p[2] < 0; });
+  Domain d;
+  d.lo = {-3 * dp, 0, -3 * dp};
+  d.hi = {tank_w + 3 * dp, depth, domain_top};
+  d.periodic = {false, true, false};
+  s.spacing = dp;
+  s.configure(d, 1.4 * dp);
+  s.gravity = {0, 0, -g};
+}
+
 }  // namespace vsph::solver::testcase

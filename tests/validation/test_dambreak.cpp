@@ -51,18 +51,7 @@ TEST(DamBreak, SurgeFrontMatchesMartinMoyce) {
   if (ref.empty() || ref2.empty()) GTEST_SKIP() << "shared reference folder " << VALVESPH_SHARED_DIR << " absent";
   const double a = 0.1, dp = a / 10, g = 9.81, rho0 = 1000, Lt = 5 * a;
   System s;
-  testcase::init_store(s);
-  const double depth = 9 * dp;
-  testcase::add_lattice(s, 0, {0, 0, 0}, {a, depth, 2 * a}, dp);
-  testcase::add_lattice(s, 1, {-3 * dp, 0, -3 * dp}, {Lt + 3 * dp, depth, 2.5 * a}, dp,
-                        [&](const double* p) { return p[0] < 0 || p[0] > Lt || p[2] < 0; });
-  Domain d;
-  d.lo = {-3 * dp, 0, -3 * dp};
-  d.hi = {Lt + 3 * dp, depth, 3 * a};
-  d.periodic = {false, true, false};
-  s.spacing = dp;
-  s.configure(d, 1.4 * dp);
-  s.gravity = {0, 0, -g};
+  testcase::add_tank_slab(s, a, 2 * a, Lt, 2.5 * a, 3 * a, dp, g);
   fluid::FluidParams p;
   p.eos.rho0 = rho0;
   p.eos.c0 = 10 * std::sqrt(2 * g * 2 * a);

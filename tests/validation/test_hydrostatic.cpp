@@ -12,19 +12,7 @@ using namespace vsph::solver;
 TEST(Hydrostatic, BottomPressureAndNoPenetration) {
   const double H = 0.3, W = 0.16, dp = H / 15, g = 9.81, rho0 = 1000;
   System s;
-  testcase::init_store(s);
-  const double depth = 9 * dp;  // periodic y: three cells of 2h
-  testcase::add_lattice(s, 0, {0, 0, 0}, {W, depth, H}, dp);
-  // Walls: 3 layers below and beside, up to 1.5 H.
-  testcase::add_lattice(s, 1, {-3 * dp, 0, -3 * dp}, {W + 3 * dp, depth, 1.5 * H}, dp,
-                        [&](const double* p) { return p[0] < 0 || p[0] > W || p[2] < 0; });
-  Domain d;
-  d.lo = {-3 * dp, 0, -3 * dp};
-  d.hi = {W + 3 * dp, depth, 1.6 * H};
-  d.periodic = {false, true, false};
-  s.spacing = dp;
-  s.configure(d, 1.4 * dp);
-  s.gravity = {0, 0, -g};
+  testcase::add_tank_slab(s, W, H, W, 1.5 * H, 1.6 * H, dp, g);
   fluid::FluidParams p;
   p.eos.rho0 = rho0;
   p.eos.c0 = 10 * std::sqrt(2 * g * H);
