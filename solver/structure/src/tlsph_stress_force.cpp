@@ -24,11 +24,17 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
       0, b.size(),
       [&](size_t i) {
         const int32_t k0 = b.offset[i], k1 = b.offset[i + 1];
-        // first Pi_ij of every pair (short independent chains: the divisions overlap), then
-        // the 3x3 products; a branch on approaching pairs mispredicted too often to pay
-        thread_local std::vector<double> Pi;
+        // Pi_ij of every pair first, in two loops: a gather of v_ij . x_ij and |x_ij|^2, then a
+        // branch-free, vectorisable pass over contiguous arrays (a branch on approaching pairs
+        // mispredicted about half the time; the constants are local copies, not reloaded
+        // through the closure after every store)
+        thread_local std::vector<double> Pi, R2;
         if constexpr (Visc) {
-          Pi.resize(size_t(k1 - k0));
+          const size_t n = size_t(k1 - k0);
+          Pi.resize(n);
+          R2.resize(n);
+          double* __restrict vd = Pi.data();
+          double* __restrict r2 = R2.data();
           const double *xi = b.x[i].data(), *vi = b.v[i].data();
           for (int32_t k = k0; k < k1; ++k) {
             const int32_t j = b.pair_j[k];
@@ -36,18 +42,20 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
             double d[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
             if constexpr (Shifted)
               for (int r = 0; r < 3; ++r) d[r] += b.pairs[k].shift[r];
-            const double vd =
-                (vj[0] - vi[0]) * d[0] + (vj[1] - vi[1]) * d[1] + (vj[2] - vi[2]) * d[2];
-            // approaching pairs only (0 adds zeros): min(vd, 0) exactly, without the branch
-            // (and its mispredictions) that std::min compiled to
-            const double vx = 0.5 * (vd - std::abs(vd));
+            vd[k - k0] = (vj[0] - vi[0]) * d[0] + (vj[1] - vi[1]) * d[1] + (vj[2] - vi[2]) * d[2];
+            r2[k - k0] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+          }
+          const double hl = h, el = eps, ll = lin, bl = beta, rl = rho0;
+          for (size_t q = 0; q < n; ++q) {
+            const double vx = vd[q] < 0.0 ? vd[q] : 0.0;  // approaching pairs only
             // Monaghan (1992) artificial viscosity, the Pi_0ij of mitral SPH paper eq. (2)
-            const double mu = h * vx / (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + eps);
-            Pi[size_t(k - k0)] = rho0 * (lin * mu + beta * mu * mu);
+            const double mu = hl * vx / (r2[q] + el);
+            vd[q] = rl * (ll * mu + bl * mu * mu);
           }
         }
         // plain scalar accumulators: Eigen's 3x3 products spilled them to the stack
         double fs[3] = {0, 0, 0}, fv[3] = {0, 0, 0}, u[3] = {0, 0, 0};
+        const double* pi = Pi.data();
         for (int32_t k = k0; k < k1; ++k) {
           const int32_t j = b.pair_j[k];
           const double* a = &b.pair_a[3 * size_t(k)];
@@ -58,7 +66,7 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
           }
           // the viscosity pushed forward with J F^-T: Pi_ij (CB_i + CB_j) grad_i W_ij
           if constexpr (Visc) {
-            const double pk = Pi[size_t(k - k0)];
+            const double pk = pi[k - k0];
             const double p[3] = {pk * a[0], pk * a[1], pk * a[2]};
             const double* m = b.CB[j].data();
             for (int r = 0; r < 3; ++r) {
