@@ -18,6 +18,7 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wno-deprecated-declarations -Wno-missing-field-initializers)
 
+include(cmake/SimdLevel.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/GitVersion.cmake)
 

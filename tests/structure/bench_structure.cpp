@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "synthetic_valve.hpp"
+#include "valvesph/core/hash.hpp"
 #include "valvesph/structure/hourglass_ganzenmueller.hpp"
 #include "valvesph/structure/pressure_load.hpp"
 #include "valvesph/structure/scenario.hpp"
@@ -133,6 +134,14 @@ void bench_valve(const std::string& name, const ParticleSet& set, const std::str
     for (const auto& [label, field] : kPhases)
       std::printf(" %s %.1f%%", label, 100.0 * (r.phases.*field) / total);
     std::printf(" (%.0f us/step)\n", 1e6 * total / double(steps));
+    // the same steps from the same state: equal on 1 and 2 threads, and between builds whose
+    // arithmetic is the same (e.g. with and without VALVESPH_X86_64_V3)
+    const std::vector<Vec3>& x = m.leaflets().x;
+    const std::string bytes(reinterpret_cast<const char*>(x.data()), x.size() * sizeof(Vec3));
+    double moved = 0.0;
+    for (size_t i = 0; i < x.size(); ++i) moved += (x[i] - m.leaflets().X[i]).norm();
+    std::printf("bench structure:   positions after %d steps: sha256 %.16s, mean |x - X| %.15e m\n",
+                steps + 1, sha256_string(bytes).c_str(), moved / double(x.size()));
     if (threads == 1) print_term_costs(m);
   }
   // one cycle of patient 008 at these per-particle rates (the per-particle cost of a valve
