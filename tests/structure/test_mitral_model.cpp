@@ -112,6 +112,91 @@ TEST(MitralModel, PreloadIsUnloadedAndHoldsTheTips) {
   EXPECT_EQ(healthy.time(), healthy.cycle_start());
 }
 
+namespace {
+
+MitralOptions secondary_preload(double remodel_interval) {
+  return options({{"pathology", "secondary_mr"},
+                  {"annulus_dilation", 1.2},
+                  {"pathology_ramp", 0.004},
+                  {"pathology_settle", 0.002},
+                  {"papillary_amplitude", 0.0},
+                  {"papillary_apical", 2.0},
+                  {"papillary_lateral", 1.0},
+                  {"remodel_interval", remodel_interval},
+                  {"mass_scaling", 100.0}});
+}
+
+void run_preload(MitralModel& m) {
+  while (m.time() < m.cycle_start()) m.advance(m.cycle_start() - m.time());
+}
+
+double mean_stress_norm(const SolidBody& b) {
+  double s = 0.0;
+  for (size_t i = 0; i < b.size(); ++i) s += b.P[i].norm();
+  return s / double(b.size());
+}
+
+}  // namespace
+
+TEST(MitralModel, RemodelledPreloadEndsStressFreeWithTheAnnulusDilated) {
+  const ParticleSet set = make_synthetic_valve({});
+  MitralModel elastic(set, secondary_preload(0.0)), remodelled(set, secondary_preload(0.001));
+  run_preload(elastic);
+  run_preload(remodelled);
+  EXPECT_EQ(elastic.remodels(), 0);
+  // one reset per 1 ms of the 6 ms preload and one at the cycle start
+  EXPECT_GE(remodelled.remodels(), 6);
+  EXPECT_LE(remodelled.remodels(), 8);
+  const SolidBody &e = elastic.leaflets(), &r = remodelled.leaflets();
+  // the elastic valve is stretched by the 20 % dilation; the remodelled one is its reference
+  EXPECT_GT(mean_stress_norm(e), 1e4);
+  EXPECT_LT(mean_stress_norm(r), 1e-6 * mean_stress_norm(e));
+  double V0 = 0.0, V = 0.0, m0 = 0.0, m = 0.0;
+  for (size_t i = 0; i < r.size(); ++i) {
+    EXPECT_EQ(r.X[i], r.x[i]);
+    EXPECT_LT((r.F[i] - Mat3::Identity()).norm(), 1e-12);
+    V0 += e.volume[i];
+    V += r.volume[i];
+    m0 += e.mass[i];
+    m += r.mass[i];
+    // the annulus is prescribed from the segmented shape, not from the remodelled reference
+    if (r.fixed[i]) {
+      EXPECT_NEAR(std::hypot(r.x[i].x(), r.x[i].y()) / std::hypot(e.X[i].x(), e.X[i].y()), 1.2,
+                  1e-9);
+      EXPECT_EQ(r.x[i], e.x[i]);
+    }
+  }
+  EXPECT_EQ(m, m0);  // mass kept
+  // V <- J V: the volume follows the stretched valve's (2.4 % larger in TL-SPH at this
+  // dilation) within 1 %
+  double VJ = 0.0;
+  for (size_t i = 0; i < e.size(); ++i) VJ += e.volume[i] * e.F[i].determinant();
+  EXPECT_NEAR(V / VJ, 1.0, 0.01);
+  EXPECT_NE(r.area0, e.area0);  // the loaded face area follows Nanson's formula
+}
+
+TEST(MitralModel, RemodelledCheckpointRestoresBitIdentically) {
+  const ParticleSet set = make_synthetic_valve({});
+  MitralModel a(set, secondary_preload(0.001));
+  run_preload(a);
+  for (int k = 0; k < 3; ++k) a.advance();
+  const ParticleSet cp = a.checkpoint();
+  MitralModel b(set, secondary_preload(0.001));
+  b.restore(cp, "checkpoint.h5");
+  EXPECT_EQ(b.remodels(), a.remodels());
+  for (int k = 0; k < 20; ++k) {
+    a.advance();
+    b.advance();
+  }
+  EXPECT_EQ(a.time(), b.time());
+  for (size_t i = 0; i < a.leaflets().size(); ++i) {
+    ASSERT_EQ(a.leaflets().x[i], b.leaflets().x[i]) << i;
+    ASSERT_EQ(a.leaflets().X[i], b.leaflets().X[i]) << i;
+  }
+  // remodelling belongs to the secondary MR preload
+  EXPECT_THROW(MitralModel(set, options({{"remodel_interval", 0.001}})), vsph::Error);
+}
+
 TEST(MitralModel, ClosedPhaseStartKeepsTheSegmentedTips) {
   // A closed segmentation starts at 0.3 T, where the default papillary curve has already moved
   // the tips ~1.5 mm towards the annulus: the segmented tips are that phase's tips, so the

@@ -2,6 +2,7 @@
 // contact pairs, chord tensions, obstacle positions) is recomputed from x and v in each step.
 #include "valvesph/core/check.hpp"
 #include "valvesph/structure/mitral_model.hpp"
+#include "valvesph/structure/tlsph_reference.hpp"
 
 namespace vsph::structure {
 
@@ -19,7 +20,23 @@ ParticleSet MitralModel::checkpoint() const {
       v.real[3 * i + a] = body_.v[i][a];
     }
   s.attributes["mitral_checkpoint"] = {{"time", t_}, {"start_time", t0_}, {"particles", n},
-                                       {"chords", chords_.size()}, {"pathology", opt_.pathology}};
+                                       {"chords", chords_.size()}, {"pathology", opt_.pathology},
+                                       {"remodels", remodels_}, {"closest_spacing", closest_}};
+  // a remodelled valve's reference shape is part of its state
+  if (remodels_ > 0) {
+    L.add("reference_position", 3, "m");
+    L.add("volume", 1, "m^3");
+    L.add("face_area", 1, "m^2");
+    L.add("reference_normal", 3, "1");
+    for (size_t i = 0; i < n; ++i) {
+      L.at("volume").real[i] = body_.volume[i];
+      L.at("face_area").real[i] = body_.area0[i];
+      for (int a = 0; a < 3; ++a) {
+        L.at("reference_position").real[3 * i + a] = body_.X[i][a];
+        L.at("reference_normal").real[3 * i + a] = body_.normal0[i][a];
+      }
+    }
+  }
   return s;
 }
 
@@ -46,6 +63,23 @@ void MitralModel::restore(const ParticleSet& cp, const std::string& what) {
       body_.v[i][k] = v.real[3 * i + k];
     }
   t_ = a.at("time").get<double>();
+  remodels_ = a.value("remodels", 0);
+  if (remodels_ == 0) return;
+  VSPH_CHECK(L.has("reference_position") && L.has("volume") && L.has("face_area") &&
+                 L.has("reference_normal") && a.contains("closest_spacing"),
+             what << ": checkpoint of a remodelled valve lacks its reference shape");
+  for (size_t i = 0; i < body_.size(); ++i) {
+    body_.volume[i] = L.at("volume").real[i];
+    body_.area0[i] = L.at("face_area").real[i];
+    for (int k = 0; k < 3; ++k) {
+      body_.X[i][k] = L.at("reference_position").real[3 * i + k];
+      body_.normal0[i][k] = L.at("reference_normal").real[3 * i + k];
+    }
+  }
+  build_reference(body_, model_.kernel);
+  build_insertions();
+  closest_ = a.at("closest_spacing").get<double>();
+  state_.contact_cache = ContactCache{};
 }
 
 }  // namespace vsph::structure

@@ -9,6 +9,7 @@
 #include "valvesph/structure/point_grid.hpp"
 #include "valvesph/structure/pressure_load.hpp"
 #include "valvesph/structure/surface_normals.hpp"
+#include "valvesph/structure/tlsph_deformation.hpp"
 #include "valvesph/structure/tlsph_reference.hpp"
 
 namespace vsph::structure {
@@ -23,6 +24,26 @@ Vec3 vec3(const json& j, const std::string& what) {
 const Field& need(const Body& b, const std::string& name) {
   VSPH_CHECK(b.has(name), "particles.h5: body " << b.name << " lacks field " << name);
   return b.at(name);
+}
+
+// The lattice's closest spacing: the 1st percentile of the particles' nearest-neighbour distances
+// (the particle stage stacks the layers closer than the in-plane spacing, 1 mm in 3 layers:
+// 1/3 mm), which sets the fastest mode (dt_limit). A few pairs closer still (seams of the
+// surface sampling, 0.224 mm among 0.333 mm layers on patient 008) do not: the Wendland
+// gradient vanishes at r -> 0, and 008 ran stably at 0.94 of their d / c.
+double closest_spacing(const std::vector<Vec3>& X, double h) {
+  const size_t n = X.size();
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+  const PointGrid grid(X, h);
+  for (size_t i = 0; i < n; ++i)
+    grid.for_each_within(X[i], h, [&](int32_t k) {
+      if (size_t(k) != i) nearest[i] = std::min(nearest[i], (X[i] - X[k]).norm());
+    });
+  const auto q = nearest.begin() + long(n / 100);
+  std::nth_element(nearest.begin(), q, nearest.end());
+  const double d = std::min(*q, h);  // a particle alone within h counts as h apart
+  VSPH_CHECK(d > 0.0, "particles.h5: leaflets particles share reference positions");
+  return d;
 }
 
 }  // namespace
@@ -98,23 +119,7 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
   VSPH_CHECK(fixed > 0, "particles.h5: no leaflets particle is flagged fixed/annulus");
   VSPH_CHECK(loaded > 0, "particles.h5: no leaflets particle is flagged ventricular");
   build_reference(body_, model_.kernel);
-  {
-    // the lattice's closest spacing: the 1st percentile of the particles' nearest-neighbour
-    // distances (the particle stage stacks the layers closer than the in-plane spacing, 1 mm in
-    // 3 layers: 1/3 mm), which sets the fastest mode (dt_limit). A few pairs closer still (seams
-    // of the surface sampling, 0.224 mm among 0.333 mm layers on patient 008) do not: the
-    // Wendland gradient vanishes at r -> 0, and 008 ran stably at 0.94 of their d / c.
-    std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
-    const PointGrid grid(body_.X, h);
-    for (size_t i = 0; i < n; ++i)
-      grid.for_each_within(body_.X[i], h, [&](int32_t k) {
-        if (size_t(k) != i) nearest[i] = std::min(nearest[i], (body_.X[i] - body_.X[k]).norm());
-      });
-    const auto q = nearest.begin() + long(n / 100);
-    std::nth_element(nearest.begin(), q, nearest.end());
-    closest_ = std::min(*q, h);  // a particle alone within h counts as h apart
-    VSPH_CHECK(closest_ > 0.0, "particles.h5: leaflets particles share reference positions");
-  }
+  closest_ = closest_spacing(body_.X, h);
   // a loaded particle without a surface normal takes the particle stage's normal
   if (L.has("normal")) {
     const Field& nf = L.at("normal");
@@ -201,7 +206,15 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
   t0_ = opt_.start_time;
   preload_ = opt_.pathology == "secondary_mr" ? opt_.pathology_ramp + opt_.pathology_settle : 0.0;
   t_ = t0_ - preload_;
+  VSPH_CHECK(opt_.remodel_interval <= 0.0 || opt_.pathology == "secondary_mr",
+             "remodel_interval: only the secondary MR preload remodels (pathology is "
+                 << opt_.pathology << ")");
+  annulus0_ = body_.X;
   if (opt_.chordae_contact) build_obstacles();
+  build_insertions();
+}
+
+void MitralModel::build_insertions() {
   insertions_.clear();
   chord_mass_.clear();
   for (const Chord& ch : chords_) {
@@ -212,6 +225,39 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
     for (const auto& [j, w] : insertions_.back()) m = std::min(m, body_.mass[j] / w);
     chord_mass_.push_back(m);
   }
+}
+
+// Chronic remodelling of the leaflet tissue (secondary MR preload): the current shape becomes
+// the stress-free reference. Mass is kept (V <- J V); the loaded face area and normal follow
+// Nanson's formula (area n = J F^-T N area0); the chordae keep their rest lengths (tethering).
+void MitralModel::remodel() {
+  update_deformation(body_, model_.material);
+  for (size_t i = 0; i < body_.size(); ++i) {
+    const double J = body_.F[i].determinant();
+    const Vec3 n = body_.cofactor[i] * body_.normal0[i];
+    if (n.norm() > 0.0) {
+      body_.area0[i] *= n.norm();
+      body_.normal0[i] = n.normalized();
+    } else {
+      body_.area0[i] *= std::cbrt(J * J);
+    }
+    body_.volume[i] *= J;
+    body_.X[i] = body_.x[i];
+  }
+  build_reference(body_, model_.kernel);
+  closest_ = std::min(closest_, closest_spacing(body_.X, model_.kernel.h));
+  build_insertions();
+  state_.contact_cache = ContactCache{};  // the contact exclusion follows the new reference
+  update_deformation(body_, model_.material);  // F = I, P = 0 in the new reference
+  ++remodels_;
+}
+
+// a reset every remodel_interval from the preload's start, and one at the cycle start
+void MitralModel::maybe_remodel(double t_before) {
+  if (opt_.remodel_interval <= 0.0 || preload_ <= 0.0 || t_before >= t0_) return;
+  const double origin = t0_ - preload_;
+  const auto k = [&](double t) { return std::floor((t - origin) / opt_.remodel_interval); };
+  if (k(t_) > k(t_before) || t_ >= t0_) remodel();
 }
 
 double MitralModel::ramp(double t, double origin, double duration) const {
@@ -243,7 +289,7 @@ void MitralModel::prescribe_annulus(SolidBody& b, double t) const {
   const double dt = t - t_;
   for (size_t i = 0; i < b.size(); ++i) {
     if (!b.fixed[i]) continue;
-    const Vec3 d = b.X[i] - centre_;
+    const Vec3 d = annulus0_[i] - centre_;
     const Vec3 along = d.dot(axis_) * axis_;
     const Vec3 x = centre_ + along + f * (d - along);
     b.v[i] = dt > 0 ? Vec3((x - b.x[i]) / dt) : Vec3::Zero();
@@ -317,7 +363,9 @@ double MitralModel::advance(double max_dt) {
     };
   }
   step(body_, model_, hooks, t_, dt, state_);
+  const double t_before = t_;
   t_ += dt;
+  maybe_remodel(t_before);
   return dt;
 }
 

@@ -50,6 +50,10 @@ std::shared_ptr<Schema> schema() {
               "secondary MR: time the diseased geometry settles, unloaded, before the cycle")
       .number("preload_damping", "Hz", 200.0, 0.0, 1e5,
               "secondary MR: mass-proportional damping during the preload (dynamic relaxation)")
+      .number("remodel_interval", "s", 0.0, 0.0, 1.0,
+              "secondary MR: > 0 resets the leaflets' stress-free shape to their current one this "
+              "often during the preload (chronic tissue remodelling; chordae keep their lengths); "
+              "0: the leaflets are stretched elastically")
       .number("cycle_period", "s", 0.8, 0.2, 3.0, "cardiac cycle length")
       .number("cycles", "1", 1.0, 0.001, 10.0, "cycles to simulate")
       .number("duration", "s", 0.0, 0.0, 30.0, "simulated time; > 0 overrides cycles")
@@ -93,6 +97,7 @@ MitralOptions options_from_config(const Config& c, const std::string& phase, con
   o.pathology_ramp = c.si("pathology_ramp");
   o.pathology_settle = c.si("pathology_settle");
   o.preload_damping = c.si("preload_damping");
+  o.remodel_interval = c.si("remodel_interval");
   o.pressure_ramp = c.si("pressure_ramp");
   const double T = c.si("cycle_period");
   auto path = [&](const std::string& p) { return kase ? kase->resolve(p) : fs::path(p); };
@@ -246,6 +251,7 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
                               {"chords", model.chords().size()},
                               {"pathology", opt.pathology},
                               {"preload_s", model.preload()},
+                              {"remodels", model.remodels()},
                               {"steps", steps},
                               {"dt_min_s", dt_min},
                               {"dt_max_s", dt_max},

@@ -38,6 +38,8 @@ struct MitralOptions {
   double pathology_ramp = 0.15;      // s over which annulus/tips move to the diseased state
   double pathology_settle = 0.05;    // s the diseased geometry settles before the cycle starts
   double preload_damping = 200.0;    // 1/s, mass-proportional, during the preload only
+  double remodel_interval = 0.0;     // s; > 0: the preload resets the leaflets' stress-free
+                                     // shape to their current one this often (0: elastic)
   double pressure_ramp = 0.02;       // s over which the pressure is ramped from zero
   double start_time = 0.0;           // time in the cycle of the segmented phase (s)
   Waveform pressure = default_transvalvular_pressure(0.8);
@@ -57,6 +59,8 @@ class MitralModel {
   /// reaches its diseased geometry in a preload of preload() seconds before it, unloaded.
   double cycle_start() const { return t0_; }
   double preload() const { return preload_; }
+  /// Times the leaflets' reference shape was reset to their current one (remodel_interval).
+  int remodels() const { return remodels_; }
   double dt_limit() const;
   const SolidBody& leaflets() const { return body_; }
   const std::vector<Chord>& chords() const { return chords_; }
@@ -78,6 +82,9 @@ class MitralModel {
  private:
   void prescribe_annulus(SolidBody& b, double t) const;
   void build_obstacles();
+  void build_insertions();
+  void remodel();
+  void maybe_remodel(double t_before);
   double ramp(double t, double origin, double duration) const;
 
   MitralOptions opt_;
@@ -92,6 +99,8 @@ class MitralModel {
   Vec3 axis_ = Vec3::UnitZ(), centre_ = Vec3::Zero();  // valve axis (atrium -> ventricle)
   double dp_ = 0.0, t_ = 0.0, t0_ = 0.0, preload_ = 0.0;
   double closest_ = 0.0;  // the lattice's closest spacing (1st percentile nearest distance)
+  std::vector<Vec3> annulus0_;  // segmented positions the annulus motion is prescribed from
+  int remodels_ = 0;
   std::vector<int32_t> leaflet_id_, region_, flags_;
   // chordae particles for leaflet-to-chordae contact
   ContactObstacles obstacles_;
