@@ -1,8 +1,8 @@
 # The SPH engine (store, neighbours, kernel, integrator), the fluid, and valvesph-solve.
 add_library(valvesph_solver
-  src/particle_store.cpp src/cell_grid.cpp src/kernel_correction.cpp src/system.cpp
+  src/particle_store.cpp src/cell_grid.cpp src/neighbour_list.cpp src/kernel_correction.cpp src/system.cpp
   src/integrator.cpp
-  src/fluid/fluid_model.cpp src/fluid/terms.cpp src/fluid/turbulence_sps_dalrymple_rogers2006.cpp
+  src/fluid/fluid_model.cpp src/fluid/fluid_pairs.cpp src/fluid/terms.cpp src/fluid/turbulence_sps_dalrymple_rogers2006.cpp
   src/fluid/wall_shear_stress.cpp src/fluid/wall_leak.cpp src/fluid/wall_mdbc.cpp
   src/inflow/waveform.cpp src/inflow/windkessel_rcr.cpp
   src/inflow/bessel.cpp src/inflow/womersley.cpp
@@ -12,6 +12,8 @@ add_library(valvesph_solver
 target_include_directories(valvesph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(valvesph_solver PUBLIC valvesph_core OpenMP::OpenMP_CXX)
 target_compile_options(valvesph_solver PRIVATE $<$<CONFIG:Release>:-O3>)
+# sqrt without errno, so the pair loops vectorise (results unchanged).
+set_source_files_properties(src/fluid/fluid_pairs.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # Leaflet mechanics (owned by the structure engineer) builds on the engine.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/structure/CMakeLists.txt)

@@ -4,11 +4,14 @@
 // diffusion 0.1 (Fourtakas), positions in double, pair arithmetic in float. Boundary particles
 // on the tank faces and the obstacle (one layer, as DualSPHysics' boxfill). Prints steps/s,
 // particle-steps/s, bytes/particle, pair and candidate counts on 1 and 2 threads.
-// Steps: VALVESPH_BENCH_STEPS (default 20). Reference (issue 5): DualSPHysics 5.4 CPU, 2.73
+// Steps: VALVESPH_BENCH_STEPS (default 20); VALVESPH_BENCH_DUMP=<file> writes, after the timed
+// steps, id, position, velocity and density of every particle by id (to compare two builds),
+// and the surge front (largest fluid x). Reference (issue 5): DualSPHysics 5.4 CPU, 2.73
 // steps/s on 2 threads, 1.54 on 1; 21.2 M pairs/step, 128,310 fluid particles.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -91,6 +94,26 @@ System build() {
   return s;
 }
 
+// One line per particle in id order: id x y z u v w rho (%.17g), then the surge front.
+void write_state(const System& s, const std::string& file, int threads) {
+  const size_t n = s.store.size();
+  const int32_t* id = s.store.ints("id");
+  const double *x = s.store.real("position"), *v = s.store.real("velocity"),
+               *rho = s.store.real("density");
+  std::vector<size_t> by_id(n);
+  for (size_t i = 0; i < n; ++i) by_id[static_cast<size_t>(id[i])] = i;
+  std::FILE* f = std::fopen((file + "." + std::to_string(threads)).c_str(), "w");
+  ASSERT_NE(f, nullptr) << file;
+  double front = -1e300;
+  const BodyRange& fl = s.store.body("fluid");
+  for (size_t i = fl.begin; i < fl.end; ++i) front = std::max(front, x[3 * i]);
+  std::fprintf(f, "# step %ld t %.17g surge_front_x %.17g\n", s.step, s.time, front);
+  for (size_t i : by_id)
+    std::fprintf(f, "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", id[i], x[3 * i], x[3 * i + 1],
+                 x[3 * i + 2], v[3 * i], v[3 * i + 1], v[3 * i + 2], rho[i]);
+  std::fclose(f);
+}
+
 }  // namespace
 
 TEST(Bench, DualSphysicsDamBreak) {
@@ -139,6 +162,7 @@ TEST(Bench, DualSphysicsDamBreak) {
     for (int k = 0; k < steps; ++k) integ.step(s);
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu = cpu_seconds() - c0;
+    if (const char* dump = std::getenv("VALVESPH_BENCH_DUMP")) write_state(s, dump, threads);
     // Where the time goes: the sort (cell keys + permutation of every field) against whole
     // evaluations (sort + pressure + the fused force loop).
     auto t1 = std::chrono::steady_clock::now();

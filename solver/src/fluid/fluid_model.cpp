@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
+#include "fluid_pairs.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/solver/fluid/continuity_wcsph.hpp"
 #include "valvesph/solver/fluid/density_diffusion_fourtakas2019.hpp"
@@ -129,17 +131,29 @@ void FluidModel::update_sps(System& s) {
 
 namespace {
 
-// Per-particle data the pair loop reads for a neighbour j, packed in one record (kPack values)
-// so that a pair touches one cache line: velocity, the velocity the viscous terms see (a
-// fluid's own, a wall's no-slip ghost velocity), density, pressure, mass, volume m/rho and
-// 1 for fluid (0 for boundary).
-constexpr size_t kPack = 12;
-enum : size_t { kV = 0, kVvis = 3, kRho = 6, kP = 7, kM = 8, kVol = 9, kFluid = 10 };
-
 template <class T>
 std::vector<T>& pack_buffer() {
   static thread_local std::vector<T> buf;
   return buf;
+}
+
+// Fills this thread's batch with the neighbours of i: exactly those of
+// CellGrid::for_each_neighbour, in its order.
+template <class T>
+PairBatch<T>& gather_pairs(const CellGrid& g, const SoaPositions& xs, BodyMask mask, size_t i) {
+  static thread_local PairBatch<T> b;
+  const double r2max = g.radius() * g.radius();
+  const double xi[3] = {xs.x[i], xs.y[i], xs.z[i]};
+  b.n = 0;
+  g.for_each_run(xi, mask, [&](uint32_t j0, uint32_t j1, double px, double py, double pz) {
+    b.reserve(j1 - j0);
+    const double p[3] = {px, py, pz};
+    const size_t o = b.n;
+    b.n += select_within(xs, j0, j1, p, r2max, static_cast<uint32_t>(i), b.j.data() + o,
+                         b.dx.data() + o, b.dy.data() + o, b.dz.data() + o, b.r2.data() + o);
+  });
+  b.pad(static_cast<uint32_t>(i), static_cast<T>(4.0 * r2max));  // q = 4: F = 0 exactly
+  return b;
 }
 
 }  // namespace
@@ -160,36 +174,39 @@ void FluidModel::interact(System& s) {
   double* drho = st.real("density_rate");
   const FluidTerms& tm = p_.terms;
   const double h = s.kernel.h;
-  const T eta2 = static_cast<T>(0.01 * h * h);
-  const T nu4 = static_cast<T>(tm.laminar ? 4.0 * p_.viscosity / p_.eos.rho0 : 0.0);
-  const T alpha_h = static_cast<T>(tm.alpha * h);
-  const T c0 = static_cast<T>(p_.eos.c0);
-  const T k2dhc0 = static_cast<T>(2.0 * tm.delta * h * p_.eos.c0);
-  const int diff = tm.density_diffusion == "molteni2009"     ? 1
-                   : tm.density_diffusion == "fourtakas2019" ? 2
-                                                             : 0;
+  PairTerms<T> c;
+  c.eta2 = static_cast<T>(0.01 * h * h);
+  c.nu4 = static_cast<T>(tm.laminar ? 4.0 * p_.viscosity / p_.eos.rho0 : 0.0);
+  c.alpha_h = static_cast<T>(tm.alpha * h);
+  c.c0 = static_cast<T>(p_.eos.c0);
+  c.k2dhc0 = static_cast<T>(2.0 * tm.delta * h * p_.eos.c0);
+  c.diff = tm.density_diffusion == "molteni2009"     ? 1
+           : tm.density_diffusion == "fourtakas2019" ? 2
+                                                     : 0;
   // Fourtakas hydrostatic part to second order in eps = rho0 g.x_ji / B (|eps| ~ 1e-3):
   // rho0 [(1 + eps)^(1/gamma) - 1] = rho0 [eps/gamma - (gamma - 1) eps^2 / (2 gamma^2)].
   const double gam = p_.eos.gamma;
-  const T ge[3] = {static_cast<T>(p_.eos.rho0 * s.gravity[0] / p_.eos.B()),
-                   static_cast<T>(p_.eos.rho0 * s.gravity[1] / p_.eos.B()),
-                   static_cast<T>(p_.eos.rho0 * s.gravity[2] / p_.eos.B())};
-  const T h1 = static_cast<T>(p_.eos.rho0 / gam),
-          h2 = static_cast<T>(-p_.eos.rho0 * (gam - 1.0) / (2.0 * gam * gam));
-  const BodyMask fm = fluid_mask_, all = fluid_mask_ | boundary_mask_;
+  for (int a = 0; a < 3; ++a) c.ge[a] = static_cast<T>(p_.eos.rho0 * s.gravity[a] / p_.eos.B());
+  c.h1 = static_cast<T>(p_.eos.rho0 / gam);
+  c.h2 = static_cast<T>(-p_.eos.rho0 * (gam - 1.0) / (2.0 * gam * gam));
   // Wendland C2 gradient factor F(r) = cF (1 - q/2)^3, q = r/h < 2 (kernel.hpp), with the
   // constants hoisted out of the pair loop.
-  const T inv_h = static_cast<T>(1.0 / h);
-  const T cF = static_cast<T>(-5.0 * s.kernel.alpha / (h * h));
-  const bool laminar = nu4 > T(0), artificial = alpha_h > T(0);
-  const bool normalise = laminar && p_.laplacian_normalisation;
+  c.inv_h = static_cast<T>(1.0 / h);
+  c.cF = static_cast<T>(-5.0 * s.kernel.alpha / (h * h));
+  c.laminar = c.nu4 > T(0), c.artificial = c.alpha_h > T(0), c.sps = tau != nullptr;
+  c.tau = tau;
+  const bool normalise = c.laminar && p_.laplacian_normalisation;
   const T dim = static_cast<T>(s.kernel.dim);
+  const BodyMask fm = fluid_mask_, all = fluid_mask_ | boundary_mask_;
   long long pairs = 0;
   double vmax2 = 0.0, amax2 = 0.0;
   const size_t n = st.size();
+  VSPH_CHECK(n < static_cast<size_t>(INT32_MAX) / kPack,
+             "fluid model: " << n << " particles exceed the pair loop's 32-bit indices");
   std::vector<T>& pack = pack_buffer<T>();
   pack.resize(kPack * n);
   T* const pk = pack.data();
+  c.pack = pk;
   parallel_for(0, n, [&](size_t j) {
     T* r = pk + kPack * j;
     const bool fl = (fm & body_bit(body[j])) != 0;
@@ -204,6 +221,7 @@ void FluidModel::interact(System& s) {
     r[kFluid] = fl ? T(1) : T(0);
     r[kPack - 1] = T(0);
   });
+  soa_.assign(x, n);
   for (size_t b = 0; b < st.bodies().size(); ++b) {
     const BodyMask bit = body_bit(static_cast<int>(b));
     if (!(all & bit)) continue;
@@ -219,90 +237,29 @@ void FluidModel::interact(System& s) {
     if (b1 - b0 >= 256)
     for (long ii = b0; ii < b1; ++ii) {
       const size_t i = static_cast<size_t>(ii);
-      const T* pi_ = pk + kPack * i;
-      const T vix = pi_[kV], viy = pi_[kV + 1], viz = pi_[kV + 2];
-      const T rhoi = pi_[kRho], pi = pi_[kP], inv_rhoi = T(1) / rhoi;
-      T ax = 0, ay = 0, az = 0, dr = 0, dd = 0, vx_ = 0, vy_ = 0, vz_ = 0, tr = 0;
-      T ti[6] = {0, 0, 0, 0, 0, 0};
+      const T* r = pk + kPack * i;
+      PairParticle<T> pi{r[kV], r[kV + 1], r[kV + 2], r[kRho], r[kP], T(1) / r[kRho], {}, fluid_i};
       if (tau && fluid_i)
-        for (int q = 0; q < 6; ++q) ti[q] = static_cast<T>(tau[6 * i + q]) * inv_rhoi;
-      long long np = 0;
-      NeighbourList<T>& nl = thread_neighbour_list<T>();
-      gather_neighbours(s.grid, x, mask, i, nl);
+        for (int q = 0; q < 6; ++q) pi.tau[q] = static_cast<T>(tau[6 * i + q]) * pi.inv_rho;
+      const PairBatch<T>& nb = gather_pairs<T>(s.grid, soa_, mask, i);
+      pairs += static_cast<long long>(nb.n);
       if (!fluid_i && !moving) {
         // Fixed boundary: density only (continuity, aortic FSI paper eq. 5).
-        for (size_t k = 0; k < nl.n; ++k) {
-          const T* q = pk + kPack * nl.j[k];
-          const T a = std::max(T(0), T(1) - T(0.5) * std::sqrt(nl.r2[k]) * inv_h);
-          const T F = cF * a * a * a;
-          dr += q[kVol] * F *
-                ((vix - q[kV]) * nl.dx[k] + (viy - q[kV + 1]) * nl.dy[k] +
-                 (viz - q[kV + 2]) * nl.dz[k]);
-        }
-        np = static_cast<long long>(nl.n);
-        drho[i] += static_cast<double>(rhoi * dr);
-        pairs += np;
+        drho[i] += static_cast<double>(pi.rho * boundary_density_sums(c, pi, nb).dr);
         continue;
       }
-      np = static_cast<long long>(nl.n);
-      for (size_t k = 0; k < nl.n; ++k) {
-        const size_t j = nl.j[k];
-        const T* q = pk + kPack * j;
-        const T dx = nl.dx[k], dy = nl.dy[k], dz = nl.dz[k], r2 = nl.r2[k];
-        const T a = std::max(T(0), T(1) - T(0.5) * std::sqrt(r2) * inv_h);
-        const T F = cF * a * a * a;
-        const T gx = F * dx, gy = F * dy, gz = F * dz;
-        const T vx = vix - q[kV], vy = viy - q[kV + 1], vz = viz - q[kV + 2];
-        const T rhoj = q[kRho], mj = q[kM], Vj = q[kVol];
-        // Continuity (eq. 5): rho_i sum_j V_j u_ij . grad W, rho_i applied after the sum.
-        dr += Vj * (vx * gx + vy * gy + vz * gz);
-        // Pressure (eq. 7): -m_j (p_i + p_j) / (rho_i rho_j) = -V_j (p_i + p_j) / rho_i.
-        T sp = -Vj * (pi + q[kP]) * inv_rhoi;
-        if (artificial) {
-          // Monaghan 1992 (viscosity_artificial_monaghan1992.hpp), approaching pairs only.
-          const T vdotx = std::min(T(0), vx * dx + vy * dy + vz * dz);
-          sp += mj * alpha_h * c0 * vdotx / ((r2 + eta2) * (T(0.5) * (rhoi + rhoj)));
-        }
-        ax += sp * gx, ay += sp * gy, az += sp * gz;
-        if (laminar) {
-          const T sv = ViscosityLaminarLoShao2002::pair<T>(nu4, mj, rhoi, rhoj, F * r2, r2, eta2);
-          vx_ += sv * (vix - q[kVvis]);
-          vy_ += sv * (viy - q[kVvis + 1]);
-          vz_ += sv * (viz - q[kVvis + 2]);
-          tr -= Vj * F * r2 * r2 / (r2 + eta2);
-        }
-        if (!fluid_i) continue;
-        const T fluid_j = q[kFluid];
-        if (tau && fluid_j > T(0)) {
-          T t[6];
-          const T irj = T(1) / rhoj;
-          // m_j (tau_i/rho_i^2 + tau_j/rho_j^2) with tau/rho stored per particle
-          for (int c = 0; c < 6; ++c) t[c] = mj * (ti[c] + static_cast<T>(tau[6 * j + c]) * irj);
-          ax += t[0] * gx + t[3] * gy + t[5] * gz;
-          ay += t[3] * gx + t[1] * gy + t[4] * gz;
-          az += t[5] * gx + t[4] * gy + t[2] * gz;
-        }
-        if (diff) {
-          T dh = 0;
-          if (diff == 2) {
-            // x_ji = -(dx, dy, dz)
-            const T e = -(ge[0] * dx + ge[1] * dy + ge[2] * dz);
-            dh = h1 * e + h2 * e * e;
-          }
-          // Fluid neighbours only: fluid_j is 1 or 0.
-          dd += fluid_j * DensityDiffusionFourtakas2019::pair<T>(k2dhc0, rhoi, rhoj, dh, F, Vj);
-        }
-      }
+      const PairSums<T> sum = pair_sums(c, pi, nb);
+      T ax = sum.ax, ay = sum.ay, az = sum.az;
       // Second-moment normalisation of the viscous operator: in the continuum
       // -int F(r) r^2 dV = d, so the particle's discrete sum tr gives the factor that makes it
       // exact (fluid particles; boundary particles keep 1).
       T ln = static_cast<T>(lnorm[i]);
       if (normalise && fluid_i) {
-        ln = (tr > T(0.8) * dim && tr < T(1.2) * dim) ? dim / tr : T(1);
+        ln = (sum.tr > T(0.8) * dim && sum.tr < T(1.2) * dim) ? dim / sum.tr : T(1);
         lnorm[i] = static_cast<double>(ln);
       }
-      ax += ln * vx_, ay += ln * vy_, az += ln * vz_;
-      drho[i] += static_cast<double>(rhoi * dr + dd);
+      ax += ln * sum.lx, ay += ln * sum.ly, az += ln * sum.lz;
+      drho[i] += static_cast<double>(pi.rho * sum.dr + sum.dd);
       acc[3 * i] += static_cast<double>(ax) + (fluid_i ? s.gravity[0] : 0.0);
       acc[3 * i + 1] += static_cast<double>(ay) + (fluid_i ? s.gravity[1] : 0.0);
       acc[3 * i + 2] += static_cast<double>(az) + (fluid_i ? s.gravity[2] : 0.0);
@@ -317,7 +274,6 @@ void FluidModel::interact(System& s) {
           amax2 = std::max(amax2, ai[0] * ai[0] + ai[1] * ai[1] + ai[2] * ai[2]);
         }
       }
-      pairs += np;
     }
   }
   stats_.vmax = std::sqrt(vmax2);

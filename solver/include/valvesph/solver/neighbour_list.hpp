@@ -69,4 +69,21 @@ void gather_neighbours(const CellGrid& g, const double* x, BodyMask mask, size_t
   });
 }
 
+/// Positions as three arrays (x, y, z), for loops over candidates that vectorise.
+struct SoaPositions {
+  std::vector<double> x, y, z;
+  /// Copies the store's n x 3 position array.
+  void assign(const double* pos, size_t n);
+};
+
+/// Writes to J (room for j1 - j0) the j in [j0, j1), j != self, with |p - x_j|^2 < r2max (the
+/// r^2 of CellGrid::for_each_neighbour, in double, in the same operation order) in increasing
+/// order, and p - x_j and r^2 (computed in double) to dx, dy, dz, r2; returns how many.
+size_t select_within(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3],
+                     double r2max, uint32_t self, uint32_t* J, float* dx, float* dy, float* dz,
+                     float* r2);
+size_t select_within(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3],
+                     double r2max, uint32_t self, uint32_t* J, double* dx, double* dy, double* dz,
+                     double* r2);
+
 }  // namespace vsph::solver

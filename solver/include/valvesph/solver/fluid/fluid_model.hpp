@@ -9,6 +9,7 @@
 #include "valvesph/solver/fluid/tait_eos.hpp"
 #include "valvesph/solver/fluid/turbulence_sps_dalrymple_rogers2006.hpp"
 #include "valvesph/solver/fluid/wall_mdbc.hpp"
+#include "valvesph/solver/neighbour_list.hpp"
 #include "valvesph/solver/system.hpp"
 
 namespace vsph::solver::fluid {
@@ -37,8 +38,8 @@ struct FluidParams {
   /// the discrete second moment of the kernel (1.8 % at h = 1.4 dp on a lattice), where the
   /// support is full (the trace within 20 % of d).
   bool laplacian_normalisation = true;
-  double cfl = 0.2;  // safety factor on the acoustic and force limits
-  bool single_precision = false;  // pair arithmetic in float (positions stay double)
+  double cfl = 0.2;                              // safety factor on the acoustic and force limits
+  bool single_precision = false;                 // pair arithmetic in float (positions stay double)
   std::array<double, 2> density_band{0.7, 1.3};  // x rho0; outside is a blow-up
   /// Body kinds that move with the fluid / act as dynamic boundary particles.
   std::vector<std::string> fluid_kinds{"fluid", "inlet_buffer", "outlet_buffer"};
@@ -81,6 +82,7 @@ class FluidModel : public Model {
   BodyMask fluid_mask_ = 0, boundary_mask_ = 0, mdbc_mask_ = 0;
   MdbcStats mdbc_stats_;
   bool count_pairs_ = false;
+  SoaPositions soa_;  // positions as x, y, z arrays for the neighbour search (each evaluation)
 };
 
 }  // namespace vsph::solver::fluid

@@ -1,0 +1,77 @@
+// The fluid's pair arithmetic for one particle i over its gathered neighbours, in fixed lanes:
+// neighbour k adds to partial sum k % kLanes, the partial sums are added in lane order at the
+// end. The order depends only on the neighbour list, so results do not depend on the thread
+// count (the compiler vectorises across the lanes and does not reassociate).
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace vsph::solver::fluid {
+
+/// Per-particle data the pair loop reads for a neighbour j, packed in one record of kPack
+/// values so that a pair touches one cache line: velocity, the velocity the viscous terms see
+/// (a fluid's own, a wall's no-slip ghost velocity), density, pressure, mass, volume m/rho and 1
+/// for fluid (0 for boundary).
+constexpr size_t kPack = 12;
+enum : size_t { kV = 0, kVvis = 3, kRho = 6, kP = 7, kM = 8, kVol = 9, kFluid = 10 };
+
+/// Neighbours of one particle: index and x_i - x_j, r^2 as arrays, padded with entries that
+/// add exactly zero (j = i, r^2 beyond the support, so F = 0) to a multiple of kLanes.
+template <class T>
+struct PairBatch {
+  static constexpr size_t kLanes = 32 / sizeof(T);  // 8 floats, 4 doubles
+  std::vector<uint32_t> j;
+  std::vector<T> dx, dy, dz, r2;
+  size_t n = 0;  // entries before padding
+  /// Keeps the first n entries and makes room for `extra` more.
+  void reserve(size_t extra) {
+    const size_t need = n + extra + kLanes;
+    if (need <= j.size()) return;
+    const size_t c = std::max(need, 2 * j.size());
+    j.resize(c), dx.resize(c), dy.resize(c), dz.resize(c), r2.resize(c);
+  }
+  void pad(uint32_t self, T r2_outside) {
+    for (size_t k = n; k % kLanes; ++k) j[k] = self, dx[k] = dy[k] = dz[k] = 0, r2[k] = r2_outside;
+  }
+};
+
+/// Constants and switches of the pair terms (fluid_model.cpp fills them).
+template <class T>
+struct PairTerms {
+  T inv_h, cF, eta2, nu4, alpha_h, c0, k2dhc0, ge[3], h1, h2;
+  int diff = 0;  // 0 none, 1 Molteni 2009, 2 Fourtakas 2019
+  bool laminar = false, artificial = false, sps = false;
+  const T* pack = nullptr;      // kPack values per particle
+  const double* tau = nullptr;  // SPS stress, 6 per particle (sps only)
+};
+
+/// The particle i side of the pairs.
+template <class T>
+struct PairParticle {
+  T vx, vy, vz, rho, p, inv_rho;
+  T tau[6];           // tau_i / rho_i (SPS)
+  bool fluid = true;  // fluid: density diffusion and SPS on
+};
+
+template <class T>
+struct PairSums {
+  T ax = 0, ay = 0, az = 0;  // pressure, artificial viscosity, SPS
+  T dr = 0, dd = 0;          // continuity (without the rho_i factor), density diffusion
+  T lx = 0, ly = 0, lz = 0;  // laminar viscosity (before the Laplacian normalisation)
+  T tr = 0;                  // -sum V_j F r^4 / (r^2 + eta^2), the Laplacian's second moment
+};
+
+/// All terms for particle i.
+PairSums<float> pair_sums(const PairTerms<float>& c, const PairParticle<float>& i,
+                          const PairBatch<float>& b);
+PairSums<double> pair_sums(const PairTerms<double>& c, const PairParticle<double>& i,
+                           const PairBatch<double>& b);
+/// A fixed boundary particle: continuity only, sum V_j F u_ij . x_ij (returned in dr).
+PairSums<float> boundary_density_sums(const PairTerms<float>& c, const PairParticle<float>& i,
+                                      const PairBatch<float>& b);
+PairSums<double> boundary_density_sums(const PairTerms<double>& c, const PairParticle<double>& i,
+                                       const PairBatch<double>& b);
+
+}  // namespace vsph::solver::fluid
