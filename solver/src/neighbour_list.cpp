@@ -1,5 +1,12 @@
 #include "valvesph/solver/neighbour_list.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include "valvesph/solver/parallel.hpp"
 
 namespace vsph::solver {
@@ -12,14 +19,29 @@ void SoaPositions::assign(const double* pos, size_t n) {
 
 namespace {
 
-// In blocks: the distance test alone (a loop that vectorises), then the branch-free compaction,
-// then the separations of the neighbours found.
+constexpr size_t kBlock = 64;
+
+// Bit k set where r2[k] < r2max, for k < nb (r2 holds nb values, rounded up to 4 with +inf).
+uint64_t below(const double* r2, size_t nb, double r2max) {
+  uint64_t m = 0;
+#if defined(__AVX2__)
+  const __m256d lim = _mm256_set1_pd(r2max);
+  for (size_t k = 0; k < nb; k += 4)
+    m |= static_cast<uint64_t>(
+             _mm256_movemask_pd(_mm256_cmp_pd(_mm256_load_pd(r2 + k), lim, _CMP_LT_OQ)))
+         << k;
+#else
+  for (size_t k = 0; k < nb; ++k) m |= static_cast<uint64_t>(r2[k] < r2max) << k;
+#endif
+  return m;
+}
+
+// In blocks of 64 candidates: the separations and distances (a loop that vectorises), a bit
+// mask of those within the radius, then one copy per neighbour found (its set bits in order).
 template <class T>
-[[gnu::always_inline]] inline size_t select(const SoaPositions& x, uint32_t j0, uint32_t j1,
-                                            const double p[3], double r2max, uint32_t self,
-                                            uint32_t* J, T* dx, T* dy, T* dz, T* r2) {
-  constexpr uint32_t kBlock = 64;
-  alignas(64) uint8_t in[kBlock];
+size_t select(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3], double r2max,
+              uint32_t self, uint32_t* J, T* dx, T* dy, T* dz, T* r2) {
+  alignas(64) double bx[kBlock], by[kBlock], bz[kBlock], br[kBlock];
   const double *X = x.x.data(), *Y = x.y.data(), *Z = x.z.data();
   const double px = p[0], py = p[1], pz = p[2];
   size_t c = 0;
@@ -28,19 +50,19 @@ template <class T>
     const double *xb = X + b0, *yb = Y + b0, *zb = Z + b0;
     for (size_t k = 0; k < nb; ++k) {
       const double ddx = px - xb[k], ddy = py - yb[k], ddz = pz - zb[k];
-      in[k] = static_cast<uint8_t>(ddx * ddx + ddy * ddy + ddz * ddz < r2max);
+      bx[k] = ddx, by[k] = ddy, bz[k] = ddz;
+      br[k] = ddx * ddx + ddy * ddy + ddz * ddz;
     }
-    const size_t skip = self - b0;  // k of self in this block (wraps to a large value if not)
-    for (size_t k = 0; k < nb; ++k) {
+    for (size_t k = nb; k % 4; ++k) br[k] = INFINITY;
+    uint64_t m = below(br, nb, r2max);
+    if (self >= b0 && self < b0 + nb) m &= ~(uint64_t{1} << (self - b0));
+    for (; m; m &= m - 1) {
+      const size_t k = static_cast<size_t>(__builtin_ctzll(m));
       J[c] = static_cast<uint32_t>(b0 + k);
-      c += static_cast<size_t>(in[k] & (k != skip));
+      dx[c] = static_cast<T>(bx[k]), dy[c] = static_cast<T>(by[k]), dz[c] = static_cast<T>(bz[k]);
+      r2[c] = static_cast<T>(br[k]);
+      ++c;
     }
-  }
-  for (size_t k = 0; k < c; ++k) {
-    const uint32_t j = J[k];
-    const double ddx = px - X[j], ddy = py - Y[j], ddz = pz - Z[j];
-    dx[k] = static_cast<T>(ddx), dy[k] = static_cast<T>(ddy), dz[k] = static_cast<T>(ddz);
-    r2[k] = static_cast<T>(ddx * ddx + ddy * ddy + ddz * ddz);
   }
   return c;
 }

@@ -90,6 +90,9 @@ System build() {
   d.hi = {L + 0.05, W + 0.05, 1.0};
   s.spacing = dp;
   s.configure(d, std::sqrt(3.0) * dp);
+  // VALVESPH_BENCH_CELLS_PER_SUPPORT=2 or 3: finer neighbour cells (default 1).
+  if (const char* c = std::getenv("VALVESPH_BENCH_CELLS_PER_SUPPORT"))
+    s.grid = CellGrid(d, s.kernel.support(), std::atoi(c));
   s.gravity = {0, 0, -9.81};
   return s;
 }
