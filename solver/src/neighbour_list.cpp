@@ -3,8 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__AVX2__)
+// On x86-64 the block loop has an AVX2 version chosen at run time (identical results: the same
+// double operations, no fused multiply-add), so a build for any x86-64 runs it where the CPU can.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define VSPH_X86_DISPATCH 1
 #include <immintrin.h>
+#define VSPH_AVX2 __attribute__((target("avx2")))
+#else
+#define VSPH_X86_DISPATCH 0
 #endif
 
 #include "valvesph/solver/parallel.hpp"
@@ -22,14 +28,24 @@ namespace {
 constexpr size_t kBlock = 64;
 
 // Bit k set where r2[k] < r2max, for k < nb (r2 holds nb values, rounded up to 4 with +inf).
-uint64_t below(const double* r2, size_t nb, double r2max) {
+#if VSPH_X86_DISPATCH
+VSPH_AVX2 inline uint64_t below_avx2(const double* r2, size_t nb, double r2max) {
   uint64_t m = 0;
-#if defined(__AVX2__)
   const __m256d lim = _mm256_set1_pd(r2max);
   for (size_t k = 0; k < nb; k += 4)
     m |= static_cast<uint64_t>(
              _mm256_movemask_pd(_mm256_cmp_pd(_mm256_load_pd(r2 + k), lim, _CMP_LT_OQ)))
          << k;
+  return m;
+}
+#endif
+
+inline uint64_t below_any(const double* r2, size_t nb, double r2max) {
+  uint64_t m = 0;
+#if VSPH_X86_DISPATCH  // SSE2 is part of x86-64
+  const __m128d lim = _mm_set1_pd(r2max);
+  for (size_t k = 0; k < nb; k += 2)
+    m |= static_cast<uint64_t>(_mm_movemask_pd(_mm_cmplt_pd(_mm_load_pd(r2 + k), lim))) << k;
 #else
   for (size_t k = 0; k < nb; ++k) m |= static_cast<uint64_t>(r2[k] < r2max) << k;
 #endif
@@ -38,9 +54,10 @@ uint64_t below(const double* r2, size_t nb, double r2max) {
 
 // In blocks of 64 candidates: the separations and distances (a loop that vectorises), a bit
 // mask of those within the radius, then one copy per neighbour found (its set bits in order).
-template <class T>
-size_t select(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3], double r2max,
-              uint32_t self, uint32_t* J, T* dx, T* dy, T* dz, T* r2) {
+template <class T, uint64_t (*Below)(const double*, size_t, double)>
+[[gnu::always_inline]] inline size_t select(const SoaPositions& x, uint32_t j0, uint32_t j1,
+                                            const double p[3], double r2max, uint32_t self,
+                                            uint32_t* J, T* dx, T* dy, T* dz, T* r2) {
   alignas(64) double bx[kBlock], by[kBlock], bz[kBlock], br[kBlock];
   const double *X = x.x.data(), *Y = x.y.data(), *Z = x.z.data();
   const double px = p[0], py = p[1], pz = p[2];
@@ -54,7 +71,7 @@ size_t select(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3]
       br[k] = ddx * ddx + ddy * ddy + ddz * ddz;
     }
     for (size_t k = nb; k % 4; ++k) br[k] = INFINITY;
-    uint64_t m = below(br, nb, r2max);
+    uint64_t m = Below(br, nb, r2max);
     if (self >= b0 && self < b0 + nb) m &= ~(uint64_t{1} << (self - b0));
     for (; m; m &= m - 1) {
       const size_t k = static_cast<size_t>(__builtin_ctzll(m));
@@ -67,18 +84,39 @@ size_t select(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3]
   return c;
 }
 
+#if VSPH_X86_DISPATCH
+template <class T>
+VSPH_AVX2 size_t select_avx2(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3],
+                             double r2max, uint32_t self, uint32_t* J, T* dx, T* dy, T* dz, T* r2) {
+  return select<T, below_avx2>(x, j0, j1, p, r2max, self, J, dx, dy, dz, r2);
+}
+bool has_avx2() {
+  static const bool yes = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  return yes;
+}
+#endif
+
+template <class T>
+size_t dispatch(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3], double r2max,
+                uint32_t self, uint32_t* J, T* dx, T* dy, T* dz, T* r2) {
+#if VSPH_X86_DISPATCH
+  if (has_avx2()) return select_avx2<T>(x, j0, j1, p, r2max, self, J, dx, dy, dz, r2);
+#endif
+  return select<T, below_any>(x, j0, j1, p, r2max, self, J, dx, dy, dz, r2);
+}
+
 }  // namespace
 
 size_t select_within(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3],
                      double r2max, uint32_t self, uint32_t* J, float* dx, float* dy, float* dz,
                      float* r2) {
-  return select(x, j0, j1, p, r2max, self, J, dx, dy, dz, r2);
+  return dispatch(x, j0, j1, p, r2max, self, J, dx, dy, dz, r2);
 }
 
 size_t select_within(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3],
                      double r2max, uint32_t self, uint32_t* J, double* dx, double* dy, double* dz,
                      double* r2) {
-  return select(x, j0, j1, p, r2max, self, J, dx, dy, dz, r2);
+  return dispatch(x, j0, j1, p, r2max, self, J, dx, dy, dz, r2);
 }
 
 }  // namespace vsph::solver

@@ -6,6 +6,14 @@
 #include "valvesph/solver/fluid/density_diffusion_fourtakas2019.hpp"
 #include "valvesph/solver/fluid/viscosity_laminar_lo_shao2002.hpp"
 
+// Each entry point also has an AVX2 clone, chosen at load time where the CPU has it (GCC
+// function multiversioning); no FMA in either, so both round identically.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define VSPH_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define VSPH_CLONES
+#endif
+
 namespace vsph::solver::fluid {
 
 namespace {
@@ -148,20 +156,22 @@ template <class T>
 
 }  // namespace
 
-PairSums<float> pair_sums(const PairTerms<float>& c, const PairParticle<float>& i,
-                          const PairBatch<float>& b) {
-  return dispatch(c, i, b);
-}
-PairSums<double> pair_sums(const PairTerms<double>& c, const PairParticle<double>& i,
-                           const PairBatch<double>& b) {
-  return dispatch(c, i, b);
-}
-PairSums<float> boundary_density_sums(const PairTerms<float>& c, const PairParticle<float>& i,
+VSPH_CLONES PairSums<float> pair_sums(const PairTerms<float>& c, const PairParticle<float>& i,
                                       const PairBatch<float>& b) {
+  return dispatch(c, i, b);
+}
+VSPH_CLONES PairSums<double> pair_sums(const PairTerms<double>& c, const PairParticle<double>& i,
+                                       const PairBatch<double>& b) {
+  return dispatch(c, i, b);
+}
+VSPH_CLONES PairSums<float> boundary_density_sums(const PairTerms<float>& c,
+                                                  const PairParticle<float>& i,
+                                                  const PairBatch<float>& b) {
   return boundary(c, i, b);
 }
-PairSums<double> boundary_density_sums(const PairTerms<double>& c, const PairParticle<double>& i,
-                                       const PairBatch<double>& b) {
+VSPH_CLONES PairSums<double> boundary_density_sums(const PairTerms<double>& c,
+                                                   const PairParticle<double>& i,
+                                                   const PairBatch<double>& b) {
   return boundary(c, i, b);
 }
 
