@@ -11,11 +11,11 @@
 namespace vsph::solver::fluid {
 
 /// Per-particle data the pair loop reads for a neighbour j, packed in one record of kPack
-/// values so that a pair touches one cache line: velocity, the velocity the viscous terms see
-/// (a fluid's own, a wall's no-slip ghost velocity), density, pressure, mass, volume m/rho and 1
-/// for fluid (0 for boundary).
-constexpr size_t kPack = 12;
-enum : size_t { kV = 0, kVvis = 3, kRho = 6, kP = 7, kM = 8, kVol = 9, kFluid = 10 };
+/// values so that a pair touches one cache line: velocity, density, pressure, mass, volume m/rho,
+/// 1 for fluid (0 for boundary) — the first kFetched, loaded together — then the velocity the
+/// viscous terms see (a fluid's own, a wall's no-slip ghost velocity).
+constexpr size_t kPack = 12, kFetched = 8;
+enum : size_t { kV = 0, kRho = 3, kP = 4, kM = 5, kVol = 6, kFluid = 7, kVvis = 8 };
 
 /// Neighbours of one particle: index and x_i - x_j, r^2 as arrays, padded with entries that
 /// add exactly zero (j = i, r^2 beyond the support, so F = 0) to a multiple of kLanes.
