@@ -52,13 +52,13 @@ inline uint64_t below_any(const double* r2, size_t nb, double r2max) {
   return m;
 }
 
-// In blocks of 64 candidates: the separations and distances (a loop that vectorises), a bit
-// mask of those within the radius, then one copy per neighbour found (its set bits in order).
+// In blocks of 64 candidates: the distances (a loop that vectorises), a bit mask of those within
+// the radius, then the separations of each neighbour found (its set bits in order).
 template <class T, uint64_t (*Below)(const double*, size_t, double)>
 [[gnu::always_inline]] inline size_t select(const SoaPositions& x, uint32_t j0, uint32_t j1,
                                             const double p[3], double r2max, uint32_t self,
                                             uint32_t* J, T* dx, T* dy, T* dz, T* r2) {
-  alignas(64) double bx[kBlock], by[kBlock], bz[kBlock], br[kBlock];
+  alignas(64) double br[kBlock];
   const double *X = x.x.data(), *Y = x.y.data(), *Z = x.z.data();
   const double px = p[0], py = p[1], pz = p[2];
   size_t c = 0;
@@ -67,7 +67,6 @@ template <class T, uint64_t (*Below)(const double*, size_t, double)>
     const double *xb = X + b0, *yb = Y + b0, *zb = Z + b0;
     for (size_t k = 0; k < nb; ++k) {
       const double ddx = px - xb[k], ddy = py - yb[k], ddz = pz - zb[k];
-      bx[k] = ddx, by[k] = ddy, bz[k] = ddz;
       br[k] = ddx * ddx + ddy * ddy + ddz * ddz;
     }
     for (size_t k = nb; k % 4; ++k) br[k] = INFINITY;
@@ -76,8 +75,8 @@ template <class T, uint64_t (*Below)(const double*, size_t, double)>
     for (; m; m &= m - 1) {
       const size_t k = static_cast<size_t>(__builtin_ctzll(m));
       J[c] = static_cast<uint32_t>(b0 + k);
-      dx[c] = static_cast<T>(bx[k]), dy[c] = static_cast<T>(by[k]), dz[c] = static_cast<T>(bz[k]);
-      r2[c] = static_cast<T>(br[k]);
+      dx[c] = static_cast<T>(px - xb[k]), dy[c] = static_cast<T>(py - yb[k]);
+      dz[c] = static_cast<T>(pz - zb[k]), r2[c] = static_cast<T>(br[k]);
       ++c;
     }
   }
