@@ -173,6 +173,14 @@ TEST(MitralModel, RemodelledPreloadEndsStressFreeWithTheAnnulusDilated) {
   for (size_t i = 0; i < e.size(); ++i) VJ += e.volume[i] * e.F[i].determinant();
   EXPECT_NEAR(V / VJ, 1.0, 0.01);
   EXPECT_NE(r.area0, e.area0);  // the loaded face area follows Nanson's formula
+  // the chords' rest lengths are the diseased geometry's (the segmented-phase rule)
+  const std::vector<Vec3> tips = remodelled.papillary_tips(remodelled.time());
+  for (size_t c = 0; c < remodelled.chords().size(); ++c) {
+    const Chord& ch = remodelled.chords()[c];
+    EXPECT_NEAR(ch.rest_length, (r.x[ch.anchor] - (tips[ch.papillary] + ch.tip_offset)).norm(),
+                1e-15);
+    EXPECT_NE(ch.rest_length, elastic.chords()[c].rest_length);
+  }
 }
 
 TEST(MitralModel, RemodelledCheckpointRestoresBitIdentically) {

@@ -22,7 +22,7 @@ ParticleSet MitralModel::checkpoint() const {
   s.attributes["mitral_checkpoint"] = {{"time", t_}, {"start_time", t0_}, {"particles", n},
                                        {"chords", chords_.size()}, {"pathology", opt_.pathology},
                                        {"remodels", remodels_}, {"closest_spacing", closest_}};
-  // a remodelled valve's reference shape is part of its state
+  // a remodelled valve's reference shape and chord lengths are part of its state
   if (remodels_ > 0) {
     L.add("reference_position", 3, "m");
     L.add("volume", 1, "m^3");
@@ -36,6 +36,9 @@ ParticleSet MitralModel::checkpoint() const {
         L.at("reference_normal").real[3 * i + a] = body_.normal0[i][a];
       }
     }
+    Body& C = s.add_body("chordae", "chord", chords_.size());  // after L: add_body reallocates
+    C.add("rest_length", 1, "m");
+    for (size_t c = 0; c < chords_.size(); ++c) C.at("rest_length").real[c] = chords_[c].rest_length;
   }
   return s;
 }
@@ -66,8 +69,13 @@ void MitralModel::restore(const ParticleSet& cp, const std::string& what) {
   remodels_ = a.value("remodels", 0);
   if (remodels_ == 0) return;
   VSPH_CHECK(L.has("reference_position") && L.has("volume") && L.has("face_area") &&
-                 L.has("reference_normal") && a.contains("closest_spacing"),
+                 L.has("reference_normal") && a.contains("closest_spacing") &&
+                 cp.has("chordae") && cp.body("chordae").has("rest_length") &&
+                 cp.body("chordae").count == chords_.size(),
              what << ": checkpoint of a remodelled valve lacks its reference shape");
+  for (size_t c = 0; c < chords_.size(); ++c)
+    chords_[c].rest_length = cp.body("chordae").at("rest_length").real[c];
+  if (opt_.chordae_contact) build_obstacles();
   for (size_t i = 0; i < body_.size(); ++i) {
     body_.volume[i] = L.at("volume").real[i];
     body_.area0[i] = L.at("face_area").real[i];

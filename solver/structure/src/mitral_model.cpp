@@ -227,9 +227,11 @@ void MitralModel::build_insertions() {
   }
 }
 
-// Chronic remodelling of the leaflet tissue (secondary MR preload): the current shape becomes
-// the stress-free reference. Mass is kept (V <- J V); the loaded face area and normal follow
-// Nanson's formula (area n = J F^-T N area0); the chordae keep their rest lengths (tethering).
+// Chronic remodelling (secondary MR preload): the current shape becomes the valve's stress-free
+// reference, as a segmentation of the diseased valve would be. Mass is kept (V <- J V); the
+// loaded face area and normal follow Nanson's formula (area n = J F^-T N area0); each chord's
+// rest length becomes its current length (the segmented-phase rule, with the same slack).
+// Leaflets alone would creep under the chords' point loads into spikes at the insertions.
 void MitralModel::remodel() {
   update_deformation(body_, model_.material);
   for (size_t i = 0; i < body_.size(); ++i) {
@@ -246,6 +248,10 @@ void MitralModel::remodel() {
   }
   build_reference(body_, model_.kernel);
   closest_ = std::min(closest_, closest_spacing(body_.X, model_.kernel.h));
+  const std::vector<Vec3> tips = papillary_tips(t_);
+  for (Chord& ch : chords_)
+    ch.rest_length = (body_.x[ch.anchor] - (tips[ch.papillary] + ch.tip_offset)).norm();
+  if (opt_.chordae_contact) build_obstacles();
   build_insertions();
   state_.contact_cache = ContactCache{};  // the contact exclusion follows the new reference
   update_deformation(body_, model_.material);  // F = I, P = 0 in the new reference
@@ -298,6 +304,9 @@ void MitralModel::prescribe_annulus(SolidBody& b, double t) const {
 }
 
 void MitralModel::build_obstacles() {
+  obstacle_chord_.clear();
+  obstacle_anchor_.clear();
+  obstacle_s_.clear();
   // points every spacing along each chord, their place s (0 tip, 1 anchor) kept fixed
   for (size_t c = 0; c < chords_.size(); ++c) {
     if (chords_[c].stiffness <= 0.0) continue;  // a ruptured chord is gone

@@ -51,9 +51,9 @@ std::shared_ptr<Schema> schema() {
       .number("preload_damping", "Hz", 200.0, 0.0, 1e5,
               "secondary MR: mass-proportional damping during the preload (dynamic relaxation)")
       .number("remodel_interval", "s", 0.0, 0.0, 1.0,
-              "secondary MR: > 0 resets the leaflets' stress-free shape to their current one this "
-              "often during the preload (chronic tissue remodelling; chordae keep their lengths); "
-              "0: the leaflets are stretched elastically")
+              "secondary MR: > 0 makes the valve's current shape its stress-free one (leaflets and "
+              "chord rest lengths) this often during the preload and at the cycle start (chronic "
+              "remodelling); 0: the leaflets are stretched elastically")
       .number("cycle_period", "s", 0.8, 0.2, 3.0, "cardiac cycle length")
       .number("cycles", "1", 1.0, 0.001, 10.0, "cycles to simulate")
       .number("duration", "s", 0.0, 0.0, 30.0, "simulated time; > 0 overrides cycles")

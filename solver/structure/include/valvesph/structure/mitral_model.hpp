@@ -38,8 +38,8 @@ struct MitralOptions {
   double pathology_ramp = 0.15;      // s over which annulus/tips move to the diseased state
   double pathology_settle = 0.05;    // s the diseased geometry settles before the cycle starts
   double preload_damping = 200.0;    // 1/s, mass-proportional, during the preload only
-  double remodel_interval = 0.0;     // s; > 0: the preload resets the leaflets' stress-free
-                                     // shape to their current one this often (0: elastic)
+  double remodel_interval = 0.0;     // s; > 0: the preload makes the current shape (leaflets,
+                                     // chord lengths) stress-free this often (0: elastic)
   double pressure_ramp = 0.02;       // s over which the pressure is ramped from zero
   double start_time = 0.0;           // time in the cycle of the segmented phase (s)
   Waveform pressure = default_transvalvular_pressure(0.8);
@@ -59,7 +59,7 @@ class MitralModel {
   /// reaches its diseased geometry in a preload of preload() seconds before it, unloaded.
   double cycle_start() const { return t0_; }
   double preload() const { return preload_; }
-  /// Times the leaflets' reference shape was reset to their current one (remodel_interval).
+  /// Times the valve's stress-free shape was reset to its current one (remodel_interval).
   int remodels() const { return remodels_; }
   double dt_limit() const;
   const SolidBody& leaflets() const { return body_; }
