@@ -233,7 +233,9 @@ void FluidModel::interact(System& s) {
     // Fluid particles see everything; boundary particles see the fluid only.
     const BodyMask mask = fluid_i ? all : fm;
     const long b0 = static_cast<long>(br.begin), b1 = static_cast<long>(br.end);
-#pragma omp parallel for schedule(static) reduction(+ : pairs) reduction(max : vmax2, amax2) \
+    // Dynamic chunks (threads on shared cores take what they can): each particle's sums are its
+    // own and the reductions (count, maxima) are exact, so results do not depend on the split.
+#pragma omp parallel for schedule(dynamic, 512) reduction(+ : pairs) reduction(max : vmax2, amax2) \
     if (b1 - b0 >= 256)
     for (long ii = b0; ii < b1; ++ii) {
       const size_t i = static_cast<size_t>(ii);
