@@ -113,8 +113,9 @@ void Progress::draw(double done, const std::string& extra, bool final) {
     os << "[" << std::string(filled, '#') << std::string(width - filled, '.') << "] ";
   }
   os << std::fixed << std::setprecision(1) << 100.0 * frac << "% " << std::setprecision(3) << done
-     << "/" << total_ << (unit_.empty() ? "" : " " + unit_) << "  " << std::setprecision(3)
-     << rate << (unit_.empty() ? "" : " " + unit_) << "/s  elapsed " << duration(elapsed)
+     << "/" << total_ << (unit_.empty() ? "" : " " + unit_) << "  " << std::defaultfloat
+     << std::setprecision(3) << rate  // 3 significant digits: a slow run's 0.000312 s/s
+     << (unit_.empty() ? "" : " " + unit_) << "/s  elapsed " << duration(elapsed)
      << "  ETA " << (final ? "0s" : duration(eta));
   if (!extra.empty()) os << "  " << extra;
   if (tty_) {
