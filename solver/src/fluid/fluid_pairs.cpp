@@ -85,9 +85,10 @@ bool has_avx2() {
 }
 #endif
 
-// The pair terms of fluid_model.cpp (each formula as written there, per pair in the same
-// operation order): continuity (aortic FSI paper eq. 5), pressure (eq. 7), Monaghan 1992
-// artificial viscosity, Lo & Shao 2002 laminar viscosity, SPS stress, density diffusion.
+// The fluid's pair terms, each per pair in the operation order of the scalar loop they replace:
+// continuity (aortic FSI paper eq. 5), pressure (eq. 7), Monaghan 1992 artificial viscosity,
+// Lo & Shao 2002 laminar viscosity, SPS stress (Dalrymple & Rogers 2006), density diffusion
+// (Fourtakas et al. 2019; Molteni & Colagrossi 2009 with dh = 0).
 template <class T, class Fetch, bool kArt, bool kLam, int kDiff, bool kSps>
 [[gnu::always_inline]] inline PairSums<T> sums(const PairTerms<T>& c, const PairParticle<T>& pi,
                                                const PairBatch<T>& b) {
@@ -143,8 +144,7 @@ template <class T, class Fetch, bool kArt, bool kLam, int kDiff, bool kSps>
           const T e = -(c.ge[0] * dx + c.ge[1] * dy + c.ge[2] * dz);  // g . x_ji
           dh = c.h1 * e + c.h2 * e * e;
         }
-        // Fluid neighbours only (q[kFluid] is 1 or 0); Molteni's pair is Fourtakas's with dh =
-        // 0.
+        // Fluid neighbours only (q[kFluid] is 1 or 0); Molteni: dh = 0.
         dd[l] +=
             q[kFluid][l] * DensityDiffusionFourtakas2019::pair<T>(c.k2dhc0, rhoi, rhoj, dh, F, Vj);
       }
