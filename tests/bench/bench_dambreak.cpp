@@ -146,7 +146,9 @@ TEST(Bench, DualSphysicsDamBreak) {
     p.terms.alpha = 0.1;
     p.terms.delta = 0.1;
     p.terms.density_diffusion = "fourtakas2019";
-    p.single_precision = true;
+    // VALVESPH_BENCH_PRECISION=double: pair arithmetic in double (valvesph-solve's default).
+    const char* prec = std::getenv("VALVESPH_BENCH_PRECISION");
+    p.single_precision = !(prec && std::string(prec) == "double");
     auto* fm = static_cast<fluid::FluidModel*>(&s.add(std::make_unique<fluid::FluidModel>(p)));
     TimeIntegrator integ(control);
     integ.setup(s);
