@@ -1,10 +1,10 @@
 // The fluid model's vectorised pair loop against a direct double-precision sum of every term
 // over for_each_neighbour (continuity, pressure, Monaghan artificial viscosity, Lo & Shao laminar
-// viscosity with the Laplacian normalisation, SPS stress, Fourtakas / Molteni diffusion, fixed
-// walls' continuity), on a jittered block of fluid over a wall with random velocities and
-// densities. Tolerances: 1e-10 of the largest value in double (only the summation order
-// differs), 1e-4 in float (pair arithmetic in float, single-precision epsilon 6e-8 times
-// ~170 pairs of both signs).
+// viscosity with the walls' no-slip velocity and the Laplacian normalisation, SPS stress, Fourtakas
+// / Molteni diffusion, fixed walls' continuity), on a jittered block of fluid over a wall with
+// random velocities and densities. Tolerances: 1e-10 of the largest value in double (only the
+// summation order differs), 1e-4 in float (pair arithmetic in float, single-precision epsilon 6e-8
+// times ~170 pairs of both signs).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,12 +66,24 @@ Direct direct(const System& s, const fluid::FluidParams& p) {
   const ParticleStore& st = s.store;
   const size_t n = st.size();
   const double *x = st.real("position"), *v = st.real("velocity"), *rho = st.real("density"),
-               *pr = st.real("pressure"), *m = st.real("mass"), *w = st.real("viscous_velocity"),
-               *tau = st.real("sps_tau");
+               *pr = st.real("pressure"), *m = st.real("mass"), *tau = st.real("sps_tau");
   const int32_t* body = st.ints(ParticleStore::kBodyField);
   const double h = s.kernel.h, eta2 = 0.01 * h * h, nu4 = 4.0 * p.viscosity / p.eos.rho0;
   const double B = p.eos.B(), gam = p.eos.gamma, k2dhc0 = 2.0 * p.terms.delta * h * p.eos.c0;
   Direct out{std::vector<double>(3 * n, 0.0), std::vector<double>(n, 0.0)};
+  // Walls' no-slip velocity (Adami et al. 2012): 2 u_w - sum_f u_f W / sum_f W.
+  std::vector<double> w(3 * n, 0.0);
+  for (size_t i = 0; i < n; ++i) {
+    if (body[i] == 0) continue;
+    double sw = 0, su[3] = {0, 0, 0};
+    s.grid.for_each_neighbour(x + 3 * i, x, body_bit(0), i,
+                              [&](size_t j, double, double, double, double r2) {
+                                const double wk = s.kernel.w(std::sqrt(r2));
+                                sw += wk;
+                                for (int c = 0; c < 3; ++c) su[c] += wk * v[3 * j + c];
+                              });
+    for (int c = 0; c < 3; ++c) w[3 * i + c] = 2.0 * v[3 * i + c] - (sw > 0 ? su[c] / sw : 0.0);
+  }
   for (size_t i = 0; i < n; ++i) {
     const bool fi = body[i] == 0;
     double a[3] = {0, 0, 0}, l[3] = {0, 0, 0}, dr = 0, dd = 0, tr = 0;

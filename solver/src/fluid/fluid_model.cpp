@@ -76,11 +76,39 @@ void FluidModel::update_pressure(System& s) {
   }
 }
 
+namespace {
+
+template <class T>
+std::vector<T>& pack_buffer() {
+  static thread_local std::vector<T> buf;
+  return buf;
+}
+
+// Fills this thread's batch with the neighbours of i: exactly those of
+// CellGrid::for_each_neighbour, in its order.
+template <class T>
+PairBatch<T>& gather_pairs(const CellGrid& g, const SoaPositions& xs, BodyMask mask, size_t i) {
+  static thread_local PairBatch<T> b;
+  const double r2max = g.radius() * g.radius();
+  const double xi[3] = {xs.x[i], xs.y[i], xs.z[i]};
+  b.n = 0;
+  g.for_each_run(xi, mask, [&](uint32_t j0, uint32_t j1, double px, double py, double pz) {
+    b.reserve(j1 - j0);
+    const double p[3] = {px, py, pz};
+    const size_t o = b.n;
+    b.n += select_within(xs, j0, j1, p, r2max, static_cast<uint32_t>(i), b.j.data() + o,
+                         b.dx.data() + o, b.dy.data() + o, b.dz.data() + o, b.r2.data() + o);
+  });
+  b.pad(static_cast<uint32_t>(i), static_cast<T>(4.0 * r2max));  // q = 4: F = 0 exactly
+  return b;
+}
+
+}  // namespace
+
 // No-slip ghost velocity (Adami, Hu & Adams 2012, J. Comput. Phys. 231, eq. 23):
 // u_w^visc = 2 u_w - sum_f u_f W_wf / sum_f W_wf; fluid particles keep their own velocity.
 void FluidModel::update_wall_velocity(System& s) {
   ParticleStore& st = s.store;
-  const double* x = st.real("position");
   const double* v = st.real("velocity");
   double* vv = st.real("viscous_velocity");
   const bool adami = p_.wall_no_slip == "adami2012";
@@ -94,8 +122,7 @@ void FluidModel::update_wall_velocity(System& s) {
           double u[3] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
           if (wall && adami) {
             double sw = 0, su[3] = {0, 0, 0};
-            NeighbourList<double>& nl = thread_neighbour_list<double>();
-            gather_neighbours(s.grid, x, fluid_mask_, i, nl);
+            const PairBatch<double>& nl = gather_pairs<double>(s.grid, soa_, fluid_mask_, i);
             for (size_t k = 0; k < nl.n; ++k) {
               const double w = s.kernel.w(std::sqrt(nl.r2[k]));
               sw += w;
@@ -129,39 +156,9 @@ void FluidModel::update_sps(System& s) {
   }
 }
 
-namespace {
-
-template <class T>
-std::vector<T>& pack_buffer() {
-  static thread_local std::vector<T> buf;
-  return buf;
-}
-
-// Fills this thread's batch with the neighbours of i: exactly those of
-// CellGrid::for_each_neighbour, in its order.
-template <class T>
-PairBatch<T>& gather_pairs(const CellGrid& g, const SoaPositions& xs, BodyMask mask, size_t i) {
-  static thread_local PairBatch<T> b;
-  const double r2max = g.radius() * g.radius();
-  const double xi[3] = {xs.x[i], xs.y[i], xs.z[i]};
-  b.n = 0;
-  g.for_each_run(xi, mask, [&](uint32_t j0, uint32_t j1, double px, double py, double pz) {
-    b.reserve(j1 - j0);
-    const double p[3] = {px, py, pz};
-    const size_t o = b.n;
-    b.n += select_within(xs, j0, j1, p, r2max, static_cast<uint32_t>(i), b.j.data() + o,
-                         b.dx.data() + o, b.dy.data() + o, b.dz.data() + o, b.r2.data() + o);
-  });
-  b.pad(static_cast<uint32_t>(i), static_cast<T>(4.0 * r2max));  // q = 4: F = 0 exactly
-  return b;
-}
-
-}  // namespace
-
 template <class T>
 void FluidModel::interact(System& s) {
   ParticleStore& st = s.store;
-  const double* x = st.real("position");
   const double* v = st.real("velocity");
   const double* vvis = st.real("viscous_velocity");
   double* lnorm = st.real("laplacian_norm");
@@ -221,7 +218,6 @@ void FluidModel::interact(System& s) {
     r[kFluid] = fl ? T(1) : T(0);
     r[kPack - 1] = T(0);
   });
-  soa_.assign(x, n);
   for (size_t b = 0; b < st.bodies().size(); ++b) {
     const BodyMask bit = body_bit(static_cast<int>(b));
     if (!(all & bit)) continue;
@@ -284,6 +280,7 @@ void FluidModel::interact(System& s) {
 }
 
 void FluidModel::compute(System& s) {
+  soa_.assign(s.store.real("position"), s.store.size());
   if (mdbc_mask_) mdbc_stats_ = mdbc_wall_density(s, fluid_mask_, mdbc_mask_, p_.eos.rho0);
   update_pressure(s);
   if (p_.terms.laminar || p_.terms.sps) update_wall_velocity(s);
