@@ -60,7 +60,10 @@ void search_candidates(const SolidBody& body, const ContactSettings& s, const Co
   c.body.clear();
   c.obstacle.clear();
   if (s.between_bodies || s.self_contact) {
-    std::vector<std::vector<std::pair<int32_t, int32_t>>> per(n);
+    // one list per particle, kept between searches instead of 25 k lists allocated per search
+    auto& per = c.scratch.per_particle;
+    per.resize(n);
+    for (auto& p : per) p.clear();
 #pragma omp parallel for schedule(dynamic, 256)
     for (long i = 0; i < long(n); ++i) {
       grid.for_each_within(body.x[i], radius, [&](int32_t k) {

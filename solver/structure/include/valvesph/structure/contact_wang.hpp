@@ -54,6 +54,7 @@ struct ContactCache {
     std::vector<InRange> pairs;  // within the contact distance this step, sorted by (i, k)
     std::vector<int32_t> count, ocount, touched;
     std::vector<Vec3> dv, odv;
+    std::vector<std::vector<std::pair<int32_t, int32_t>>> per_particle;  // search candidates
   } scratch;
 };
 
