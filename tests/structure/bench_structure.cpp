@@ -2,8 +2,10 @@
 // clock and per CPU-second, which tells a loaded machine from a slow code), the share of the
 // step each phase takes, and the wall time one 0.8 s cycle of patient 008's valve would take.
 // The synthetic valve always runs; VALVESPH_BENCH_PARTICLES=<particles.h5> (e.g. patient 008's
-// particle stage output) measures that valve too, in its segmented phase. Run on demand (label
-// bench); prints figures, asserts nothing about speed.
+// particle stage output) measures that valve too, in its segmented phase; with it,
+// VALVESPH_BENCH_SYNTHETIC=0 skips the synthetic valve and VALVESPH_BENCH_STEPS=<n> sets that
+// valve's step count (default 60). Run on demand (label bench); prints figures, asserts nothing
+// about speed.
 #include <gtest/gtest.h>
 #include <omp.h>
 #include <time.h>
@@ -169,19 +171,27 @@ TEST(BenchStructure, ParticleStepsPerSecond) {
       "bench structure: OMP_WAIT_POLICY=%s (on cores shared with other jobs, passive keeps a "
       "waiting thread from spinning while the other one is preempted)\n",
       wait ? wait : "(unset: spin, then sleep)");
-  // the synthetic valve's estimate of patient 008 rests on the same per-particle cost
-  bench_valve("synthetic valve", structure::testing::make_synthetic_valve({}), "open",
-              {{"start_fraction", 0.3}}, 200);
-  bench_valve("synthetic valve, contact off", structure::testing::make_synthetic_valve({}), "open",
-              {{"start_fraction", 0.3},
-               {"leaflet_contact", false},
-               {"self_contact", false},
-               {"chordae_contact", false}},
-              200);
   const char* path = std::getenv("VALVESPH_BENCH_PARTICLES");
+  const char* synthetic = std::getenv("VALVESPH_BENCH_SYNTHETIC");
+  const bool file_only = path && *path && synthetic && std::string(synthetic) == "0";
+  // the synthetic valve's estimate of patient 008 rests on the same per-particle cost
+  if (!file_only) {
+    bench_valve("synthetic valve", structure::testing::make_synthetic_valve({}), "open",
+                {{"start_fraction", 0.3}}, 200);
+    bench_valve("synthetic valve, contact off", structure::testing::make_synthetic_valve({}),
+                "open",
+                {{"start_fraction", 0.3},
+                 {"leaflet_contact", false},
+                 {"self_contact", false},
+                 {"chordae_contact", false}},
+                200);
+  }
   if (path && *path) {
+    const char* steps = std::getenv("VALVESPH_BENCH_STEPS");
+    const int n = steps && *steps ? std::atoi(steps) : 60;
+    ASSERT_GT(n, 0) << "VALVESPH_BENCH_STEPS must be a positive integer, got " << steps;
     const ParticleSet set = read_particles_file(path);
-    bench_valve(path, set, set.attributes.value("phase", std::string("open")), json::object(), 60,
+    bench_valve(path, set, set.attributes.value("phase", std::string("open")), json::object(), n,
                 true);
   } else {
     std::printf(

@@ -2,7 +2,9 @@
 // normals, pressure load, chord springs, one contact collision.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "structure_fixtures.hpp"
 #include "valvesph/core/check.hpp"
@@ -10,6 +12,7 @@
 #include "valvesph/structure/chordae_springs.hpp"
 #include "valvesph/structure/contact_wang.hpp"
 #include "valvesph/structure/hourglass_ganzenmueller.hpp"
+#include "valvesph/structure/pair_simd.hpp"
 #include "valvesph/structure/pressure_load.hpp"
 #include "valvesph/structure/surface_normals.hpp"
 #include "valvesph/structure/tlsph_deformation.hpp"
@@ -117,6 +120,63 @@ TEST(TLSPH, ArtificialViscosityOpposesCompressionOnly) {
   for (size_t i = 0; i < b.size(); ++i) b.v[i] = -b.v[i];  // expanding: no viscosity
   add_artificial_viscosity(b, av);
   for (size_t i = 0; i < b.size(); ++i) EXPECT_EQ(b.force[i].norm(), 0.0);
+}
+
+// The per-step loops (SIMD registers, corrections factored out of the pair sums) against the
+// textbook per-pair form of eq. (2) with the stored corrected gradients g_ij, g_ji, on a
+// non-uniform deformation and velocity, with and without periodic images: equal to round-off
+// (1e-12 of the largest force: the two differ only in the order of the floating-point sums).
+void expect_internal_forces_match_pair_form(bool periodic) {
+  SolidBody b;
+  add_box(b, Vec3::Zero(), 6, 5, 4, kDp, 1100.0);
+  const WendlandC2 k(1.3 * kDp);
+  if (periodic)
+    build_reference(b, k, {Vec3(0, 0, 4 * kDp), Vec3(0, 0, -4 * kDp)});
+  else
+    build_reference(b, k);
+  ASSERT_EQ(b.shifted, periodic);
+  for (size_t i = 0; i < b.size(); ++i) {
+    const Vec3& X = b.X[i];
+    b.x[i] = X + 0.1 * kDp * Vec3(std::sin(0.9 * X.y() / kDp), std::cos(1.3 * X.x() / kDp), 0.0);
+    b.v[i] = Vec3(std::cos(2.1 * X.z() / kDp), -std::sin(0.5 * X.x() / kDp), X.y() / kDp);
+  }
+  const NeoHookean m;
+  const ArtificialViscosity av{1.0, 0.5, k.h, m.sound_speed(), m.density};
+  update_deformation(b, m);
+  add_internal_forces(b, av);
+  double scale = 0.0;
+  std::vector<Vec3> expected(b.size(), Vec3::Zero());
+  for (size_t i = 0; i < b.size(); ++i) {
+    for (int32_t q = b.offset[i]; q < b.offset[i + 1]; ++q) {
+      const RefPair& p = b.pairs[q];
+      const Vec3 xij = b.x[p.j] + p.shift - b.x[i], vij = b.v[p.j] - b.v[i];
+      const double mu = k.h * std::min(vij.dot(xij), 0.0) / (xij.squaredNorm() + 0.01 * k.h * k.h);
+      const double Pi = av.rho0 * (-av.alpha * av.c * mu + av.beta * mu * mu);
+      expected[i] += b.volume[i] * b.volume[p.j] *
+                     (b.P[i] * p.g_ij - b.P[p.j] * p.g_ji -
+                      Pi * (b.cofactor[i] * p.g_ij - b.cofactor[p.j] * p.g_ji));
+    }
+    scale = std::max(scale, expected[i].norm());
+  }
+  ASSERT_GT(scale, 0.0);
+  for (size_t i = 0; i < b.size(); ++i)
+    EXPECT_LT((b.force[i] - expected[i]).norm(), 1e-12 * scale) << i;
+}
+
+TEST(TLSPH, InternalForcesEqualThePerPairCorrectedGradientForm) {
+  expect_internal_forces_match_pair_form(false);
+}
+
+TEST(TLSPH, InternalForcesEqualThePerPairFormWithPeriodicImages) {
+  expect_internal_forces_match_pair_form(true);
+}
+
+TEST(TLSPH, PaddedColumnsHoldTheMatrixExactly) {
+  Mat3 A = sample_A();
+  A(2, 1) = -1.0 / 3.0;
+  const simd::Columns3 c = simd::columns(A);
+  EXPECT_EQ(simd::matrix(c), A);
+  for (int col = 0; col < 3; ++col) EXPECT_EQ(c.c[col][3], 0.0);
 }
 
 TEST(TLSPH, SurfaceNormalsAndPressureLoad) {

@@ -23,8 +23,8 @@ void SolidBody::resize_derived() {
   F.assign(n, Mat3::Identity());
   P.assign(n, Mat3::Zero());
   cofactor.assign(n, Mat3::Identity());
-  PB.assign(n, Mat3::Zero());
-  CB.assign(n, Mat3::Zero());
+  PB.assign(n, simd::Columns3{});
+  CB.assign(n, simd::Columns3{});
 }
 
 Vec3 SolidBody::momentum() const {

@@ -2,6 +2,7 @@
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/solver/parallel.hpp"
+#include "valvesph/structure/pair_simd.hpp"
 
 namespace vsph::structure {
 namespace {
@@ -13,19 +14,20 @@ void deformation(SolidBody& body, const NeoHookean& material, long& bad) {
       [&](size_t i) {
         // Mitral SPH paper eq. (3): F_i = sum_j V_j x_ij (x) B_i^-1 grad W_ij, with the
         // correction B_i^-1 taken out of the sum: F_i = (sum_j x_ij (x) a_ij) B_i^-1
-        // G in plain scalars (column-major like Mat3): Eigen's 3x3 accumulator spilled to the
-        // stack and stalled on store forwarding, two thirds of this loop's time
-        double g[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-        const double* xi = body.x[i].data();
+        // G's three columns in SIMD registers (pair_simd.hpp), one multiply and add per lane
+        // and pair as in scalar code: g_c += x_ij a_k[c]
+        using simd::V4;
+        V4 g0{}, g1{}, g2{};
+        const V4 xi = simd::load3(body.x[i].data());
         for (int32_t k = body.offset[i]; k < body.offset[i + 1]; ++k) {
           const double* a = &body.pair_a[3 * size_t(k)];
-          const double* xj = body.x[body.pair_j[k]].data();
-          double d[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-          if constexpr (Shifted)
-            for (int r = 0; r < 3; ++r) d[r] += body.pairs[k].shift[r];
-          for (int c = 0; c < 3; ++c)
-            for (int r = 0; r < 3; ++r) g[3 * c + r] += d[r] * a[c];
+          V4 d = simd::load3(body.x[body.pair_j[k]].data()) - xi;
+          if constexpr (Shifted) d += simd::load3(body.pairs[k].shift.data());
+          g0 += d * simd::splat(a[0]);
+          g1 += d * simd::splat(a[1]);
+          g2 += d * simd::splat(a[2]);
         }
+        const double g[9] = {g0[0], g0[1], g0[2], g1[0], g1[1], g1[2], g2[0], g2[1], g2[2]};
         const Mat3 G = Eigen::Map<const Mat3>(g);
         const Mat3 F = G * body.BinvT[i].transpose();
         const double J = F.determinant();
@@ -39,8 +41,8 @@ void deformation(SolidBody& body, const NeoHookean& material, long& bad) {
         body.cofactor[i] = J * FinvT;
         body.P[i] = material.first_piola(F, J, FinvT);
         // the per-particle halves of the pair terms (tlsph_stress_force.cpp)
-        body.PB[i] = body.P[i] * body.BinvT[i];
-        body.CB[i] = body.cofactor[i] * body.BinvT[i];
+        body.PB[i] = simd::columns(body.P[i] * body.BinvT[i]);
+        body.CB[i] = simd::columns(body.cofactor[i] * body.BinvT[i]);
       },
       solver::kParallelMinNeighbourLoop);
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "valvesph/solver/parallel.hpp"
+#include "valvesph/structure/pair_simd.hpp"
 
 namespace vsph::structure {
 namespace {
@@ -24,6 +25,7 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
       0, b.size(),
       [&](size_t i) {
         const int32_t k0 = b.offset[i], k1 = b.offset[i + 1];
+        using simd::V4;
         // Pi_ij of every pair first, in two loops: a gather of v_ij . x_ij and |x_ij|^2, then a
         // branch-free, vectorisable pass over contiguous arrays (a branch on approaching pairs
         // mispredicted about half the time; the constants are local copies, not reloaded
@@ -35,15 +37,14 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
           R2.resize(n);
           double* __restrict vd = Pi.data();
           double* __restrict r2 = R2.data();
-          const double *xi = b.x[i].data(), *vi = b.v[i].data();
+          const V4 xi = simd::load3(b.x[i].data()), vi = simd::load3(b.v[i].data());
           for (int32_t k = k0; k < k1; ++k) {
             const int32_t j = b.pair_j[k];
-            const double *xj = b.x[j].data(), *vj = b.v[j].data();
-            double d[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-            if constexpr (Shifted)
-              for (int r = 0; r < 3; ++r) d[r] += b.pairs[k].shift[r];
-            vd[k - k0] = (vj[0] - vi[0]) * d[0] + (vj[1] - vi[1]) * d[1] + (vj[2] - vi[2]) * d[2];
-            r2[k - k0] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+            V4 d = simd::load3(b.x[j].data()) - xi;
+            if constexpr (Shifted) d += simd::load3(b.pairs[k].shift.data());
+            const V4 t = (simd::load3(b.v[j].data()) - vi) * d, s = d * d;
+            vd[k - k0] = t[0] + t[1] + t[2];
+            r2[k - k0] = s[0] + s[1] + s[2];
           }
           const double hl = h, el = eps, ll = lin, bl = beta, rl = rho0;
           for (size_t q = 0; q < n; ++q) {
@@ -53,32 +54,31 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
             vd[q] = rl * (ll * mu + bl * mu * mu);
           }
         }
-        // plain scalar accumulators: Eigen's 3x3 products spilled them to the stack
-        double fs[3] = {0, 0, 0}, fv[3] = {0, 0, 0}, u[3] = {0, 0, 0};
+        // accumulators in SIMD registers (pair_simd.hpp), each lane the scalar arithmetic;
+        // m[c]: column c of the neighbour's 3x3, the fourth lane ignored
+        V4 fs{}, fv{}, u{};
         const double* pi = Pi.data();
         for (int32_t k = k0; k < k1; ++k) {
           const int32_t j = b.pair_j[k];
           const double* a = &b.pair_a[3 * size_t(k)];
+          const V4 a0 = simd::splat(a[0]), a1 = simd::splat(a[1]), a2 = simd::splat(a[2]);
           // Mitral SPH paper eq. (2): rho0 a_i = sum_j V_j (P_i g_ij - P_j g_ji) (stress part)
           if constexpr (Stress) {
-            const double* m = b.PB[j].data();
-            for (int r = 0; r < 3; ++r) fs[r] += m[r] * a[0] + m[3 + r] * a[1] + m[6 + r] * a[2];
+            const V4* m = b.PB[j].c;
+            fs += m[0] * a0 + m[1] * a1 + m[2] * a2;
           }
           // the viscosity pushed forward with J F^-T: Pi_ij (CB_i + CB_j) grad_i W_ij
           if constexpr (Visc) {
-            const double pk = pi[k - k0];
-            const double p[3] = {pk * a[0], pk * a[1], pk * a[2]};
-            const double* m = b.CB[j].data();
-            for (int r = 0; r < 3; ++r) {
-              u[r] += p[r];
-              fv[r] += m[r] * p[0] + m[3 + r] * p[1] + m[6 + r] * p[2];
-            }
+            const V4 pk = simd::splat(pi[k - k0]);
+            const V4* m = b.CB[j].c;
+            u += pk * simd::load3(a);
+            fv += m[0] * (pk * a0) + m[1] * (pk * a1) + m[2] * (pk * a2);
           }
         }
         const Vec3 Fs(fs[0], fs[1], fs[2]), Fv(fv[0], fv[1], fv[2]), U(u[0], u[1], u[2]);
         Vec3 f = Vec3::Zero();
-        if constexpr (Stress) f = b.PB[i] * b.grad_sum[i] + Fs;
-        if constexpr (Visc) f -= b.CB[i] * U + Fv;
+        if constexpr (Stress) f = simd::matrix(b.PB[i]) * b.grad_sum[i] + Fs;
+        if constexpr (Visc) f -= simd::matrix(b.CB[i]) * U + Fv;
         b.force[i] += b.volume[i] * f;
       },
       solver::kParallelMinNeighbourLoop);

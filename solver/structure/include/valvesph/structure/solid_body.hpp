@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "valvesph/structure/neo_hookean.hpp"
+#include "valvesph/structure/pair_simd.hpp"
 
 namespace vsph::structure {
 
@@ -46,10 +47,11 @@ struct SolidBody {
   std::vector<double> pair_a;
   std::vector<Mat3> BinvT;     // B_i^-T, the gradient correction (tlsph_reference.hpp)
   std::vector<Vec3> grad_sum;  // sum_j a_k over the pairs of i
-  // Per-step products of the per-particle matrices with B_i^-T (update_deformation).
-  std::vector<Mat3> PB;  // P_i B_i^-T
-  std::vector<Mat3> CB;  // J_i F_i^-T B_i^-T
-  bool shifted = false;  // some pair has a periodic lattice shift
+  // Per-step products of the per-particle matrices with B_i^-T (update_deformation), stored
+  // as padded columns for the pair loops (pair_simd.hpp).
+  std::vector<simd::Columns3> PB;  // P_i B_i^-T
+  std::vector<simd::Columns3> CB;  // J_i F_i^-T B_i^-T
+  bool shifted = false;            // some pair has a periodic lattice shift
 
   size_t size() const { return X.size(); }
   /// Appends a particle at rest in its reference position.
