@@ -103,7 +103,7 @@ void Progress::finish(const std::string& extra) {
 void Progress::draw(double done, const std::string& extra, bool final) {
   double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   double frac = total_ > 0 ? std::min(1.0, std::max(0.0, done / total_)) : 1.0;
-  double rate = elapsed > 0 ? done / elapsed : 0.0;
+  double rate = elapsed > 0 ? (done - origin_) / elapsed : 0.0;
   double eta = rate > 0 ? (total_ - done) / rate : -1.0;
   std::ostringstream os;
   os << label_ << " ";

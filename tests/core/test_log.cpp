@@ -30,3 +30,15 @@ TEST(Log, ProgressPrintsPlainLinesWhenNotATerminal) {
   EXPECT_NE(err.find("dt 1e-5 s"), std::string::npos);
   EXPECT_EQ(err.find('\r'), std::string::npos);
 }
+
+TEST(Log, ProgressAfterAResumeCountsOnlyThisRunsRate) {
+  testing::internal::CaptureStderr();
+  {
+    Progress p("solver", 0.8, "s", 0.0);
+    p.resume_at(0.7);
+    p.update(0.7, "");  // no progress yet in this run: no rate, so no ETA either
+  }
+  std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find(" 0 s/s"), std::string::npos) << err;
+  EXPECT_NE(err.find("ETA --"), std::string::npos) << err;
+}

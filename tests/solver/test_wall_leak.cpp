@@ -1,4 +1,5 @@
-// Wall-leak check (fluid/wall_leak.hpp): a lattice box and a periodic annular pipe (walls
+// Wall-leak check (fluid/wall_leak.hpp) and the wall collision that prevents leaks
+// (fluid/wall_collision.hpp): a lattice box and a periodic annular pipe (walls
 // concave and convex towards the fluid, normals perturbed) with wall normals and layers as the
 // particles stage writes them; inside particles never fire, particles past the wall and
 // escapees are found and named; the model stops the run or only counts; a free-surface tank
@@ -20,6 +21,7 @@
 #include "valvesph/core/particles.hpp"
 #include "valvesph/core/results.hpp"
 #include "valvesph/solver/fluid/fluid_model.hpp"
+#include "valvesph/solver/fluid/wall_collision.hpp"
 #include "valvesph/solver/fluid/wall_leak.hpp"
 #include "valvesph/solver/integrator.hpp"
 
@@ -299,6 +301,95 @@ TEST(WallLeakCheck, WarnModeCountsAndKeepsRunning) {
   EXPECT_DOUBLE_EQ(other.totals().max_distance, sim.check->totals().max_distance);
 }
 
+namespace {
+
+void set_vec(System& s, const char* field, size_t i, std::array<double, 3> u) {
+  std::copy(u.begin(), u.end(), s.store.real(field) + 3 * i);
+}
+
+std::array<double, 3> get_vec(const System& s, const char* field, size_t i) {
+  const double* p = s.store.real(field) + 3 * i;
+  return {p[0], p[1], p[2]};
+}
+
+}  // namespace
+
+// Particle 9 pushed 0.9 dp through the z = 0 face, moving into the wall: back on the surface,
+// its normal velocity into the wall gone (also Verlet's v^{n-1}), the tangential one kept;
+// nothing else moves.
+TEST(WallCollision, PutsAParticlePastTheSurfaceBackWithoutItsVelocityIntoTheWall) {
+  Points f, w;
+  box(f, w);
+  Sim sim(make_set(f, w, true));
+  sim.move(9, 1.5 * kDp, 1.5 * kDp, -0.9 * kDp);
+  const size_t i = sim.index_of(9);
+  set_vec(sim.s, "velocity", i, {0.3, 0.0, -1.0});
+  set_vec(sim.s, "velocity_n", i, {-0.2, 0.1, -0.5});
+  const std::vector<double> before(sim.s.store.real("position"),
+                                   sim.s.store.real("position") + 3 * sim.s.store.size());
+  fluid::WallCollision wc({}, body_bit(sim.s.body("fluid")));
+  wc.setup(sim.s);
+  ASSERT_TRUE(wc.active());
+  EXPECT_EQ(wc.collide(sim.s), 1);
+  const auto x = get_vec(sim.s, "position", i);
+  EXPECT_DOUBLE_EQ(x[0], 1.5 * kDp);
+  EXPECT_DOUBLE_EQ(x[1], 1.5 * kDp);
+  EXPECT_NEAR(x[2], 0.0, 1e-15);
+  const auto v = get_vec(sim.s, "velocity", i), vp = get_vec(sim.s, "velocity_n", i);
+  EXPECT_DOUBLE_EQ(v[0], 0.3);
+  EXPECT_DOUBLE_EQ(v[2], 0.0);
+  EXPECT_DOUBLE_EQ(vp[0], -0.2);
+  EXPECT_DOUBLE_EQ(vp[1], 0.1);
+  EXPECT_DOUBLE_EQ(vp[2], 0.0);
+  EXPECT_NEAR(wc.totals().max_depth, 0.9 * kDp, 1e-15);
+  const double* after = sim.s.store.real("position");
+  for (size_t k = 0; k < sim.s.store.size(); ++k)
+    if (k != i)
+      for (int a = 0; a < 3; ++a) ASSERT_EQ(after[3 * k + a], before[3 * k + a]) << k;
+  // Now inside: a second pass does nothing.
+  sim.integ.evaluate(sim.s);
+  EXPECT_EQ(wc.collide(sim.s), 0);
+}
+
+TEST(WallCollision, LeavesAParticleLeavingTheWallItsVelocityAndHonoursTheLimit) {
+  Points f, w;
+  box(f, w);
+  Sim sim(make_set(f, w, true));
+  fluid::WallCollisionParams p;
+  p.limit = 0.5;  // at the first wall layer's plane
+  fluid::WallCollision wc(p, body_bit(sim.s.body("fluid")));
+  wc.setup(sim.s);
+  sim.move(9, 1.5 * kDp, 1.5 * kDp, -0.3 * kDp);  // 0.3 dp past: under the limit
+  EXPECT_EQ(wc.collide(sim.s), 0);
+  sim.move(9, 1.5 * kDp, 1.5 * kDp, -0.9 * kDp);
+  const size_t i = sim.index_of(9);
+  set_vec(sim.s, "velocity", i, {0.0, 0.2, 0.7});  // already moving back in
+  EXPECT_EQ(wc.collide(sim.s), 1);
+  EXPECT_NEAR(get_vec(sim.s, "position", i)[2], -0.5 * kDp, 1e-15);
+  EXPECT_DOUBLE_EQ(get_vec(sim.s, "velocity", i)[2], 0.7);
+  EXPECT_DOUBLE_EQ(get_vec(sim.s, "velocity", i)[1], 0.2);
+}
+
+TEST(WallCollision, AsAModelCountsEachStepAndRestoresItsTotals) {
+  Points f, w;
+  box(f, w);
+  Sim sim(make_set(f, w, true), warn_every(1));
+  auto* wc = static_cast<fluid::WallCollision*>(&sim.s.add(std::make_unique<fluid::WallCollision>(
+      fluid::WallCollisionParams{}, body_bit(sim.s.body("fluid")))));
+  wc->setup(sim.s);
+  sim.move(9, 1.5 * kDp, 1.5 * kDp, -1.6 * kDp);  // a leak, as the check would see it
+  ASSERT_NO_THROW(sim.integ.step(sim.s));
+  EXPECT_EQ(wc->totals().corrections, 1);
+  EXPECT_EQ(wc->totals().steps_with, 1);
+  EXPECT_EQ(wc->totals().last_step_count, 1);
+  ASSERT_NO_THROW(sim.integ.step(sim.s));
+  EXPECT_EQ(wc->totals().last_step_count, 0);
+  fluid::WallCollision other({}, 0);
+  other.restore(wc->state());
+  EXPECT_EQ(other.totals().corrections, 1);
+  EXPECT_DOUBLE_EQ(other.totals().max_depth, wc->totals().max_depth);
+}
+
 // Dam-break style: a water column in an open tank without wall normals, one splash particle
 // flying alone above it. The check does not apply and never fires.
 TEST(WallLeakCheck, FreeSurfaceTankWithoutNormalsIsNotChecked) {
@@ -330,12 +421,13 @@ TEST(WallLeakStage, StopsWithOneLineOrWarnsAndCounts) {
   f.x[3 * 9 + 2] = -1.6 * kDp;
   const fs::path in = root / "particles";
   vsph::testing::write_particles_stage(in, make_set(f, w, true));
-  auto solve = [&](const std::string& name, const std::string& mode, std::string& out) {
+  auto solve = [&](const std::string& name, const std::string& mode, std::string& out,
+                   const std::string& collide = "off") {
     const fs::path c = root / (name + ".json");
     std::ofstream(c) << R"({"id": "box", "scenario": "aortic_fsi", "solver": {
       "time": {"end_time": 0.0002, "output_interval": 0.1, "checkpoint_interval": 0.001},
       "fluid": {"density": 1000, "max_speed": 1.0, "turbulence": "none", "wall_leak": ")"
-                     << mode << R"("}}})";
+                     << mode << R"(", "wall_collision": ")" << collide << R"("}}})";
     const fs::path log = root / (name + ".log");
     const std::string cmd = std::string(VALVESPH_BIN_DIR) + "/valvesph-solve --threads 1 --case " +
                             c.string() + " --in " + in.string() + " --out " +
@@ -373,5 +465,15 @@ TEST(WallLeakStage, StopsWithOneLineOrWarnsAndCounts) {
   EXPECT_EQ(sum["first_leak_step"].get<int>(), 0);
   EXPECT_GT(sum["checks"].get<int>(), 1);
   EXPECT_GT(sum["max_distance_past_surface_dp"].get<double>(), 1.0);
+  EXPECT_FALSE(m->summary.contains("wall_collision"));
+  // With the wall collision (the default) the first step puts it back: leaked at t = 0 only.
+  ASSERT_EQ(solve("collide", "warn", out, "plastic"), 0) << out;
+  const auto mc = Manifest::read(root / "collide");
+  ASSERT_TRUE(mc.has_value());
+  EXPECT_EQ(mc->summary["wall_leak"]["max_leaked"].get<int>(), 1);
+  EXPECT_EQ(mc->summary["wall_leak"]["leaked_at_end"].get<int>(), 0);
+  const json wcs = mc->summary["wall_collision"];
+  EXPECT_EQ(wcs["corrections"].get<int>(), 1) << wcs.dump();
+  EXPECT_NEAR(wcs["max_depth_dp"].get<double>(), 1.6, 1e-9);
   fs::remove_all(root);
 }

@@ -33,14 +33,29 @@ BodyMask leak_check_walls(const ParticleStore& st) {
   return m;
 }
 
+WallDistance past_lumen_surface(const System& s, const double* xi, size_t self, BodyMask walls) {
+  const ParticleStore& st = s.store;
+  const double* x = st.real("position");
+  double best = s.grid.radius() * s.grid.radius();
+  WallDistance r;
+  s.grid.for_each_neighbour(xi, x, walls, self, [&](size_t j, double, double, double, double r2) {
+    if (r2 < best || (r2 == best && j < r.wall)) best = r2, r.wall = j;
+  });
+  if (r.wall == kNoWall) return r;
+  const double* nw = st.real("normal") + 3 * r.wall;
+  const double* xw = x + 3 * r.wall;
+  // Past the lumen surface: layer k lies (k + 1/2) dp out along n (docs/contracts.md).
+  r.distance = (st.ints("layer")[r.wall] + 0.5) * s.spacing;
+  for (int k = 0; k < 3; ++k) r.distance += (xi[k] - xw[k]) * nw[k];
+  return r;
+}
+
 WallLeakReport find_wall_leaks(const System& s, BodyMask fluid, BodyMask walls,
                                const WallLeakParams& p) {
   WallLeakReport rep;
   if (!walls || !fluid) return rep;
   const ParticleStore& st = s.store;
   const double* x = st.real("position");
-  const double* normal = st.real("normal");
-  const int32_t* layer = st.ints("layer");
   const double dp = s.spacing, r2max = s.grid.radius() * s.grid.radius();
   const size_t n = st.size();
   std::vector<double> dist(n, 0.0);
@@ -51,19 +66,10 @@ WallLeakReport find_wall_leaks(const System& s, BodyMask fluid, BodyMask walls,
     rep.checked += br.end - br.begin;
     parallel_for(br.begin, br.end, [&](size_t i) {
       const double* xi = x + 3 * i;
-      double best = r2max;
-      size_t w = kNoWall;
-      s.grid.for_each_neighbour(xi, x, walls, i, [&](size_t j, double, double, double, double r2) {
-        if (r2 < best || (r2 == best && j < w)) best = r2, w = j;
-      });
-      if (w != kNoWall) {
-        const double* nw = normal + 3 * w;
-        const double* xw = x + 3 * w;
-        // Past the lumen surface: layer k lies (k + 1/2) dp out along n (docs/contracts.md).
-        double d = (layer[w] + 0.5) * dp;
-        for (int k = 0; k < 3; ++k) d += (xi[k] - xw[k]) * nw[k];
-        dist[i] = d;
-        nearest[i] = w;
+      const WallDistance wd = past_lumen_surface(s, xi, i, walls);
+      if (wd.wall != kNoWall) {
+        dist[i] = wd.distance;
+        nearest[i] = wd.wall;
         return;
       }
       // No wall within the support: is any fluid particle (stops at the first found)?

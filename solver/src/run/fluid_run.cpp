@@ -12,6 +12,7 @@
 #include "valvesph/solver/boundary/open_boundary_model.hpp"
 #include "valvesph/solver/fluid/fluid_model.hpp"
 #include "valvesph/solver/fluid/terms.hpp"
+#include "valvesph/solver/fluid/wall_collision.hpp"
 #include "valvesph/solver/fluid/wall_leak.hpp"
 #include "valvesph/solver/fluid/wall_shear_stress.hpp"
 #include "valvesph/solver/integrator.hpp"
@@ -140,6 +141,15 @@ void run_fluid(StageContext& ctx) {
         &s.add(std::make_unique<boundary::OpenBoundaryModel>(bp)));
   }
   auto* fm = static_cast<fluid::FluidModel*>(&s.add(std::make_unique<fluid::FluidModel>(fp)));
+  // After the fluid model and before the leak check: puts back particles past the wall.
+  fluid::WallCollision* collision = nullptr;
+  if (fcfg.string("wall_collision") == "plastic") {
+    fluid::WallCollisionParams cp;
+    cp.limit = fcfg.number("wall_collision_limit");
+    // Buffers too: their columns move along the opening normal, into an oblique branch wall.
+    collision = static_cast<fluid::WallCollision*>(
+        &s.add(std::make_unique<fluid::WallCollision>(cp)));
+  }
   // After the fluid model: checks the state its end_step left (every N steps, and below before
   // every output and checkpoint, so no leaked state is written).
   const std::string leak_mode = fcfg.string("wall_leak");
@@ -221,6 +231,8 @@ void run_fluid(StageContext& ctx) {
     json scalars{{"step", s.step}, {"dt", s.dt}, {"max_speed", fm->stats().vmax}};
     if (ob) scalars.update(ob->scalars(s));
     if (leak && leak->active()) scalars["leaked_particles"] = leak->last().leaked;
+    if (collision && collision->active())
+      scalars["wall_collisions"] = collision->totals().last_step_count;
     write_scalars(results, k, scalars);
     ++n_out;
   };
@@ -234,6 +246,7 @@ void run_fluid(StageContext& ctx) {
   }
   double next_out = n_out * dt_out, next_ck = (std::floor(s.time / dt_ck + 1e-9) + 1) * dt_ck;
   Progress progress("solver", end, "s");
+  progress.resume_at(s.time);
   const auto t0 = std::chrono::steady_clock::now();
   const long step0 = s.step;
   double vmax_run = 0.0;  // largest fluid speed of the steps this invocation ran
@@ -305,6 +318,13 @@ void run_fluid(StageContext& ctx) {
   ctx.summary["max_speed_reached_m_s"] = vmax_run;
   ctx.summary["steps_per_s"] = (s.step - step0) / std::max(wall, 1e-9);
   if (leak) ctx.summary["wall_leak"] = wall_leak_summary(*leak, s, wall);
+  if (collision && collision->active()) {
+    const fluid::WallCollisionTotals& t = collision->totals();
+    ctx.summary["wall_collision"] = {{"limit_dp", collision->params().limit},
+                                     {"corrections", t.corrections},
+                                     {"steps_with_corrections", t.steps_with},
+                                     {"max_depth_dp", t.max_depth / s.spacing}};
+  }
   if (fm->mdbc_mask()) {
     // mDBC walls at the last evaluation: first-order fits, Shepard fallbacks, no fluid near.
     const fluid::MdbcStats& m = fm->mdbc_stats();

@@ -36,6 +36,13 @@ void declare_fluid(Schema& s) {
             "fluid particles through the wall (walls with normal and layer only): stop the run "
             "(blow-up), warn and count, or off",
             {"stop", "warn", "off"});
+  f->string("wall_collision", "plastic",
+            "a fluid particle past the lumen surface (walls with normal and layer only) is put "
+            "back on it without its velocity into the wall (plastic), or left (off)",
+            {"plastic", "off"});
+  f->number("wall_collision_limit", "1", 0.0, -0.5, 1.0,
+            "collide once more than this x dp past the lumen surface (the first wall layer "
+            "lies 0.5 dp out)");
   f->integer("wall_leak_check_interval", 10, 1, 1e6,
              "steps between wall-leak checks (also checked at every output and checkpoint)");
   f->number("wall_leak_tolerance", "1", 1.0, 0.5, 10.0,

@@ -208,6 +208,7 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   const size_t steps0 = steps;
   const auto wall0 = std::chrono::steady_clock::now();
   Progress progress("solver.structure", t_end - t_first, "s");
+  progress.resume_at(model.time() - t_first);
   while (model.time() < t_end - 1e-12) {
     // a preload ends exactly at the cycle start, where the results begin
     const double dt = model.advance(model.time() < t_start ? t_start - model.time() : 1e30);

@@ -52,11 +52,13 @@ class Progress {
   /// `extra` is appended to the line (for example the current step size).
   void update(double done, const std::string& extra = "");
   void finish(const std::string& extra = "");
+  /// The loop resumed at `done` (a checkpoint): rate and ETA count only this run's progress.
+  void resume_at(double done) { origin_ = done; }
 
  private:
   void draw(double done, const std::string& extra, bool final);
   std::string label_, unit_;
-  double total_, interval_;
+  double total_, interval_, origin_ = 0.0;
   bool tty_;
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_, last_;

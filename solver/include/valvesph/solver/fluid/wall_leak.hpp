@@ -46,6 +46,14 @@ struct WallLeakReport {
 /// the check does not apply, e.g. a tank without wall normals).
 BodyMask leak_check_walls(const ParticleStore& st);
 
+/// How far the point x (particle `self`, excluded) lies past the lumen surface, from its
+/// nearest wall particle of `walls` within the kernel support (ties: the lower index).
+struct WallDistance {
+  size_t wall = kNoWall;  // kNoWall: no wall particle within the support
+  double distance = 0.0;  // d, m (negative inside the lumen)
+};
+WallDistance past_lumen_surface(const System& s, const double* x, size_t self, BodyMask walls);
+
 /// Tests every particle of the bodies in `fluid` against the wall particles of `walls` (one
 /// neighbour query each, in parallel; deterministic for any thread count). Uses the grid as
 /// last sorted: the wall particles are fixed, the fluid moved less than a step since.
