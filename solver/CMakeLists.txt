@@ -3,7 +3,7 @@ add_library(valvesph_solver
   src/particle_store.cpp src/cell_grid.cpp src/neighbour_list.cpp src/kernel_correction.cpp src/system.cpp
   src/integrator.cpp
   src/fluid/fluid_model.cpp src/fluid/fluid_pairs.cpp src/fluid/terms.cpp src/fluid/turbulence_sps_dalrymple_rogers2006.cpp
-  src/fluid/wall_shear_stress.cpp src/fluid/wall_leak.cpp src/fluid/wall_collision.cpp src/fluid/wall_mdbc.cpp
+  src/fluid/wall_shear_stress.cpp src/fluid/wall_leak.cpp src/fluid/wall_collision.cpp src/fluid/particle_shifting.cpp src/fluid/wall_mdbc.cpp
   src/inflow/waveform.cpp src/inflow/windkessel_rcr.cpp
   src/inflow/bessel.cpp src/inflow/womersley.cpp
   src/boundary/opening.cpp src/boundary/ghost_extrapolation.cpp src/boundary/buffer_transfer.cpp

@@ -16,6 +16,8 @@ add_dependencies(solver_open_boundary_stage_tests valvesph-solve)
 valvesph_add_test(NAME solver_wall_leak_tests LABEL unit
   SOURCES test_wall_leak.cpp LIBS valvesph_solver)
 add_dependencies(solver_wall_leak_tests valvesph-solve)
+valvesph_add_test(NAME solver_particle_shifting_tests LABEL unit
+  SOURCES test_particle_shifting.cpp LIBS valvesph_solver)
 valvesph_add_test(NAME solver_validation_open_boundary_backflow LABEL validation
   SOURCES test_open_boundary_backflow.cpp LIBS valvesph_solver TIMEOUT 200)
 valvesph_add_test(NAME solver_validation_open_boundary_backflow_3d LABEL validation

@@ -422,12 +422,13 @@ TEST(WallLeakStage, StopsWithOneLineOrWarnsAndCounts) {
   const fs::path in = root / "particles";
   vsph::testing::write_particles_stage(in, make_set(f, w, true));
   auto solve = [&](const std::string& name, const std::string& mode, std::string& out,
-                   const std::string& collide = "off") {
+                   const std::string& collide = "off", const std::string& extra = "") {
     const fs::path c = root / (name + ".json");
     std::ofstream(c) << R"({"id": "box", "scenario": "aortic_fsi", "solver": {
       "time": {"end_time": 0.0002, "output_interval": 0.1, "checkpoint_interval": 0.001},
       "fluid": {"density": 1000, "max_speed": 1.0, "turbulence": "none", "wall_leak": ")"
-                     << mode << R"(", "wall_collision": ")" << collide << R"("}}})";
+                     << mode << R"(", "wall_collision": ")" << collide << R"(")" << extra
+                     << "}}}";
     const fs::path log = root / (name + ".log");
     const std::string cmd = std::string(VALVESPH_BIN_DIR) + "/valvesph-solve --threads 1 --case " +
                             c.string() + " --in " + in.string() + " --out " +
@@ -467,7 +468,8 @@ TEST(WallLeakStage, StopsWithOneLineOrWarnsAndCounts) {
   EXPECT_GT(sum["max_distance_past_surface_dp"].get<double>(), 1.0);
   EXPECT_FALSE(m->summary.contains("wall_collision"));
   // With the wall collision (the default) the first step puts it back: leaked at t = 0 only.
-  ASSERT_EQ(solve("collide", "warn", out, "plastic"), 0) << out;
+  // (with particle shifting on: the fluid at rest is not shifted)
+  ASSERT_EQ(solve("collide", "warn", out, "plastic", R"(, "shifting": "fickian")"), 0) << out;
   const auto mc = Manifest::read(root / "collide");
   ASSERT_TRUE(mc.has_value());
   EXPECT_EQ(mc->summary["wall_leak"]["max_leaked"].get<int>(), 1);
@@ -475,5 +477,9 @@ TEST(WallLeakStage, StopsWithOneLineOrWarnsAndCounts) {
   const json wcs = mc->summary["wall_collision"];
   EXPECT_EQ(wcs["corrections"].get<int>(), 1) << wcs.dump();
   EXPECT_NEAR(wcs["max_depth_dp"].get<double>(), 1.6, 1e-9);
+  const json sh = mc->summary["particle_shifting"];
+  EXPECT_DOUBLE_EQ(sh["coefficient"].get<double>(), 2.0) << mc->summary.dump();
+  EXPECT_LT(sh["max_shift_dp"].get<double>(), 1e-3);
+  EXPECT_FALSE(m->summary.contains("particle_shifting"));
   fs::remove_all(root);
 }

@@ -11,6 +11,7 @@
 #include "valvesph/solver/boundary/case_conditions.hpp"
 #include "valvesph/solver/boundary/open_boundary_model.hpp"
 #include "valvesph/solver/fluid/fluid_model.hpp"
+#include "valvesph/solver/fluid/particle_shifting.hpp"
 #include "valvesph/solver/fluid/terms.hpp"
 #include "valvesph/solver/fluid/wall_collision.hpp"
 #include "valvesph/solver/fluid/wall_leak.hpp"
@@ -141,6 +142,14 @@ void run_fluid(StageContext& ctx) {
         &s.add(std::make_unique<boundary::OpenBoundaryModel>(bp)));
   }
   auto* fm = static_cast<fluid::FluidModel*>(&s.add(std::make_unique<fluid::FluidModel>(fp)));
+  // After the fluid model and before the wall collision, which puts back a shift into the wall.
+  fluid::ParticleShifting* shifting = nullptr;
+  if (fcfg.string("shifting") == "fickian") {
+    fluid::ShiftingParams sp;
+    sp.coefficient = fcfg.number("shifting_coefficient");
+    shifting = static_cast<fluid::ParticleShifting*>(
+        &s.add(std::make_unique<fluid::ParticleShifting>(sp)));
+  }
   // After the fluid model and before the leak check: puts back particles past the wall.
   fluid::WallCollision* collision = nullptr;
   if (fcfg.string("wall_collision") == "plastic") {
@@ -325,6 +334,10 @@ void run_fluid(StageContext& ctx) {
                                      {"steps_with_corrections", t.steps_with},
                                      {"max_depth_dp", t.max_depth / s.spacing}};
   }
+  if (shifting)
+    ctx.summary["particle_shifting"] = {
+        {"coefficient", shifting->params().coefficient},
+        {"max_shift_dp", shifting->totals().max_shift / s.spacing}};
   if (fm->mdbc_mask()) {
     // mDBC walls at the last evaluation: first-order fits, Shepard fallbacks, no fluid near.
     const fluid::MdbcStats& m = fm->mdbc_stats();

@@ -43,6 +43,12 @@ void declare_fluid(Schema& s) {
   f->number("wall_collision_limit", "1", 0.0, -0.5, 1.0,
             "collide once more than this x dp past the lumen surface (the first wall layer "
             "lies 0.5 dp out)");
+  f->string("shifting", "off",
+            "particle shifting of the fluid body after each step, Fickian (Lind et al. 2012, "
+            "Skillen et al. 2013), for confined flows; or off",
+            {"off", "fickian"});
+  f->number("shifting_coefficient", "1", 2.0, 0.0, 10.0,
+            "A in dr = -A h |u| dt grad C (Skillen et al. 2013: 2)");
   f->integer("wall_leak_check_interval", 10, 1, 1e6,
              "steps between wall-leak checks (also checked at every output and checkpoint)");
   f->number("wall_leak_tolerance", "1", 1.0, 0.5, 10.0,

@@ -1,0 +1,78 @@
+#include "valvesph/solver/fluid/particle_shifting.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/solver/fluid/fluid_model.hpp"
+#include "valvesph/solver/parallel.hpp"
+
+namespace vsph::solver::fluid {
+
+void ParticleShifting::setup(System& s) {
+  body_ = s.store.body_index("fluid");
+  VSPH_CHECK(body_ >= 0, "particle shifting: no body 'fluid'");
+  for (const auto& m : s.models)
+    if (auto* f = dynamic_cast<const FluidModel*>(m.get()))
+      support_ = f->fluid_mask() | f->boundary_mask();
+  VSPH_CHECK(support_, "particle shifting: no fluid model before it");
+}
+
+std::vector<double> ParticleShifting::concentration_gradient(const System& s) const {
+  const ParticleStore& st = s.store;
+  const double* x = st.real("position");
+  const double* m = st.real("mass");
+  const double* rho = st.real("density");
+  const BodyRange& br = st.body(body_);
+  std::vector<double> g(3 * (br.end - br.begin), 0.0);
+  parallel_for(br.begin, br.end, [&](size_t i) {
+    double gc[3] = {0.0, 0.0, 0.0};
+    // grad C_i = sum_j V_j grad W_ij (Lind et al. 2012, eq. 12)
+    s.grid.for_each_neighbour(x + 3 * i, x, support_, i,
+                              [&](size_t j, double dx, double dy, double dz, double r2) {
+                                const double f = s.kernel.grad_factor(std::sqrt(r2)) * m[j] / rho[j];
+                                gc[0] += f * dx, gc[1] += f * dy, gc[2] += f * dz;
+                              });
+    for (int k = 0; k < 3; ++k) g[3 * (i - br.begin) + k] = gc[k];
+  });
+  return g;
+}
+
+double ParticleShifting::shift(System& s, double dt) {
+  const std::vector<double> g = concentration_gradient(s);
+  ParticleStore& st = s.store;
+  double* x = st.real("position");
+  const double* v = st.real("velocity");
+  const BodyRange& br = st.body(body_);
+  const double ah = p_.coefficient * s.kernel.h;
+  double largest = 0.0;
+  for (size_t i = br.begin; i < br.end; ++i) {
+    const double* vi = v + 3 * i;
+    // dr_i = -A h |u_i| dt grad C_i (Skillen et al. 2013, eq. 19)
+    const double d = ah * std::sqrt(vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]) * dt;
+    double len2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double dr = -d * g[3 * (i - br.begin) + k];
+      x[3 * i + k] += dr;
+      len2 += dr * dr;
+    }
+    largest = std::max(largest, std::sqrt(len2));
+  }
+  return largest;
+}
+
+void ParticleShifting::end_step(System& s) {
+  totals_.last_max = shift(s, s.dt);
+  totals_.max_shift = std::max(totals_.max_shift, totals_.last_max);
+}
+
+json ParticleShifting::state() const {
+  return {{"max_shift", totals_.max_shift}, {"last_max", totals_.last_max}};
+}
+
+void ParticleShifting::restore(const json& j) {
+  totals_.max_shift = j.value("max_shift", 0.0);
+  totals_.last_max = j.value("last_max", 0.0);
+}
+
+}  // namespace vsph::solver::fluid
