@@ -1,5 +1,6 @@
-// Dynamic boundary (DBC) walls: a wall particle above the fluid's density band is a blow-up (a
-// wall compressed without bound shoots the fluid off it), reported like a fluid particle's.
+// Dynamic boundary (DBC) walls with wall_density_max 2: a wall particle above 2 rho0 is a blow-up
+// (a wall compressed without bound shoots the fluid off it), reported like a fluid particle's;
+// one at 1.3 rho0 (the fluid band's edge) is not.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -51,6 +52,7 @@ System wall_under_two_fluids() {
 fluid::FluidParams water() {
   fluid::FluidParams p;
   p.eos.rho0 = 1000, p.eos.c0 = 20;
+  p.wall_density_max = 2.0;
   return p;
 }
 
@@ -58,10 +60,12 @@ fluid::FluidParams water() {
 
 TEST(DynamicWall, DensityAboveTheBandIsABlowUpNamingTheWallParticle) {
   System s = wall_under_two_fluids();
-  s.store.real("density")[s.store.body("wall").begin + 7] = 1400.0;  // band 0.7-1.3 rho0
   s.add(std::make_unique<fluid::FluidModel>(water()));
   TimeIntegrator integ;
   integ.setup(s);
+  s.store.real("density")[s.store.body("wall").begin + 8] = 1300.0;  // the fluid band's edge
+  EXPECT_NO_THROW(integ.step(s));
+  s.store.real("density")[s.store.body("wall").begin + 7] = 2100.0;  // wall_density_max 2 rho0
   try {
     integ.step(s);
     FAIL() << "no blow-up";
@@ -69,6 +73,7 @@ TEST(DynamicWall, DensityAboveTheBandIsABlowUpNamingTheWallParticle) {
     const std::string m = e.what();
     EXPECT_NE(m.find("boundary particle"), std::string::npos) << m;
     EXPECT_NE(m.find("of body wall"), std::string::npos) << m;
+    EXPECT_NE(m.find("outside [1000.000000, 2000.000000]"), std::string::npos) << m;
     EXPECT_NE(m.find("wall_boundary mdbc"), std::string::npos) << m;
   }
 }

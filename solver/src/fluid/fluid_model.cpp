@@ -302,10 +302,11 @@ void FluidModel::end_step(System& s) {
   double* rho = st.real("density");
   const double lo = p_.density_band[0] * p_.eos.rho0, hi = p_.density_band[1] * p_.eos.rho0;
   const int32_t* id = st.ints("id");
-  // The first particle of the body out of [lo, hi], as a blow-up.
-  auto check_band = [&](const BodyRange& br, const char* what, const char* hint) {
+  // The first particle of the body out of [low, high], as a blow-up.
+  auto check_band = [&](const BodyRange& br, double low, double high, const char* what,
+                        const char* hint) {
     double bad = parallel_min(br.begin, br.end, 1e300, [&](size_t i) {
-      return (rho[i] >= lo && rho[i] <= hi) ? 1e300 : static_cast<double>(i);
+      return (rho[i] >= low && rho[i] <= high) ? 1e300 : static_cast<double>(i);
     });
     if (bad >= 1e300) return;
     const size_t i = static_cast<size_t>(bad);
@@ -314,7 +315,7 @@ void FluidModel::end_step(System& s) {
                  what + "particle " + std::to_string(id[i]) + " of body " + br.name + " at (" +
                  std::to_string(x[0] * 1e3) + ", " + std::to_string(x[1] * 1e3) + ", " +
                  std::to_string(x[2] * 1e3) + ") mm has density " + std::to_string(rho[i]) +
-                 " kg/m^3, outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" +
+                 " kg/m^3, outside [" + std::to_string(low) + ", " + std::to_string(high) + "]" +
                  hint);
   };
   for (size_t b = 0; b < st.bodies().size(); ++b) {
@@ -323,17 +324,18 @@ void FluidModel::end_step(System& s) {
     if (mdbc_mask_ & bit) {
       continue;  // mDBC walls are not clamped (English et al. 2022)
     } else if (boundary_mask_ & bit) {
-      // Dynamic boundary particles never go below rho0, so they cannot attract fluid; above the
-      // band their pressure shoots the fluid off the wall, so that is a blow-up too.
+      // Dynamic boundary particles never go below rho0, so they cannot attract fluid; above
+      // wall_density_max their pressure shoots the fluid off the wall, so that is a blow-up.
       parallel_for(br.begin, br.end, [&](size_t i) { rho[i] = std::max(rho[i], p_.eos.rho0); });
-      check_band(br, "boundary ",
-                 br.kind != "boundary"
-                     ? ""
-                     : " (a wall compressed without bound, as next to outlet buffers in oblique"
-                       " branches: solver.fluid.wall_boundary mdbc takes the wall density from the"
-                       " fluid)");
+      if (p_.wall_density_max > 0.0)
+        check_band(br, p_.eos.rho0, p_.wall_density_max * p_.eos.rho0, "boundary ",
+                   br.kind != "boundary"
+                       ? ""
+                       : " (a wall compressed without bound, as next to outlet buffers in oblique"
+                         " branches: solver.fluid.wall_boundary mdbc takes the wall density from"
+                         " the fluid)");
     } else if (fluid_mask_ & bit) {
-      check_band(br, "", "");
+      check_band(br, lo, hi, "", "");
     }
   }
 }

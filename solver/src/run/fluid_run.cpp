@@ -46,6 +46,9 @@ fluid::FluidParams fluid_params(const Config& f, const Config& engine) {
   VSPH_CHECK(band.size() == 2 && band[0] < 1.0 && band[1] > 1.0,
              f.path() << ".density_band: needs [low < 1, high > 1]");
   p.density_band = {band[0], band[1]};
+  p.wall_density_max = f.number("wall_density_max");
+  VSPH_CHECK(p.wall_density_max == 0.0 || p.wall_density_max > 1.0,
+             f.path() << ".wall_density_max: " << p.wall_density_max << " (0: off, or above 1)");
   p.single_precision = engine.string("precision") == "float";
   p.cfl = engine.number("cfl");
   return p;

@@ -32,6 +32,9 @@ void declare_fluid(Schema& s) {
   f->numbers("gravity", "m/s^2", {0.0, 0.0, 0.0}, -100.0, 100.0,
              "body force per unit mass (x, y, z)");
   f->numbers("density_band", "1", {0.7, 1.3}, 0.0, 10.0, "allowed rho/rho0 (outside: blow-up)");
+  f->number("wall_density_max", "1", 0.0, 0.0, 100.0,
+            "largest rho/rho0 of a dynamic-boundary (dbc) wall particle (above: blow-up; 0: not "
+            "checked)");
   f->string("wall_leak", "stop",
             "fluid particles through the wall (walls with normal and layer only): stop the run "
             "(blow-up), warn and count, or off",

@@ -41,6 +41,11 @@ struct FluidParams {
   double cfl = 0.2;                              // safety factor on the acoustic and force limits
   bool single_precision = false;                 // pair arithmetic in float (positions stay double)
   std::array<double, 2> density_band{0.7, 1.3};  // x rho0; outside is a blow-up
+  /// x rho0: a DBC wall particle above it is a blow-up (0: not checked, the default). The
+  /// arch's walls pressed by outlet buffers passed 3 rho0 by 0.04 s and 50 rho0 by 0.12 s; but
+  /// the 2-D channel validations' corner wall under a buffer also grows (2 rho0 by 0.13-0.21 s)
+  /// without harming their flow, so the check is the user's choice.
+  double wall_density_max = 0.0;
   /// Body kinds that move with the fluid / act as dynamic boundary particles.
   std::vector<std::string> fluid_kinds{"fluid", "inlet_buffer", "outlet_buffer"};
   std::vector<std::string> boundary_kinds{"boundary", "elastic_solid", "rigid_body"};
