@@ -332,6 +332,15 @@ size_t index_of(const ParticleStore& st, int32_t id) {
     if (st.ints("id")[i] == id) return i;
   return st.size();
 }
+// The particle of body b at lattice point (x, y, z) (within dp / 100), or the store's size.
+size_t particle_at(const ParticleStore& st, int b, double x, double y, double z) {
+  const double* p = st.real("position");
+  for (size_t i = st.body(b).begin; i < st.body(b).end; ++i)
+    if (std::fabs(p[3 * i] - x) + std::fabs(p[3 * i + 1] - y) + std::fabs(p[3 * i + 2] - z) <
+        0.01 * kDp)
+      return i;
+  return st.size();
+}
 
 }  // namespace
 
@@ -353,6 +362,10 @@ TEST(OpenBoundaryModel, MovesParticlesBetweenFluidAndBuffers) {
   x[3 * f] = 17 * kDp;
   const double ib_x = x[3 * ib], ib_y = x[3 * ib + 1], ib_z = x[3 * ib + 2];
   x[3 * ib] = 4.2 * kDp;
+  // Room for it in the lumen: the fluid particle ahead in its column 0.6 dp away.
+  const size_t ahead = particle_at(st, 0, 4.5 * kDp, ib_y, ib_z);
+  ASSERT_LT(ahead, st.size());
+  x[3 * ahead] = 4.8 * kDp;
   x[3 * obp] = 20.1 * kDp;
   const int32_t id_f = id[f], id_ib = id[ib], id_ob = id[obp];
   s.dt = 0.0;  // no motion
@@ -430,6 +443,8 @@ TEST(OpenBoundaryModel, JitterAboutAnInterfaceOnlyChangesBody) {
       top = i;
   const int32_t id = st.ints("id")[top];
   st.real("position")[3 * top] = 4.05 * kDp;
+  const double* xt = st.real("position") + 3 * top;
+  st.real("position")[3 * particle_at(st, 0, 4.5 * kDp, xt[1], xt[2])] = 4.6 * kDp;  // room
   const size_t n0 = st.size();
   s.dt = 0.0;
   d->ob->end_step(s);
@@ -460,6 +475,12 @@ TEST(OpenBoundaryModel, EmptyColumnSeededAtItsOuterEndUnderInflow) {
         ++moved;
       }
     ASSERT_EQ(moved, 4);
+    // Room for them: the fluid column ahead moved aside by 0.6 dp.
+    for (const double xf : {4.5, 5.5, 6.5, 7.5}) {
+      const size_t f = particle_at(st, 0, xf * kDp, y0, z0);
+      ASSERT_LT(f, st.size());
+      x[3 * f + 2] += 0.6 * kDp;
+    }
     s.dt = 0.0;
     d->ob->end_step(s);
     const TransferTally& t = d->ob->states()[0].tally;
@@ -475,6 +496,47 @@ TEST(OpenBoundaryModel, EmptyColumnSeededAtItsOuterEndUnderInflow) {
     EXPECT_NEAR(st.real("position")[3 * k + 2], z0, 1e-15);
     EXPECT_EQ(st.ints(ParticleStore::kBodyField)[k], st.body_index("inlet_buffer"));
   }
+}
+
+TEST(OpenBoundaryModel, BufferParticleWaitsForRoomInTheLumenAndIsDroppedOneSpacingPast) {
+  // An inlet column's inner particle past the interface with a fluid particle 0.05 dp away
+  // stays buffer; once that fluid particle has moved on (0.7 dp) it becomes fluid. One still
+  // crowded a spacing past the interface is dropped and counted apart from the deletions.
+  auto d = duct(params(0.01, 0.0));
+  System& s = d->s;
+  ParticleStore& st = s.store;
+  double* x = st.real("position");
+  const int fb = st.body_index("fluid"), ib = st.body_index("inlet_buffer");
+  const double y = 0.5 * kDp, z = 0.5 * kDp, y2 = 2.5 * kDp;
+  const size_t b1 = particle_at(st, ib, 3.5 * kDp, y, z), f1 = particle_at(st, fb, 4.5 * kDp, y, z);
+  const size_t b2 = particle_at(st, ib, 3.5 * kDp, y2, z),
+               f2 = particle_at(st, fb, 4.5 * kDp, y2, z);
+  ASSERT_LT(std::max({b1, f1, b2, f2}), st.size());
+  const int32_t id1 = st.ints("id")[b1], idf1 = st.ints("id")[f1], id2 = st.ints("id")[b2],
+                idf2 = st.ints("id")[f2];
+  x[3 * b1] = 4.05 * kDp, x[3 * f1] = 4.1 * kDp;
+  x[3 * b2] = 4.95 * kDp, x[3 * f2] = 5.0 * kDp;
+  s.dt = 0.0;
+  d->ob->end_step(s);
+  const TransferTally& t = d->ob->states()[0].tally;
+  auto body_of = [&](int32_t id) { return st.ints(ParticleStore::kBodyField)[index_of(st, id)]; };
+  EXPECT_EQ(body_of(id1), ib);  // waits
+  EXPECT_EQ(body_of(id2), ib);
+  EXPECT_EQ(t.n_to_fluid, 0);
+  EXPECT_EQ(t.n_dropped, 0);
+  // The first one's fluid neighbour moves on; the second one is carried a spacing past.
+  x = st.real("position");
+  x[3 * index_of(st, idf1)] = 4.75 * kDp;
+  x[3 * index_of(st, id2)] = 5.05 * kDp, x[3 * index_of(st, idf2)] = 5.1 * kDp;
+  const size_t n0 = st.size();
+  d->ob->end_step(s);
+  EXPECT_EQ(body_of(id1), fb);
+  EXPECT_EQ(index_of(st, id2), st.size());  // dropped
+  EXPECT_EQ(t.n_to_fluid, 1);
+  EXPECT_EQ(t.n_dropped, 1);
+  EXPECT_NEAR(t.dropped, 1000 * kDp * kDp * kDp, 1e-15);
+  EXPECT_EQ(t.n_deleted, 0);
+  EXPECT_EQ(st.size(), n0 - 1 + static_cast<size_t>(t.n_created));
 }
 
 TEST(OpenBoundaryModel, EachBufferColumnMovesAsOne) {

@@ -51,9 +51,10 @@ void transfer_particles(System& s, const std::vector<Opening>& openings,
   struct Move {
     size_t i, o;
   };
-  std::vector<Move> to_buffer, to_fluid, gone;
+  std::vector<Move> to_buffer, to_fluid, gone, dropped;
   std::vector<std::vector<size_t>> zone(openings.size());  // each zone's particles after the moves
   const BodyRange& fr = st.body(fluid_body);
+  std::vector<uint8_t> leaving(st.size(), 0);  // fluid particles becoming buffer
   for (size_t i = fr.begin; i < fr.end; ++i)
     for (size_t o = 0; o < openings.size(); ++o) {
       const Opening& op = openings[o];
@@ -61,8 +62,33 @@ void transfer_particles(System& s, const std::vector<Opening>& openings,
       if (d >= op.depth || d < -op.depth || op.lateral(x + 3 * i) >= op.reach) continue;
       to_buffer.push_back({i, o});
       zone[o].push_back(i);
+      leaving[i] = 1;
       break;
     }
+  // A buffer particle crossing into the lumen becomes fluid only with room: none of the fluid
+  // within kHandOverGap. Under outlet backflow the columns' lattice meets fluid anywhere, and a
+  // particle handed over onto another stayed a coincident pair (the Wendland gradient vanishes
+  // at r = 0: no pressure force parts them) until its density ran out of the band (2 mm arch,
+  // 0.45 s). Held one spacing past the interface, it is dropped (counted apart).
+  const double gap = kHandOverGap * s.spacing, gap2 = gap * gap;
+  const Domain& dom = s.grid.domain();
+  std::vector<size_t> handed;  // handed over this step: fluid for the room test too
+  auto crowded = [&](const double* xi) {
+    bool near = false;
+    s.grid.for_each_neighbour(xi, x, body_bit(fluid_body), CellGrid::npos,
+                              [&](size_t j, double, double, double, double r2) {
+                                if (r2 < gap2 && !leaving[j]) near = true;
+                              });
+    for (size_t j : handed) {
+      double r2 = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        const double dx = dom.separation(xi[a], x[3 * j + a], a);
+        r2 += dx * dx;
+      }
+      if (r2 < gap2) near = true;
+    }
+    return near;
+  };
   for (int b = 0; b < nb; ++b) {
     bool is_buffer = false;
     for (const Opening& op : openings) is_buffer = is_buffer || op.body == b;
@@ -78,8 +104,13 @@ void transfer_particles(System& s, const std::vector<Opening>& openings,
       const size_t k = static_cast<size_t>(o);
       const Opening& op = openings[k];
       const double d = op.depth_of(x + 3 * i);
-      if (d >= op.depth)
+      if (d >= op.depth && !crowded(x + 3 * i)) {
         to_fluid.push_back({i, k});
+        handed.push_back(i);
+      } else if (d >= op.depth + s.spacing)
+        dropped.push_back({i, k});
+      else if (d >= op.depth)
+        zone[k].push_back(i);  // waits for room
       else if (d < -op.beyond)
         gone.push_back({i, k});
       else
@@ -140,6 +171,11 @@ void transfer_particles(System& s, const std::vector<Opening>& openings,
     body[mv.i] = -1;
     tally[mv.o].deleted += m[mv.i];
     ++tally[mv.o].n_deleted;
+  }
+  for (const Move& mv : dropped) {
+    body[mv.i] = -1;
+    tally[mv.o].dropped += m[mv.i];
+    ++tally[mv.o].n_dropped;
   }
 }
 

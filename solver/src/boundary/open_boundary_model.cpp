@@ -360,7 +360,7 @@ json OpenBoundaryModel::state() const {
                  {"windkessel_pc", cond_[o].windkessel.pc},
                  {"tally",
                   {t.to_fluid, t.to_buffer, t.created, t.deleted, t.n_to_fluid, t.n_to_buffer,
-                   t.n_created, t.n_deleted}}});
+                   t.n_created, t.n_deleted, t.dropped, t.n_dropped}}});
   }
   return {{"openings", j}};
 }
@@ -380,6 +380,7 @@ void OpenBoundaryModel::restore(const json& j) {
     TransferTally& ta = states_[o].tally;
     ta.to_fluid = t[0], ta.to_buffer = t[1], ta.created = t[2], ta.deleted = t[3];
     ta.n_to_fluid = t[4], ta.n_to_buffer = t[5], ta.n_created = t[6], ta.n_deleted = t[7];
+    if (t.size() >= 10) ta.dropped = t[8], ta.n_dropped = t[9];  // older checkpoints: none
   }
 }
 

@@ -367,6 +367,7 @@ void run_fluid(StageContext& ctx) {
              {"volume_ml", vol[o] * 1e6},
              {"particles_created", st.tally.n_created},
              {"particles_deleted", st.tally.n_deleted},
+             {"particles_dropped", st.tally.n_dropped},
              {"final_flow_ml_s", (op.kind == "inlet" ? -st.flow : st.flow) * 1e6},
              {"final_pressure_mmhg", st.pressure / units::kMmHg}};
       if (op.kind == "outlet" && total_out > 0) e["outflow_share"] = vol[o] / total_out;

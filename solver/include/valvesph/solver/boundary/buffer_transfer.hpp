@@ -1,8 +1,9 @@
 // Particles moving between the fluid and the buffer zones at the end of a step (Tafuni et al.
 // 2018, Sec. 2), the same rules whichever way the flow goes through an opening: fluid entering
 // a zone becomes a buffer particle; a buffer particle crossing the interface into the lumen
-// becomes fluid; a buffer particle crossing the opening plane (or the off-plane cap the zone
-// reaches, Opening::beyond) is deleted; a column of the zone with room at its outer end while
+// becomes fluid where no fluid particle is within kHandOverGap spacings (else it waits, and is
+// dropped one spacing past the interface); a buffer particle crossing the opening plane (or the
+// off-plane cap the zone reaches, Opening::beyond) is deleted; a column of the zone with room at its outer end while
 // its particles move into the lumen gets a new particle there (buffer_columns.hpp).
 #pragma once
 #include <vector>
@@ -13,10 +14,14 @@
 
 namespace vsph::solver::boundary {
 
-/// Mass moved per opening (kg) and particle counts, accumulated over calls.
+/// Room a buffer particle needs to become fluid: no fluid particle nearer, in spacings.
+inline constexpr double kHandOverGap = 0.5;
+
+/// Mass moved per opening (kg) and particle counts, accumulated over calls. `dropped`: buffer
+/// particles that found no room in the lumen one spacing past the interface, deleted there.
 struct TransferTally {
-  double to_fluid = 0, to_buffer = 0, created = 0, deleted = 0;
-  long n_to_fluid = 0, n_to_buffer = 0, n_created = 0, n_deleted = 0;
+  double to_fluid = 0, to_buffer = 0, created = 0, deleted = 0, dropped = 0;
+  long n_to_fluid = 0, n_to_buffer = 0, n_created = 0, n_deleted = 0, n_dropped = 0;
 };
 
 /// Applies the moves for every opening (each with its buffer body set; columns[o] its zone's
