@@ -3,8 +3,9 @@
 // a zone becomes a buffer particle; a buffer particle crossing the interface into the lumen
 // becomes fluid where no fluid particle is within kHandOverGap spacings (else it waits, and is
 // dropped one spacing past the interface); a buffer particle crossing the opening plane (or the
-// off-plane cap the zone reaches, Opening::beyond) is deleted; a column of the zone with room at its outer end while
-// its particles move into the lumen gets a new particle there (buffer_columns.hpp).
+// off-plane cap the zone reaches, Opening::beyond) is deleted; a column of the zone with room
+// at its outer end while its particles move into the lumen gets a new particle there
+// (buffer_columns.hpp).
 #pragma once
 #include <vector>
 
