@@ -1,6 +1,7 @@
 // Total-Lagrangian SPH terms alone: exact affine F, conservation, rigid rotation, hourglass,
 // normals, pressure load, chord springs, one contact collision.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -126,20 +127,26 @@ TEST(TLSPH, ArtificialViscosityOpposesCompressionOnly) {
 // textbook per-pair form of eq. (2) with the stored corrected gradients g_ij, g_ji, on a
 // non-uniform deformation and velocity, with and without periodic images: equal to round-off
 // (1e-12 of the largest force: the two differ only in the order of the floating-point sums).
-void expect_internal_forces_match_pair_form(bool periodic) {
+// A box of nx x 5 x 4 particles; from 128 along x it has several force blocks (half_pairs.hpp).
+SolidBody deformed_moving_box(int nx, bool periodic, const WendlandC2& k) {
   SolidBody b;
-  add_box(b, Vec3::Zero(), 6, 5, 4, kDp, 1100.0);
-  const WendlandC2 k(1.3 * kDp);
+  add_box(b, Vec3::Zero(), nx, 5, 4, kDp, 1100.0);
   if (periodic)
     build_reference(b, k, {Vec3(0, 0, 4 * kDp), Vec3(0, 0, -4 * kDp)});
   else
     build_reference(b, k);
-  ASSERT_EQ(b.shifted, periodic);
   for (size_t i = 0; i < b.size(); ++i) {
     const Vec3& X = b.X[i];
     b.x[i] = X + 0.1 * kDp * Vec3(std::sin(0.9 * X.y() / kDp), std::cos(1.3 * X.x() / kDp), 0.0);
     b.v[i] = Vec3(std::cos(2.1 * X.z() / kDp), -std::sin(0.5 * X.x() / kDp), X.y() / kDp);
   }
+  return b;
+}
+
+void expect_internal_forces_match_pair_form(bool periodic, int nx = 6) {
+  const WendlandC2 k(1.3 * kDp);
+  SolidBody b = deformed_moving_box(nx, periodic, k);
+  ASSERT_EQ(b.shifted, periodic);
   const NeoHookean m;
   const ArtificialViscosity av{1.0, 0.5, k.h, m.sound_speed(), m.density};
   update_deformation(b, m);
@@ -169,6 +176,32 @@ TEST(TLSPH, InternalForcesEqualThePerPairCorrectedGradientForm) {
 
 TEST(TLSPH, InternalForcesEqualThePerPairFormWithPeriodicImages) {
   expect_internal_forces_match_pair_form(true);
+}
+
+TEST(TLSPH, InternalForcesEqualThePerPairFormAcrossForceBlocks) {
+  const WendlandC2 k(1.3 * kDp);
+  ASSERT_GE(deformed_moving_box(160, false, k).half.block.size(), 3u);  // >= 2 blocks
+  expect_internal_forces_match_pair_form(false, 160);
+  expect_internal_forces_match_pair_form(true, 160);
+}
+
+// Each block sums on one thread into its own accumulators, merged in block order: the forces
+// are the same bits on 1 and 2 threads.
+TEST(TLSPH, InternalForcesDoNotDependOnTheThreadCount) {
+  const WendlandC2 k(1.3 * kDp);
+  const NeoHookean m;
+  const ArtificialViscosity av{1.0, 0.5, k.h, m.sound_speed(), m.density};
+  std::vector<std::vector<Vec3>> forces;
+  const int threads = omp_get_max_threads();
+  for (int t : {1, 2}) {
+    omp_set_num_threads(t);
+    SolidBody b = deformed_moving_box(160, false, k);
+    update_deformation(b, m);
+    add_internal_forces(b, av);
+    forces.push_back(b.force);
+  }
+  omp_set_num_threads(threads);
+  for (size_t i = 0; i < forces[0].size(); ++i) ASSERT_EQ(forces[0][i], forces[1][i]) << i;
 }
 
 TEST(TLSPH, PaddedColumnsHoldTheMatrixExactly) {

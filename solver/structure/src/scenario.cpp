@@ -248,6 +248,17 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double work = double(steps - steps0) * double(model.leaflets().size());
+  // where this run's wall time went: the step's phases, and the rest (outputs, checkpoints)
+  const PhaseTimes& tm = model.step_state().times;
+  const nlohmann::json phases = {{"deformation", tm.deformation},
+                                 {"stress_and_viscosity", tm.internal},
+                                 {"hourglass", tm.hourglass},
+                                 {"pressure_and_chords", tm.external},
+                                 {"integrate", tm.integrate},
+                                 {"contact_search", tm.contact_search},
+                                 {"contact_impulses", tm.contact_impulses},
+                                 {"chord_obstacles", tm.obstacles},
+                                 {"outside_steps", std::max(0.0, wall - tm.total())}};
   ctx.summary["structure"] = {{"leaflet_particles", model.leaflets().size()},
                               {"chords", model.chords().size()},
                               {"pathology", opt.pathology},
@@ -260,6 +271,7 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
                               {"wall_s", wall},
                               {"particle_steps_per_s", wall > 0 ? work / wall : 0.0},
                               {"threads", solver::thread_count()},
+                              {"phase_seconds", phases},
                               {"final_max_principal_stress_pa", max_stress}};
   log::info() << "structure: " << steps << " steps, " << steps - steps0 << " in this run (" << wall
               << " s)";

@@ -9,6 +9,11 @@ namespace {
 
 template <bool Shifted>
 void deformation(SolidBody& body, const NeoHookean& material, long& bad) {
+  // positions as padded registers: one aligned load per neighbour in the pair loop
+  std::vector<simd::V4>& xp = body.x_padded;
+  xp.resize(body.size());
+  solver::parallel_for(0, body.size(),
+                       [&](size_t i) { xp[i] = simd::load3(body.x[i].data()); });
   solver::parallel_for(
       0, body.size(),
       [&](size_t i) {
@@ -18,10 +23,10 @@ void deformation(SolidBody& body, const NeoHookean& material, long& bad) {
         // and pair as in scalar code: g_c += x_ij a_k[c]
         using simd::V4;
         V4 g0{}, g1{}, g2{};
-        const V4 xi = simd::load3(body.x[i].data());
+        const V4 xi = xp[i];
         for (int32_t k = body.offset[i]; k < body.offset[i + 1]; ++k) {
           const double* a = &body.pair_a[3 * size_t(k)];
-          V4 d = simd::load3(body.x[body.pair_j[k]].data()) - xi;
+          V4 d = xp[size_t(body.pair_j[k])] - xi;
           if constexpr (Shifted) d += simd::load3(body.pairs[k].shift.data());
           g0 += d * simd::splat(a[0]);
           g1 += d * simd::splat(a[1]);

@@ -1,9 +1,56 @@
 #include "valvesph/structure/tlsph_reference.hpp"
 
+#include <algorithm>
+
 #include "valvesph/core/check.hpp"
 #include "valvesph/structure/point_grid.hpp"
 
 namespace vsph::structure {
+namespace {
+
+// The pairs with j > i (and a periodic self-image once, by the sign of its shift), with
+// c = V_i V_j grad_i W_ij, cut into blocks of consecutive particles (half_pairs.hpp).
+void build_half_pairs(SolidBody& body) {
+  HalfPairs& hp = body.half;
+  const size_t n = body.size();
+  hp = HalfPairs{};
+  hp.offset.assign(n + 1, 0);
+  long below = 0, above = 0;
+  for (size_t i = 0; i < n; ++i) {
+    for (int32_t k = body.offset[i]; k < body.offset[i + 1]; ++k) {
+      const RefPair& p = body.pairs[size_t(k)];
+      const Vec3& s = p.shift;
+      const bool self_first = s[0] > 0 || (s[0] == 0 && (s[1] > 0 || (s[1] == 0 && s[2] > 0)));
+      if (size_t(p.j) < i || (size_t(p.j) == i && !self_first)) {
+        ++below;
+        continue;
+      }
+      ++above;
+      hp.j.push_back(p.j);
+      for (int c = 0; c < 3; ++c) hp.c.push_back(body.volume[i] * body.pair_a[3 * size_t(k) + c]);
+      if (body.shifted)
+        for (int c = 0; c < 3; ++c) hp.shift.push_back(s[c]);
+    }
+    hp.offset[i + 1] = int32_t(hp.j.size());
+  }
+  VSPH_CHECK(below == above, "TL-SPH: reference pairs are not symmetric (" << above << " with j > i, "
+                                                                          << below << " with j < i)");
+  // fixed blocks (a function of n only): about 512 particles each, at most 64
+  const size_t nb = std::clamp<size_t>(n / 512, 1, 64);
+  hp.block.resize(nb + 1);
+  for (size_t b = 0; b <= nb; ++b) hp.block[b] = int32_t(b * n / nb);
+  hp.reach.assign(nb, 0);
+  hp.acc.resize(nb);
+  for (size_t b = 0; b < nb; ++b) {
+    int32_t r = hp.block[b + 1];
+    for (int32_t k = hp.offset[size_t(hp.block[b])]; k < hp.offset[size_t(hp.block[b + 1])]; ++k)
+      r = std::max(r, hp.j[size_t(k)] + 1);
+    hp.reach[b] = r;
+    hp.acc[b].assign(size_t(r - hp.block[b]), simd::V4{});
+  }
+}
+
+}  // namespace
 
 void build_reference(SolidBody& body, const WendlandC2& kernel,
                      const std::vector<Vec3>& periodic_shifts, int min_neighbours) {
@@ -52,7 +99,6 @@ void build_reference(SolidBody& body, const WendlandC2& kernel,
   body.pair_j.resize(m);
   body.pair_a.resize(3 * m);
   body.BinvT.resize(n);
-  body.grad_sum.assign(n, Vec3::Zero());
   body.shifted = false;
   for (size_t i = 0; i < n; ++i) {
     body.BinvT[i] = Binv[i].transpose();
@@ -62,13 +108,13 @@ void build_reference(SolidBody& body, const WendlandC2& kernel,
       const Vec3 a = body.volume[p.j] * p.g_ij;  // V_j grad_i W_ij, uncorrected
       body.pair_j[q] = p.j;
       for (int c = 0; c < 3; ++c) body.pair_a[3 * q + c] = a[c];
-      body.grad_sum[i] += a;
       body.shifted = body.shifted || !p.shift.isZero();
       p.g_ji = Binv[p.j].transpose() * (-p.g_ij);  // grad_j W(X_j - X_i) = -grad_i W
       p.g_ij = Binv[i].transpose() * p.g_ij;
       body.pairs[q] = p;
     }
   }
+  build_half_pairs(body);
 }
 
 }  // namespace vsph::structure

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "valvesph/structure/half_pairs.hpp"
 #include "valvesph/structure/neo_hookean.hpp"
 #include "valvesph/structure/pair_simd.hpp"
 
@@ -39,18 +40,19 @@ struct SolidBody {
   // The same pairs compacted for the per-step loops (built with them): neighbour index and
   // a_k = V_j grad_i W_ij, the volume-weighted uncorrected kernel gradient (3 doubles per pair,
   // a quarter of RefPair's memory traffic). The correction B_i^-1 is applied once per particle
-  // instead of per pair: F_i = (sum_j x_ij (x) a_k) B_i^-1 and P_i g_ij - P_j g_ji =
-  // (P_i B_i^-T + P_j B_j^-T) grad_i W_ij (tlsph_deformation.cpp, tlsph_stress_force.cpp).
+  // instead of per pair: F_i = (sum_j x_ij (x) a_k) B_i^-1 (tlsph_deformation.cpp); the force
+  // pass visits each pair once instead (`half`, tlsph_stress_force.cpp).
   // Double precision: single would cost the exact reproduction of linear fields (F error 3e-8
   // instead of 1e-15).
   std::vector<int32_t> pair_j;
   std::vector<double> pair_a;
   std::vector<Mat3> BinvT;     // B_i^-T, the gradient correction (tlsph_reference.hpp)
-  std::vector<Vec3> grad_sum;  // sum_j a_k over the pairs of i
+  HalfPairs half;              // each pair once, for the force pass (half_pairs.hpp)
   // Per-step products of the per-particle matrices with B_i^-T (update_deformation), stored
   // as padded columns for the pair loops (pair_simd.hpp).
   std::vector<simd::Columns3> PB;  // P_i B_i^-T
   std::vector<simd::Columns3> CB;  // J_i F_i^-T B_i^-T
+  std::vector<simd::V4> x_padded;  // x as padded registers (scratch of update_deformation)
   bool shifted = false;            // some pair has a periodic lattice shift
 
   size_t size() const { return X.size(); }
