@@ -114,8 +114,9 @@ TEST(MitralModel, PreloadIsUnloadedAndHoldsTheTips) {
 
 namespace {
 
-MitralOptions secondary_preload(double remodel_interval) {
+MitralOptions secondary_preload(double remodel_interval, bool remodel_chords = true) {
   return options({{"pathology", "secondary_mr"},
+                  {"remodel_chords", remodel_chords},
                   {"annulus_dilation", 1.2},
                   {"pathology_ramp", 0.004},
                   {"pathology_settle", 0.002},
@@ -181,6 +182,32 @@ TEST(MitralModel, RemodelledPreloadEndsStressFreeWithTheAnnulusDilated) {
                 1e-15);
     EXPECT_NE(ch.rest_length, elastic.chords()[c].rest_length);
   }
+}
+
+// Chords that keep their segmented length tether the remodelling leaflets: the anchors end
+// nearer the displaced tips than when the chords remodel too, and the chords stay taut.
+TEST(MitralModel, ChordsKeepingTheirLengthTetherTheRemodelledLeaflets) {
+  const ParticleSet set = make_synthetic_valve({});
+  const MitralModel segmented(set, secondary_preload(0.001, false));
+  MitralModel follow(set, secondary_preload(0.001)), tether(set, secondary_preload(0.001, false));
+  run_preload(follow);
+  run_preload(tether);
+  EXPECT_GE(tether.remodels(), 6);
+  const std::vector<Vec3> tips = tether.papillary_tips(tether.time());
+  double reach_follow = 0.0, reach_tether = 0.0;
+  int taut = 0;
+  const size_t nc = tether.chords().size();
+  for (size_t c = 0; c < nc; ++c) {
+    const Chord& ch = tether.chords()[c];
+    EXPECT_EQ(ch.rest_length, segmented.chords()[c].rest_length);
+    const Vec3 tip = tips[ch.papillary] + ch.tip_offset;
+    const double L = (tether.leaflets().x[ch.anchor] - tip).norm();
+    reach_tether += L;
+    reach_follow += (follow.leaflets().x[ch.anchor] - tip).norm();
+    taut += L > ch.slack * ch.rest_length ? 1 : 0;
+  }
+  EXPECT_LT(reach_tether, reach_follow - 0.1e-3 * double(nc));  // > 0.1 mm nearer on average
+  EXPECT_GT(taut, int(nc) / 2);
 }
 
 TEST(MitralModel, RemodelledCheckpointRestoresBitIdentically) {

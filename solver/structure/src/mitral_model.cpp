@@ -231,7 +231,8 @@ void MitralModel::build_insertions() {
 // reference, as a segmentation of the diseased valve would be. Mass is kept (V <- J V); the
 // loaded face area and normal follow Nanson's formula (area n = J F^-T N area0); each chord's
 // rest length becomes its current length (the segmented-phase rule, with the same slack).
-// Leaflets alone would creep under the chords' point loads into spikes at the insertions.
+// With remodel_chords false the chords keep theirs: the leaflets remodel towards the displaced
+// tips (tented, as in functional MR); with single-particle insertions they creep into spikes.
 void MitralModel::remodel() {
   update_deformation(body_, model_.material);
   for (size_t i = 0; i < body_.size(); ++i) {
@@ -249,8 +250,9 @@ void MitralModel::remodel() {
   build_reference(body_, model_.kernel);
   closest_ = std::min(closest_, closest_spacing(body_.X, model_.kernel.h));
   const std::vector<Vec3> tips = papillary_tips(t_);
-  for (Chord& ch : chords_)
-    ch.rest_length = (body_.x[ch.anchor] - (tips[ch.papillary] + ch.tip_offset)).norm();
+  if (opt_.remodel_chords)
+    for (Chord& ch : chords_)
+      ch.rest_length = (body_.x[ch.anchor] - (tips[ch.papillary] + ch.tip_offset)).norm();
   if (opt_.chordae_contact) build_obstacles();
   build_insertions();
   state_.contact_cache = ContactCache{};  // the contact exclusion follows the new reference

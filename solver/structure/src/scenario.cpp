@@ -54,6 +54,10 @@ std::shared_ptr<Schema> schema() {
               "secondary MR: > 0 makes the valve's current shape its stress-free one (leaflets and "
               "chord rest lengths) this often during the preload and at the cycle start (chronic "
               "remodelling); 0: the leaflets are stretched elastically")
+      .boolean("remodel_chords", true,
+               "secondary MR remodelling: the chords' rest lengths follow the valve too; false: "
+               "they keep their segmented length, so the displaced tips tether the remodelling "
+               "leaflets towards the ventricle (tenting)")
       .number("cycle_period", "s", 0.8, 0.2, 3.0, "cardiac cycle length")
       .number("cycles", "1", 1.0, 0.001, 10.0, "cycles to simulate")
       .number("duration", "s", 0.0, 0.0, 30.0, "simulated time; > 0 overrides cycles")
@@ -98,6 +102,7 @@ MitralOptions options_from_config(const Config& c, const std::string& phase, con
   o.pathology_settle = c.si("pathology_settle");
   o.preload_damping = c.si("preload_damping");
   o.remodel_interval = c.si("remodel_interval");
+  o.remodel_chords = c.boolean("remodel_chords");
   o.pressure_ramp = c.si("pressure_ramp");
   const double T = c.si("cycle_period");
   auto path = [&](const std::string& p) { return kase ? kase->resolve(p) : fs::path(p); };

@@ -40,6 +40,7 @@ struct MitralOptions {
   double preload_damping = 200.0;    // 1/s, mass-proportional, during the preload only
   double remodel_interval = 0.0;     // s; > 0: the preload makes the current shape (leaflets,
                                      // chord lengths) stress-free this often (0: elastic)
+  bool remodel_chords = true;        // false: chords keep their length and tether the leaflets
   double pressure_ramp = 0.02;       // s over which the pressure is ramped from zero
   double start_time = 0.0;           // time in the cycle of the segmented phase (s)
   Waveform pressure = default_transvalvular_pressure(0.8);
