@@ -33,8 +33,8 @@ void build_half_pairs(SolidBody& body) {
     }
     hp.offset[i + 1] = int32_t(hp.j.size());
   }
-  VSPH_CHECK(below == above, "TL-SPH: reference pairs are not symmetric (" << above << " with j > i, "
-                                                                          << below << " with j < i)");
+  VSPH_CHECK(below == above, "TL-SPH: reference pairs are not symmetric ("
+                                 << above << " with j > i, " << below << " with j < i)");
   // fixed blocks (a function of n only): about 512 particles each, at most 64
   const size_t nb = std::clamp<size_t>(n / 512, 1, 64);
   hp.block.resize(nb + 1);
