@@ -232,7 +232,7 @@ void MitralModel::build_insertions() {
 // loaded face area and normal follow Nanson's formula (area n = J F^-T N area0); each chord's
 // rest length becomes its current length (the segmented-phase rule, with the same slack).
 // With remodel_chords false the chords keep theirs: the leaflets remodel towards the displaced
-// tips (tented, as in functional MR); with single-particle insertions they creep into spikes.
+// tips (tented, as in functional MR); on 008 they creep into spikes at the insertions.
 void MitralModel::remodel() {
   update_deformation(body_, model_.material);
   for (size_t i = 0; i < body_.size(); ++i) {
