@@ -128,11 +128,12 @@ TEST(TLSPH, ArtificialViscosityOpposesCompressionOnly) {
 // non-uniform deformation and velocity, with and without periodic images: equal to round-off
 // (1e-12 of the largest force: the two differ only in the order of the floating-point sums).
 // A box of nx x 5 x 4 particles; from 128 along x it has several force blocks (half_pairs.hpp).
-SolidBody deformed_moving_box(int nx, bool periodic, const WendlandC2& k) {
+// nz 2 with a period of 2 dp: each particle also neighbours its own image (2 dp < 2h).
+SolidBody deformed_moving_box(int nx, bool periodic, const WendlandC2& k, int nz = 4) {
   SolidBody b;
-  add_box(b, Vec3::Zero(), nx, 5, 4, kDp, 1100.0);
+  add_box(b, Vec3::Zero(), nx, 5, nz, kDp, 1100.0);
   if (periodic)
-    build_reference(b, k, {Vec3(0, 0, 4 * kDp), Vec3(0, 0, -4 * kDp)});
+    build_reference(b, k, {Vec3(0, 0, nz * kDp), Vec3(0, 0, -nz * kDp)});
   else
     build_reference(b, k);
   for (size_t i = 0; i < b.size(); ++i) {
@@ -143,9 +144,9 @@ SolidBody deformed_moving_box(int nx, bool periodic, const WendlandC2& k) {
   return b;
 }
 
-void expect_internal_forces_match_pair_form(bool periodic, int nx = 6) {
+void expect_internal_forces_match_pair_form(bool periodic, int nx = 6, int nz = 4) {
   const WendlandC2 k(1.3 * kDp);
-  SolidBody b = deformed_moving_box(nx, periodic, k);
+  SolidBody b = deformed_moving_box(nx, periodic, k, nz);
   ASSERT_EQ(b.shifted, periodic);
   const NeoHookean m;
   const ArtificialViscosity av{1.0, 0.5, k.h, m.sound_speed(), m.density};
@@ -176,6 +177,16 @@ TEST(TLSPH, InternalForcesEqualThePerPairCorrectedGradientForm) {
 
 TEST(TLSPH, InternalForcesEqualThePerPairFormWithPeriodicImages) {
   expect_internal_forces_match_pair_form(true);
+}
+
+TEST(TLSPH, InternalForcesEqualThePerPairFormWithPeriodicSelfImages) {
+  const WendlandC2 k(1.3 * kDp);
+  const SolidBody b = deformed_moving_box(6, true, k, 2);
+  size_t self = 0;
+  for (size_t i = 0; i < b.size(); ++i)
+    for (int32_t q = b.offset[i]; q < b.offset[i + 1]; ++q) self += size_t(b.pairs[q].j) == i;
+  ASSERT_EQ(self, 2 * b.size());  // the images at +2 dp and -2 dp
+  expect_internal_forces_match_pair_form(true, 6, 2);
 }
 
 TEST(TLSPH, InternalForcesEqualThePerPairFormAcrossForceBlocks) {

@@ -32,6 +32,7 @@ void build_half_pairs(SolidBody& body) {
         for (int c = 0; c < 3; ++c) hp.shift.push_back(s[c]);
     }
     hp.offset[i + 1] = int32_t(hp.j.size());
+    hp.max_pairs = std::max(hp.max_pairs, hp.offset[i + 1] - hp.offset[i]);
   }
   VSPH_CHECK(below == above, "TL-SPH: reference pairs are not symmetric ("
                                  << above << " with j > i, " << below << " with j < i)");
@@ -47,6 +48,12 @@ void build_half_pairs(SolidBody& body) {
       r = std::max(r, hp.j[size_t(k)] + 1);
     hp.reach[b] = r;
     hp.acc[b].assign(size_t(r - hp.block[b]), simd::V4{});
+  }
+  hp.first.assign(nb, 0);
+  for (size_t b = 0; b < nb; ++b) {
+    size_t q = 0;
+    while (q < b && hp.reach[q] <= hp.block[b]) ++q;
+    hp.first[b] = int32_t(q);
   }
 }
 

@@ -14,6 +14,17 @@ inline V4 load3(const double* p) { return V4{p[0], p[1], p[2], 0.0}; }
 /// (s, s, s, s)
 inline V4 splat(double s) { return V4{s, s, s, s}; }
 
+/// min(x, 0) as std::min(x, 0.0) computes it (x itself unless 0 < x), for one value or per lane.
+inline double min0(double x) { return 0.0 < x ? 0.0 : x; }
+inline V4 min0(V4 x) { return 0.0 < x ? V4{} : x; }
+
+/// Lane l: (p[l][0] + p[l][1]) + p[l][2], the sum of p[l]'s three components in scalar order.
+inline V4 sum3_by_lane(const V4 (&p)[4]) {
+  const V4 a{p[0][0], p[1][0], p[2][0], p[3][0]}, b{p[0][1], p[1][1], p[2][1], p[3][1]},
+      c{p[0][2], p[1][2], p[2][2], p[3][2]};
+  return a + b + c;
+}
+
 /// A 3x3 matrix as three padded columns: one aligned load per column in the pair loops.
 struct alignas(32) Columns3 {
   V4 c[3] = {};

@@ -46,14 +46,14 @@ struct SolidBody {
   // instead of 1e-15).
   std::vector<int32_t> pair_j;
   std::vector<double> pair_a;
-  std::vector<Mat3> BinvT;     // B_i^-T, the gradient correction (tlsph_reference.hpp)
-  HalfPairs half;              // each pair once, for the force pass (half_pairs.hpp)
+  std::vector<Mat3> BinvT;  // B_i^-T, the gradient correction (tlsph_reference.hpp)
+  HalfPairs half;           // each pair once, for the force pass (half_pairs.hpp)
   // Per-step products of the per-particle matrices with B_i^-T (update_deformation), stored
   // as padded columns for the pair loops (pair_simd.hpp).
-  std::vector<simd::Columns3> PB;  // P_i B_i^-T
-  std::vector<simd::Columns3> CB;  // J_i F_i^-T B_i^-T
-  std::vector<simd::V4> x_padded;  // x as padded registers (scratch of update_deformation)
-  bool shifted = false;            // some pair has a periodic lattice shift
+  std::vector<simd::Columns3> PB;            // P_i B_i^-T
+  std::vector<simd::Columns3> CB;            // J_i F_i^-T B_i^-T
+  std::vector<simd::V4> x_padded, v_padded;  // x, v as padded registers (pair-pass scratch)
+  bool shifted = false;                      // some pair has a periodic lattice shift
 
   size_t size() const { return X.size(); }
   /// Appends a particle at rest in its reference position.
