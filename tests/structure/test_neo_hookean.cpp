@@ -123,3 +123,22 @@ TEST(NeoHookean, RejectsInvertedAndBadConstants) {
   m.youngs_modulus = -1;
   EXPECT_THROW(m.validate(), vsph::Error);
 }
+
+// The law's J^(-2/3) (a Newton iteration near J = 1) against std::pow: within 1e-15.
+TEST(NeoHookean, PowMinusTwoThirdsEqualsStdPow) {
+  for (double J = 0.4; J < 2.5; J += 1.3e-4)
+    ASSERT_LT(rel(pow_minus_two_thirds(J), std::pow(J, -2.0 / 3.0)), 1e-15) << J;
+}
+
+// P = alpha F + beta cof F (the TL-SPH loop's form) is eq. (4) as first_piola writes it.
+TEST(NeoHookean, PiolaCoefficientsGiveTheFirstPiolaStress) {
+  const NeoHookean m = leaflet();
+  Mat3 F;
+  F << 1.08, 0.05, -0.02, 0.01, 0.95, 0.04, -0.03, 0.02, 1.01;
+  const double J = F.determinant();
+  const Mat3 cof = J * F.inverse().transpose();
+  double alpha = 0.0, beta = 0.0;
+  m.piola_coefficients(J, F.squaredNorm(), alpha, beta);
+  const Mat3 P = m.first_piola(F);
+  EXPECT_LT((alpha * F + beta * cof - P).norm(), 1e-12 * P.norm());
+}

@@ -48,8 +48,17 @@ TEST(TLSPH, ReferenceGradientIsExactForAffineMotion) {
   SolidBody b = block(k);
   const Mat3 A = sample_A();
   for (size_t i = 0; i < b.size(); ++i) b.x[i] = A * b.X[i] + Vec3(0.3, -0.1, 0.2);
-  update_deformation(b, NeoHookean{});
-  for (size_t i = 0; i < b.size(); ++i) EXPECT_LT((b.F[i] - A).norm(), 1e-10) << i;
+  const NeoHookean m;
+  update_deformation(b, m);
+  // and the stress and cofactor the pass stores are the law's (P = alpha F + beta cof F there)
+  const Mat3 P = m.first_piola(A), cof = A.determinant() * A.inverse().transpose();
+  for (size_t i = 0; i < b.size(); ++i) {
+    EXPECT_LT((b.F[i] - A).norm(), 1e-10) << i;
+    EXPECT_LT((b.P[i] - P).norm(), 1e-8 * P.norm()) << i;
+    EXPECT_LT((b.cofactor[i] - cof).norm(), 1e-9) << i;
+    EXPECT_LT((simd::matrix(b.PB[i]) - b.P[i] * b.BinvT[i]).norm(), 1e-12 * P.norm()) << i;
+    EXPECT_LT((simd::matrix(b.CB[i]) - b.cofactor[i] * b.BinvT[i]).norm(), 1e-12) << i;
+  }
 }
 
 TEST(TLSPH, StressForceConservesMomentumAndIsZeroForRigidRotation) {

@@ -12,8 +12,7 @@ void deformation(SolidBody& body, const NeoHookean& material, long& bad) {
   // positions as padded registers: one aligned load per neighbour in the pair loop
   std::vector<simd::V4>& xp = body.x_padded;
   xp.resize(body.size());
-  solver::parallel_for(0, body.size(),
-                       [&](size_t i) { xp[i] = simd::load3(body.x[i].data()); });
+  solver::parallel_for(0, body.size(), [&](size_t i) { xp[i] = simd::load3(body.x[i].data()); });
   solver::parallel_for(
       0, body.size(),
       [&](size_t i) {
@@ -32,22 +31,35 @@ void deformation(SolidBody& body, const NeoHookean& material, long& bad) {
           g1 += d * simd::splat(a[1]);
           g2 += d * simd::splat(a[2]);
         }
-        const double g[9] = {g0[0], g0[1], g0[2], g1[0], g1[1], g1[2], g2[0], g2[1], g2[2]};
-        const Mat3 G = Eigen::Map<const Mat3>(g);
-        const Mat3 F = G * body.BinvT[i].transpose();
-        const double J = F.determinant();
-        body.F[i] = F;
+        // F = G B^-1, its cofactor J F^-T (columns: cross products of F's columns), J, and
+        // P = alpha F + beta J F^-T (neo-Hookean eq. 4, NeoHookean::piola_coefficients)
+        const Mat3& BT = body.BinvT[i];
+        simd::Columns3 F;
+        for (int c = 0; c < 3; ++c)
+          F.c[c] =
+              g0 * simd::splat(BT(c, 0)) + g1 * simd::splat(BT(c, 1)) + g2 * simd::splat(BT(c, 2));
+        const simd::Columns3 C{{simd::cross(F.c[1], F.c[2]), simd::cross(F.c[2], F.c[0]),
+                                simd::cross(F.c[0], F.c[1])}};
+        const double J = simd::dot3(F.c[0], C.c[0]);
+        body.F[i] = simd::matrix(F);
         if (!(J > 0.0)) {
 #pragma omp critical
           bad = long(i);
           return;
         }
-        const Mat3 FinvT = F.inverse().transpose();
-        body.cofactor[i] = J * FinvT;
-        body.P[i] = material.first_piola(F, J, FinvT);
-        // the per-particle halves of the pair terms (tlsph_stress_force.cpp)
-        body.PB[i] = simd::columns(body.P[i] * body.BinvT[i]);
-        body.CB[i] = simd::columns(body.cofactor[i] * body.BinvT[i]);
+        double alpha, beta;
+        const double trC =
+            simd::dot3(F.c[0], F.c[0]) + simd::dot3(F.c[1], F.c[1]) + simd::dot3(F.c[2], F.c[2]);
+        material.piola_coefficients(J, trC, alpha, beta);
+        const V4 al = simd::splat(alpha), be = simd::splat(beta);
+        simd::Columns3 P;
+        for (int c = 0; c < 3; ++c) P.c[c] = al * F.c[c] + be * C.c[c];
+        body.cofactor[i] = simd::matrix(C);
+        body.P[i] = simd::matrix(P);
+        // the per-particle halves of the pair terms (tlsph_stress_force.cpp): P B^-T, J F^-T B^-T
+        const simd::Columns3 FB = simd::times(F, BT);
+        body.CB[i] = simd::times(C, BT);
+        for (int c = 0; c < 3; ++c) body.PB[i].c[c] = al * FB.c[c] + be * body.CB[i].c[c];
       },
       solver::kParallelMinNeighbourLoop);
 }

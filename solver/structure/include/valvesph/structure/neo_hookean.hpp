@@ -7,6 +7,9 @@ namespace vsph::structure {
 using Mat3 = Eigen::Matrix3d;
 using Vec3 = Eigen::Vector3d;
 
+/// J^(-2/3) for J > 0 (Newton iteration near J = 1, std::pow elsewhere).
+double pow_minus_two_thirds(double J);
+
 /// Material constants; shear and bulk moduli follow from E and nu (isotropic linear limit).
 struct NeoHookean {
   double youngs_modulus = 1.5e6;  // Pa, leaflets (mitral SPH paper, sect. 2.3)
@@ -24,6 +27,10 @@ struct NeoHookean {
   Mat3 first_piola(const Mat3& F) const;
   /// The same from J = det F > 0 and F^-T already at hand (the TL-SPH loop has them).
   Mat3 first_piola(const Mat3& F, double J, const Mat3& FinvT) const;
+  /// The same law as P = alpha F + beta cof F (cof F = J F^-T): alpha = mu J^(-2/3) and
+  /// beta = K (J - 1) - alpha tr(F^T F) / (3 J), from J and tr(F^T F) = |F|^2 (the TL-SPH
+  /// loop's form: no inverse).
+  void piola_coefficients(double J, double trC, double& alpha, double& beta) const;
   /// Cauchy stress sigma = P F^T / J.
   Mat3 cauchy(const Mat3& F) const;
 };

@@ -25,6 +25,24 @@ inline V4 sum3_by_lane(const V4 (&p)[4]) {
   return a + b + c;
 }
 
+/// (a[1], a[2], a[0], 0) and (a[2], a[0], a[1], 0): the rotations of a cross product.
+inline V4 yzx(V4 a) {
+#if defined(__clang__)
+  return __builtin_shufflevector(a, a, 1, 2, 0, 3);
+#else
+  using Mask = long __attribute__((vector_size(32)));
+  return __builtin_shuffle(a, Mask{1, 2, 0, 3});
+#endif
+}
+inline V4 zxy(V4 a) { return yzx(yzx(a)); }
+/// a x b (lane 3 stays 0 when it is 0 in a and b)
+inline V4 cross(V4 a, V4 b) { return yzx(a) * zxy(b) - zxy(a) * yzx(b); }
+/// a . b over the three lanes, summed in scalar order
+inline double dot3(V4 a, V4 b) {
+  const V4 p = a * b;
+  return p[0] + p[1] + p[2];
+}
+
 /// A 3x3 matrix as three padded columns: one aligned load per column in the pair loops.
 struct alignas(32) Columns3 {
   V4 c[3] = {};
@@ -32,6 +50,14 @@ struct alignas(32) Columns3 {
 
 inline Columns3 columns(const Mat3& m) {
   return {{load3(m.col(0).data()), load3(m.col(1).data()), load3(m.col(2).data())}};
+}
+
+/// The columns of A M: column c is sum_k A_k M(k, c).
+inline Columns3 times(const Columns3& a, const Mat3& m) {
+  Columns3 r;
+  for (int c = 0; c < 3; ++c)
+    r.c[c] = a.c[0] * splat(m(0, c)) + a.c[1] * splat(m(1, c)) + a.c[2] * splat(m(2, c));
+  return r;
 }
 
 inline Mat3 matrix(const Columns3& m) {
