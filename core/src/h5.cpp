@@ -30,6 +30,9 @@ void write_t(hid_t parent, const std::string& name, const std::vector<T>& data, 
   if (dims[0] > 0) {
     hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 65536), cols};
     H5Pset_chunk(plist.id(), cols ? 2 : 1, chunk);
+    // byte shuffle before deflate: on a 008 mitral output step 0.17 s and 6.0 MB against
+    // 0.25 s and 6.2 MB for deflate alone (7.7 MB uncompressed)
+    H5Pset_shuffle(plist.id());
     H5Pset_deflate(plist.id(), 1);
   }
   Handle ds(H5Dcreate2(parent, name.c_str(), mem_type<T>(), space.id(), H5P_DEFAULT, plist.id(),
