@@ -232,6 +232,23 @@ TEST(TLSPH, PaddedColumnsHoldTheMatrixExactly) {
   for (int col = 0; col < 3; ++col) EXPECT_EQ(c.c[col][3], 0.0);
 }
 
+// The pair loops' register helpers do the scalar operations: the same bits.
+TEST(TLSPH, RegisterSumsAndCrossProductsEqualTheScalarOnes) {
+  simd::V4 p[4];
+  for (int l = 0; l < 4; ++l)
+    p[l] = simd::V4{std::sin(1.1 * l + 0.3), -std::cos(0.7 * l) / 3.0, 1e-3 * (l + 0.17), 0.0};
+  const simd::V4 s = simd::sum4_by_lane(p);
+  for (int l = 0; l < 4; ++l) {
+    EXPECT_EQ(s[l], (p[l][0] + p[l][1]) + (p[l][2] + 0.0)) << l;
+    EXPECT_EQ(s[l], simd::sum4(p[l])) << l;
+  }
+  const Vec3 a(0.3, -1.7, 2.9), b(-0.11, 0.5, 1.3);
+  const simd::V4 c = simd::cross(simd::load3(a.data()), simd::load3(b.data()));
+  const Vec3 e = a.cross(b);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(c[k], e[k]) << k;
+  EXPECT_EQ(c[3], 0.0);
+}
+
 TEST(TLSPH, SurfaceNormalsAndPressureLoad) {
   WendlandC2 k;
   SolidBody b = block(k);

@@ -70,20 +70,20 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
               const size_t j = size_t(hp.j[size_t(k)]);
               V4 d = xp[j] - xi;
               if constexpr (Shifted) d += simd::load3(&hp.shift[3 * size_t(k)]);
-              vd = (vp[j] - vi) * d;  // summed over the lanes below: v_ij . x_ij
+              vd = (vp[j] - vi) * d;  // summed over the lanes below: v_ij . x_ij (lane 3 is 0)
               dd = d * d;
             };
             int32_t k = k0;
             for (; k + 4 <= k1; k += 4) {
               V4 vd[4], dd[4];
               for (int l = 0; l < 4; ++l) pair_terms(k + l, vd[l], dd[l]);
-              const V4 p = monaghan(simd::sum3_by_lane(vd), simd::sum3_by_lane(dd), visc);
+              const V4 p = monaghan(simd::sum4_by_lane(vd), simd::sum4_by_lane(dd), visc);
               for (int l = 0; l < 4; ++l) pi[size_t(k - k0 + l)] = p[l];
             }
             for (; k < k1; ++k) {
               V4 vd, dd;
               pair_terms(k, vd, dd);
-              pi[size_t(k - k0)] = monaghan(vd[0] + vd[1] + vd[2], dd[0] + dd[1] + dd[2], visc);
+              pi[size_t(k - k0)] = monaghan(simd::sum4(vd), simd::sum4(dd), visc);
             }
           }
           V4 fi{};

@@ -18,22 +18,30 @@ inline V4 splat(double s) { return V4{s, s, s, s}; }
 inline double min0(double x) { return 0.0 < x ? 0.0 : x; }
 inline V4 min0(V4 x) { return 0.0 < x ? V4{} : x; }
 
-/// Lane l: (p[l][0] + p[l][1]) + p[l][2], the sum of p[l]'s three components in scalar order.
-inline V4 sum3_by_lane(const V4 (&p)[4]) {
-  const V4 a{p[0][0], p[1][0], p[2][0], p[3][0]}, b{p[0][1], p[1][1], p[2][1], p[3][1]},
-      c{p[0][2], p[1][2], p[2][2], p[3][2]};
-  return a + b + c;
+/// (a, b)'s lanes i0..i3 (0-3: a's, 4-7: b's).
+template <int i0, int i1, int i2, int i3>
+inline V4 shuffle(V4 a, V4 b) {
+#if defined(__clang__)
+  return __builtin_shufflevector(a, b, i0, i1, i2, i3);
+#else
+  using Mask = long __attribute__((vector_size(32)));
+  return __builtin_shuffle(a, b, Mask{i0, i1, i2, i3});
+#endif
+}
+
+/// (p[0] + p[1]) + (p[2] + p[3]): a register's lane sum (p . 1 for a padded vector).
+inline double sum4(V4 p) { return (p[0] + p[1]) + (p[2] + p[3]); }
+
+/// Lane l: sum4(p[l]), the same operations by pairwise adds of interleaved lanes and of the
+/// two halves (no transpose).
+inline V4 sum4_by_lane(const V4 (&p)[4]) {
+  const V4 t0 = shuffle<0, 4, 2, 6>(p[0], p[1]) + shuffle<1, 5, 3, 7>(p[0], p[1]);
+  const V4 t1 = shuffle<0, 4, 2, 6>(p[2], p[3]) + shuffle<1, 5, 3, 7>(p[2], p[3]);
+  return shuffle<0, 1, 4, 5>(t0, t1) + shuffle<2, 3, 6, 7>(t0, t1);
 }
 
 /// (a[1], a[2], a[0], 0) and (a[2], a[0], a[1], 0): the rotations of a cross product.
-inline V4 yzx(V4 a) {
-#if defined(__clang__)
-  return __builtin_shufflevector(a, a, 1, 2, 0, 3);
-#else
-  using Mask = long __attribute__((vector_size(32)));
-  return __builtin_shuffle(a, Mask{1, 2, 0, 3});
-#endif
-}
+inline V4 yzx(V4 a) { return shuffle<1, 2, 0, 7>(a, V4{}); }
 inline V4 zxy(V4 a) { return yzx(yzx(a)); }
 /// a x b (lane 3 stays 0 when it is 0 in a and b)
 inline V4 cross(V4 a, V4 b) { return yzx(a) * zxy(b) - zxy(a) * yzx(b); }
