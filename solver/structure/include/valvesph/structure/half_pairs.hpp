@@ -1,8 +1,7 @@
 // Each reference pair of a total-Lagrangian body once (j > i), for the pair-force pass: the
 // pair's force is computed once, added to i and subtracted from j (tlsph_stress_force.cpp).
-// The particles are cut into fixed blocks,
-// each summed by one thread into its own accumulators and merged in block order, so the sums
-// do not depend on the thread count.
+// The particles are cut into fixed blocks, each summed by one thread into its own accumulators
+// and merged in block order, so the sums do not depend on the thread count.
 #pragma once
 #include <cstdint>
 #include <vector>
