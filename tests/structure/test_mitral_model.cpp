@@ -10,6 +10,7 @@
 #include "valvesph/core/units.hpp"
 #include "valvesph/structure/layer_face_area.hpp"
 #include "valvesph/structure/scenario.hpp"
+#include "valvesph/structure/tlsph_deformation.hpp"
 
 using namespace vsph;
 using namespace vsph::structure;
@@ -131,9 +132,10 @@ void run_preload(MitralModel& m) {
   while (m.time() < m.cycle_start()) m.advance(m.cycle_start() - m.time());
 }
 
-double mean_stress_norm(const SolidBody& b) {
+double mean_stress_norm(const MitralModel& m) {
+  const SolidBody& b = m.leaflets();
   double s = 0.0;
-  for (size_t i = 0; i < b.size(); ++i) s += b.P[i].norm();
+  for (size_t i = 0; i < b.size(); ++i) s += first_piola(m.solid().material, b.F[i]).norm();
   return s / double(b.size());
 }
 
@@ -150,8 +152,8 @@ TEST(MitralModel, RemodelledPreloadEndsStressFreeWithTheAnnulusDilated) {
   EXPECT_LE(remodelled.remodels(), 8);
   const SolidBody &e = elastic.leaflets(), &r = remodelled.leaflets();
   // the elastic valve is stretched by the 20 % dilation; the remodelled one is its reference
-  EXPECT_GT(mean_stress_norm(e), 1e4);
-  EXPECT_LT(mean_stress_norm(r), 1e-6 * mean_stress_norm(e));
+  EXPECT_GT(mean_stress_norm(elastic), 1e4);
+  EXPECT_LT(mean_stress_norm(remodelled), 1e-6 * mean_stress_norm(elastic));
   double V0 = 0.0, V = 0.0, m0 = 0.0, m = 0.0;
   for (size_t i = 0; i < r.size(); ++i) {
     EXPECT_EQ(r.X[i], r.x[i]);

@@ -50,14 +50,16 @@ TEST(TLSPH, ReferenceGradientIsExactForAffineMotion) {
   for (size_t i = 0; i < b.size(); ++i) b.x[i] = A * b.X[i] + Vec3(0.3, -0.1, 0.2);
   const NeoHookean m;
   update_deformation(b, m);
-  // and the stress and cofactor the pass stores are the law's (P = alpha F + beta cof F there)
+  // and the stress and cofactor behind the stored PB, CB are the law's (P = alpha F + beta
+  // cof F there), recomputed from F by first_piola and cofactor to the same bits
   const Mat3 P = m.first_piola(A), cof = A.determinant() * A.inverse().transpose();
   for (size_t i = 0; i < b.size(); ++i) {
     EXPECT_LT((b.F[i] - A).norm(), 1e-10) << i;
-    EXPECT_LT((b.P[i] - P).norm(), 1e-8 * P.norm()) << i;
-    EXPECT_LT((b.cofactor[i] - cof).norm(), 1e-9) << i;
-    EXPECT_LT((simd::matrix(b.PB[i]) - b.P[i] * b.BinvT[i]).norm(), 1e-12 * P.norm()) << i;
-    EXPECT_LT((simd::matrix(b.CB[i]) - b.cofactor[i] * b.BinvT[i]).norm(), 1e-12) << i;
+    const Mat3 Pi = first_piola(m, b.F[i]), Ci = cofactor(b.F[i]);
+    EXPECT_LT((Pi - P).norm(), 1e-8 * P.norm()) << i;
+    EXPECT_LT((Ci - cof).norm(), 1e-9) << i;
+    EXPECT_LT((simd::matrix(b.PB[i]) - Pi * b.BinvT[i]).norm(), 1e-12 * P.norm()) << i;
+    EXPECT_LT((simd::matrix(b.CB[i]) - Ci * b.BinvT[i]).norm(), 1e-12) << i;
   }
 }
 
@@ -170,8 +172,8 @@ void expect_internal_forces_match_pair_form(bool periodic, int nx = 6, int nz = 
       const double mu = k.h * std::min(vij.dot(xij), 0.0) / (xij.squaredNorm() + 0.01 * k.h * k.h);
       const double Pi = av.rho0 * (-av.alpha * av.c * mu + av.beta * mu * mu);
       expected[i] += b.volume[i] * b.volume[p.j] *
-                     (b.P[i] * p.g_ij - b.P[p.j] * p.g_ji -
-                      Pi * (b.cofactor[i] * p.g_ij - b.cofactor[p.j] * p.g_ji));
+                     (first_piola(m, b.F[i]) * p.g_ij - first_piola(m, b.F[p.j]) * p.g_ji -
+                      Pi * (cofactor(b.F[i]) * p.g_ij - cofactor(b.F[p.j]) * p.g_ji));
     }
     scale = std::max(scale, expected[i].norm());
   }

@@ -237,7 +237,7 @@ void MitralModel::remodel() {
   update_deformation(body_, model_.material);
   for (size_t i = 0; i < body_.size(); ++i) {
     const double J = body_.F[i].determinant();
-    const Vec3 n = body_.cofactor[i] * body_.normal0[i];
+    const Vec3 n = cofactor(body_.F[i]) * body_.normal0[i];
     if (n.norm() > 0.0) {
       body_.area0[i] *= n.norm();
       body_.normal0[i] = n.normalized();
@@ -406,13 +406,14 @@ ParticleSet MitralModel::snapshot() const {
   Field& reg = L.at("region");
   Field& fl = L.at("flags");
   for (size_t i = 0; i < n; ++i) {
-    const Mat3 sig = body_.P[i] * body_.F[i].transpose() / body_.F[i].determinant();
+    const Mat3 Pi = first_piola(model_.material, body_.F[i]);
+    const Mat3 sig = Pi * body_.F[i].transpose() / body_.F[i].determinant();
     for (int a = 0; a < 3; ++a) {
       x.real[3 * i + a] = body_.x[i][a];
       v.real[3 * i + a] = body_.v[i][a];
       for (int b = 0; b < 3; ++b) {
         F.real[9 * i + 3 * a + b] = body_.F[i](a, b);
-        P.real[9 * i + 3 * a + b] = body_.P[i](a, b);
+        P.real[9 * i + 3 * a + b] = Pi(a, b);
         S.real[9 * i + 3 * a + b] = sig(a, b);
       }
     }

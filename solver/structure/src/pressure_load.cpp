@@ -1,6 +1,7 @@
 #include "valvesph/structure/pressure_load.hpp"
 
 #include "valvesph/solver/parallel.hpp"
+#include "valvesph/structure/tlsph_deformation.hpp"
 
 namespace vsph::structure {
 
@@ -10,7 +11,7 @@ void add_pressure_load(SolidBody& body, double dp) {
   solver::parallel_for(0, size_t(n), [&](size_t i) {
     if (!body.loaded[i]) return;
     // Nanson: n da = J F^-T N dA; traction -dp n on the loaded face
-    body.force[i] -= dp * body.area0[i] * (body.cofactor[i] * body.normal0[i]);
+    body.force[i] -= dp * body.area0[i] * (cofactor(body.F[i]) * body.normal0[i]);
   });
 }
 

@@ -9,6 +9,7 @@
 #include "valvesph/core/log.hpp"
 #include "valvesph/core/results.hpp"
 #include "valvesph/solver/parallel.hpp"
+#include "valvesph/structure/tlsph_deformation.hpp"
 
 namespace vsph::structure {
 
@@ -246,7 +247,8 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   double max_stress = 0.0;
   for (size_t i = 0; i < model.leaflets().size(); ++i) {
     const SolidBody& b = model.leaflets();
-    const Mat3 sig = b.P[i] * b.F[i].transpose() / b.F[i].determinant();
+    const Mat3 sig =
+        first_piola(model.solid().material, b.F[i]) * b.F[i].transpose() / b.F[i].determinant();
     const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (sig + sig.transpose()));
     max_stress = std::max(max_stress, eig.eigenvalues().maxCoeff());
   }

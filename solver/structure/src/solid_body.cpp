@@ -21,8 +21,6 @@ void SolidBody::resize_derived() {
   const size_t n = size();
   force.assign(n, Vec3::Zero());
   F.assign(n, Mat3::Identity());
-  P.assign(n, Mat3::Zero());
-  cofactor.assign(n, Mat3::Identity());
   PB.assign(n, simd::Columns3{});
   CB.assign(n, simd::Columns3{});
 }

@@ -56,6 +56,11 @@ struct alignas(32) Columns3 {
   V4 c[3] = {};
 };
 
+/// cof A = det(A) A^-T: column c the cross product of A's other two columns (Nanson's formula).
+inline Columns3 cofactor(const Columns3& a) {
+  return {{cross(a.c[1], a.c[2]), cross(a.c[2], a.c[0]), cross(a.c[0], a.c[1])}};
+}
+
 inline Columns3 columns(const Mat3& m) {
   return {{load3(m.col(0).data()), load3(m.col(1).data()), load3(m.col(2).data())}};
 }

@@ -32,8 +32,9 @@ struct SolidBody {
   std::vector<double> area0;     // reference surface area carried by the particle (m^2)
   std::vector<uint8_t> loaded;   // 1: the transvalvular pressure acts here
   // Per-particle derived fields (updated each step).
-  std::vector<Mat3> F, P;
-  std::vector<Mat3> cofactor;  // J F^-T (Nanson's formula, pressure-like terms)
+  // F only: the stress and cof F are functions of it (first_piola, cofactor in
+  // tlsph_deformation.hpp), computed where needed instead of stored each step
+  std::vector<Mat3> F;
   // Reference neighbourhoods: pairs of particle i are pairs[offset[i] .. offset[i+1]).
   std::vector<int32_t> offset;
   std::vector<RefPair> pairs;

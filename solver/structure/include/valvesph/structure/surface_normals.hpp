@@ -2,6 +2,7 @@
 // current directions (Nanson's formula n da = J F^-T N dA).
 #pragma once
 #include "valvesph/structure/solid_body.hpp"
+#include "valvesph/structure/tlsph_deformation.hpp"
 
 namespace vsph::structure {
 
@@ -12,7 +13,7 @@ void estimate_reference_normals(SolidBody& body, double threshold = 0.1);
 
 /// Current unit normal of particle i (zero if it has no reference normal).
 inline Vec3 current_normal(const SolidBody& body, size_t i) {
-  const Vec3 n = body.cofactor[i] * body.normal0[i];
+  const Vec3 n = cofactor(body.F[i]) * body.normal0[i];
   const double len = n.norm();
   return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
 }

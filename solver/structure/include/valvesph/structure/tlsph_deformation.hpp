@@ -5,9 +5,15 @@
 
 namespace vsph::structure {
 
-/// F_i, J_i F_i^-T and P_i = P(F_i) for every particle (and their products with B_i^-T that the
-/// force pass uses: body.PB, body.CB); throws naming the particle if
-/// det F_i <= 0 (the body has inverted: time step too large or a load beyond the model).
+/// F_i for every particle and the products with B_i^-T that the force pass uses (body.PB =
+/// P(F_i) B_i^-T, body.CB = J_i F_i^-T B_i^-T); throws naming the particle if det F_i <= 0 (the
+/// body has inverted: time step too large or a load beyond the model).
 void update_deformation(SolidBody& body, const NeoHookean& material);
+
+/// cof F = J F^-T of a stored F_i, by the pass's operations (so the bits its CB came from).
+Mat3 cofactor(const Mat3& F);
+/// P(F) of the neo-Hookean law by the pass's operations (the stress its PB came from); F from
+/// the pass, so det F > 0.
+Mat3 first_piola(const NeoHookean& material, const Mat3& F);
 
 }  // namespace vsph::structure
