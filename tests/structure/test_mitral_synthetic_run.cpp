@@ -134,6 +134,10 @@ TEST(MitralSyntheticRun, EarlySystoleClosesWithoutPenetration) {
   EXPECT_GT(closest, 0.8 * dp) << "leaflets interpenetrated";
   EXPECT_GT(fmax, 0.0) << "no chord in tension";
   EXPECT_TRUE(sc.contains("papillary_tips"));
+  // the contact candidates are searched at the start and then only after enough motion
+  const long searches = r.summary["structure"]["contact_searches"].get<long>();
+  EXPECT_GE(searches, 1);
+  EXPECT_LT(searches, r.summary["structure"]["steps"].get<long>() / 4);
   fs::remove_all(r.dir);
 }
 

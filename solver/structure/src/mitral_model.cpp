@@ -76,7 +76,10 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
   model_.contact.between_bodies = opt_.leaflet_contact;
   model_.contact.self_contact = opt_.self_contact;
   model_.contact.exclusion = model_.kernel.support();
-  model_.contact.skin = 0.5 * model_.contact.distance;  // search again after dp/4 of motion
+  // search again after dp/2 of motion (the pairs used are the same for any skin). On 008's
+  // first 0.05 s of systole, search + per-step filter: skin 0.25 delta_c 8.3 s, 0.5 5.6 s,
+  // 1 3.8 s, 2 5.1 s (the filter's candidates grow with the cube of delta_c + skin)
+  model_.contact.skin = model_.contact.distance;
   model_.configure();
 
   // leaflet particles: each leaflet its own TL body (coapting leaflets are not glued)

@@ -279,6 +279,8 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
                               {"particle_steps_per_s", wall > 0 ? work / wall : 0.0},
                               {"threads", solver::thread_count()},
                               {"phase_seconds", phases},
+                              // contact candidate searches (Verlet list rebuilds) in this run
+                              {"contact_searches", model.step_state().contact_cache.searches},
                               {"final_max_principal_stress_pa", max_stress}};
   log::info() << "structure: " << steps << " steps, " << steps - steps0 << " in this run (" << wall
               << " s)";
