@@ -58,9 +58,11 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
         V4* __restrict acc = hp.acc[blk].data();
         std::fill(hp.acc[blk].begin(), hp.acc[blk].end(), V4{});
         std::vector<double> pi(Visc ? size_t(hp.max_pairs) : 0);
+        // local copies: values in registers, not reloaded after each store to acc (which the
+        // compiler cannot prove does not alias them)
+        const ViscosityConstants k_visc = visc;
         for (int32_t i = s; i < e; ++i) {
-          const V4* pbi = b.PB[size_t(i)].c;
-          const V4* cbi = b.CB[size_t(i)].c;
+          const simd::Columns3 pbi = b.PB[size_t(i)], cbi = b.CB[size_t(i)];
           const int32_t k0 = hp.offset[size_t(i)], k1 = hp.offset[size_t(i) + 1];
           if constexpr (Visc) {
             // The viscosity's scalar first, in its own loop, four pairs per register (one
@@ -77,13 +79,13 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
             for (; k + 4 <= k1; k += 4) {
               V4 vd[4], dd[4];
               for (int l = 0; l < 4; ++l) pair_terms(k + l, vd[l], dd[l]);
-              const V4 p = monaghan(simd::sum4_by_lane(vd), simd::sum4_by_lane(dd), visc);
+              const V4 p = monaghan(simd::sum4_by_lane(vd), simd::sum4_by_lane(dd), k_visc);
               for (int l = 0; l < 4; ++l) pi[size_t(k - k0 + l)] = p[l];
             }
             for (; k < k1; ++k) {
               V4 vd, dd;
               pair_terms(k, vd, dd);
-              pi[size_t(k - k0)] = monaghan(simd::sum4(vd), simd::sum4(dd), visc);
+              pi[size_t(k - k0)] = monaghan(simd::sum4(vd), simd::sum4(dd), k_visc);
             }
           }
           V4 fi{};
@@ -95,13 +97,13 @@ void internal_forces(SolidBody& b, const ArtificialViscosity& av) {
             // Mitral SPH paper eq. (2): rho0 a_i = sum_j V_j (P_i g_ij - P_j g_ji) (stress part)
             if constexpr (Stress) {
               const V4* pbj = b.PB[size_t(j)].c;
-              q = (pbi[0] + pbj[0]) * c0 + (pbi[1] + pbj[1]) * c1 + (pbi[2] + pbj[2]) * c2;
+              q = (pbi.c[0] + pbj[0]) * c0 + (pbi.c[1] + pbj[1]) * c1 + (pbi.c[2] + pbj[2]) * c2;
             }
             // the viscosity pushed forward with J F^-T: Pi_ij (CB_i + CB_j) grad_i W_ij
             if constexpr (Visc) {
               const V4* cbj = b.CB[size_t(j)].c;
               q -= simd::splat(pi[size_t(k - k0)]) *
-                   ((cbi[0] + cbj[0]) * c0 + (cbi[1] + cbj[1]) * c1 + (cbi[2] + cbj[2]) * c2);
+                   ((cbi.c[0] + cbj[0]) * c0 + (cbi.c[1] + cbj[1]) * c1 + (cbi.c[2] + cbj[2]) * c2);
             }
             fi += q;
             acc[j - s] -= q;
