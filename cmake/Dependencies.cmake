@@ -5,6 +5,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# zlib: the HDF5 writer deflates chunks itself, on all threads (core/src/h5_deflate.hpp)
+find_package(ZLIB REQUIRED)
 find_package(GTest REQUIRED)
 
 # VTK pulls in the MPI HDF5 and the hdf5.pc alternative then points at it: pin the serial one.

@@ -1,9 +1,12 @@
 #include "valvesph/core/h5.hpp"
 
+#include "h5_deflate.hpp"
 #include "valvesph/core/check.hpp"
 
 namespace vsph::h5 {
 namespace {
+
+constexpr hsize_t kChunkRows = 4096;  // a few chunks per field of a 25 k particle body
 
 struct SilenceErrors {
   SilenceErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
@@ -13,11 +16,17 @@ const SilenceErrors g_silence;  // errors become exceptions below, not HDF5's st
 template <class T>
 hid_t mem_type();
 template <>
-hid_t mem_type<double>() { return H5T_NATIVE_DOUBLE; }
+hid_t mem_type<double>() {
+  return H5T_NATIVE_DOUBLE;
+}
 template <>
-hid_t mem_type<float>() { return H5T_NATIVE_FLOAT; }
+hid_t mem_type<float>() {
+  return H5T_NATIVE_FLOAT;
+}
 template <>
-hid_t mem_type<int32_t>() { return H5T_NATIVE_INT32; }
+hid_t mem_type<int32_t>() {
+  return H5T_NATIVE_INT32;
+}
 
 template <class T>
 void write_t(hid_t parent, const std::string& name, const std::vector<T>& data, size_t cols,
@@ -27,20 +36,31 @@ void write_t(hid_t parent, const std::string& name, const std::vector<T>& data, 
              "HDF5 dataset " << name << ": " << data.size() << " values are not rows of " << cols);
   Handle space(H5Screate_simple(cols ? 2 : 1, dims, nullptr));
   Handle plist(H5Pcreate(H5P_DATASET_CREATE));
+  // chunks of kChunkRows rows, byte-shuffled and deflated (level 1) on all threads
+  // (h5_deflate.hpp), then written as they are. On a 008 mitral output step (7.7 MB) shuffle
+  // and deflate give 6.0 MB against 6.2 MB for deflate alone; filtering them on one thread
+  // took 0.21 s of the step's 0.23 s.
+  const hsize_t chunk_rows = std::min<hsize_t>(dims[0], kChunkRows);
   if (dims[0] > 0) {
-    hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 65536), cols};
+    hsize_t chunk[2] = {chunk_rows, cols};
     H5Pset_chunk(plist.id(), cols ? 2 : 1, chunk);
-    // byte shuffle before deflate: on a 008 mitral output step 0.17 s and 6.0 MB against
-    // 0.25 s and 6.2 MB for deflate alone (7.7 MB uncompressed)
     H5Pset_shuffle(plist.id());
     H5Pset_deflate(plist.id(), 1);
   }
   Handle ds(H5Dcreate2(parent, name.c_str(), mem_type<T>(), space.id(), H5P_DEFAULT, plist.id(),
                        H5P_DEFAULT));
   VSPH_CHECK(ds.valid(), "HDF5: cannot create dataset " << name);
-  if (!data.empty())
-    VSPH_CHECK(H5Dwrite(ds.id(), mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) >= 0,
-               "HDF5: cannot write dataset " << name);
+  if (dims[0] > 0) {
+    const size_t row_bytes = std::max<size_t>(cols, 1) * sizeof(T);
+    const auto chunks =
+        detail::shuffle_deflate_chunks(data.data(), dims[0], row_bytes, sizeof(T), chunk_rows, 1);
+    for (size_t c = 0; c < chunks.size(); ++c) {
+      const hsize_t offset[2] = {hsize_t(c) * chunk_rows, 0};
+      VSPH_CHECK(
+          H5Dwrite_chunk(ds.id(), H5P_DEFAULT, 0, offset, chunks[c].size(), chunks[c].data()) >= 0,
+          "HDF5: cannot write dataset " << name);
+    }
+  }
   if (!unit.empty()) set_attr(ds.id(), "unit", unit);
 }
 
@@ -62,14 +82,29 @@ std::vector<T> read_t(hid_t parent, const std::string& name) {
 void Handle::reset() {
   if (id_ < 0) return;
   switch (H5Iget_type(id_)) {
-    case H5I_FILE: H5Fclose(id_); break;
-    case H5I_GROUP: H5Gclose(id_); break;
-    case H5I_DATASET: H5Dclose(id_); break;
-    case H5I_DATASPACE: H5Sclose(id_); break;
-    case H5I_DATATYPE: H5Tclose(id_); break;
-    case H5I_ATTR: H5Aclose(id_); break;
-    case H5I_GENPROP_LST: H5Pclose(id_); break;
-    default: break;
+    case H5I_FILE:
+      H5Fclose(id_);
+      break;
+    case H5I_GROUP:
+      H5Gclose(id_);
+      break;
+    case H5I_DATASET:
+      H5Dclose(id_);
+      break;
+    case H5I_DATASPACE:
+      H5Sclose(id_);
+      break;
+    case H5I_DATATYPE:
+      H5Tclose(id_);
+      break;
+    case H5I_ATTR:
+      H5Aclose(id_);
+      break;
+    case H5I_GENPROP_LST:
+      H5Pclose(id_);
+      break;
+    default:
+      break;
   }
   id_ = -1;
 }
