@@ -128,6 +128,9 @@ TEST(NeoHookean, RejectsInvertedAndBadConstants) {
 TEST(NeoHookean, PowMinusTwoThirdsEqualsStdPow) {
   for (double J = 0.4; J < 2.5; J += 1.3e-4)
     ASSERT_LT(rel(pow_minus_two_thirds(J), std::pow(J, -2.0 / 3.0)), 1e-15) << J;
+  // finely across the switch from two Newton steps to three (|J - 1| = 0.02) and near 1
+  for (double J = 0.97; J < 1.03; J += 1.1e-6)
+    ASSERT_LT(rel(pow_minus_two_thirds(J), std::pow(J, -2.0 / 3.0)), 1e-15) << J;
 }
 
 // P = alpha F + beta cof F (the TL-SPH loop's form) is eq. (4) as first_piola writes it.

@@ -7,11 +7,15 @@
 namespace vsph::structure {
 
 double pow_minus_two_thirds(double J) {
-  if (!(std::abs(J - 1.0) < 0.3)) return std::pow(J, -2.0 / 3.0);
-  // Newton on y^-3 = J from y = 1 - (J - 1)/3: the error squares each step (2e-2 -> 1e-23 in
-  // four at |J - 1| = 0.3), then J^(-2/3) = y^2; within 1e-15 of std::pow, 15x cheaper
-  double y = 1.0 - (J - 1.0) / 3.0;
-  for (int k = 0; k < 4; ++k) y = y * (4.0 - J * y * y * y) / 3.0;
+  const double e = J - 1.0;
+  if (!(std::abs(e) < 0.3)) return std::pow(J, -2.0 / 3.0);
+  // y = J^(-1/3) from its Taylor series to e^2 (relative error r <= (14/81) |e|^3), then
+  // Newton on y^-3 = J, r -> -2 r^2 each step: at |e| < 0.02 (r 1.4e-6) two steps reach 3e-23,
+  // up to |e| = 0.3 (r 4.7e-3) three reach 3e-17; J^(-2/3) = y^2, within 1e-15 of std::pow.
+  // Multiplications only: the chain's latency, not its operations, is what a particle waits for.
+  double y = 1.0 + e * (-1.0 / 3.0 + e * (2.0 / 9.0));
+  const int steps = std::abs(e) < 0.02 ? 2 : 3;
+  for (int k = 0; k < steps; ++k) y = y * (4.0 - J * y * y * y) * (1.0 / 3.0);
   return y * y;
 }
 
