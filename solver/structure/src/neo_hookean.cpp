@@ -46,7 +46,8 @@ Mat3 NeoHookean::first_piola(const Mat3& F, double J, const Mat3& FinvT) const {
 void NeoHookean::piola_coefficients(double J, double trC, double& alpha, double& beta) const {
   // eq. (4) with F^-T = cof F / J
   alpha = shear_modulus() * pow_minus_two_thirds(J);
-  beta = bulk_modulus() * (J - 1.0) - alpha * trC / (3.0 * J);
+  // tr(C) / 3J first: the division runs beside J^(-2/3) instead of after it
+  beta = bulk_modulus() * (J - 1.0) - alpha * (trC / (3.0 * J));
 }
 
 Mat3 NeoHookean::cauchy(const Mat3& F) const {
