@@ -71,8 +71,6 @@ void deformation(SolidBody& body, const NeoHookean& material, long& bad) {
 
 }  // namespace
 
-Mat3 cofactor(const Mat3& F) { return simd::matrix(simd::cofactor(simd::columns(F))); }
-
 Mat3 first_piola(const NeoHookean& material, const Mat3& F) {
   const simd::Columns3 Fc = simd::columns(F), C = simd::cofactor(Fc);
   double alpha, beta;

@@ -10,8 +10,9 @@ namespace vsph::structure {
 /// body has inverted: time step too large or a load beyond the model).
 void update_deformation(SolidBody& body, const NeoHookean& material);
 
-/// cof F = J F^-T of a stored F_i, by the pass's operations (so the bits its CB came from).
-Mat3 cofactor(const Mat3& F);
+/// cof F = J F^-T of a stored F_i, by the pass's operations (so the bits its CB came from);
+/// inline: the pressure load and the contact normals call it per particle and step.
+inline Mat3 cofactor(const Mat3& F) { return simd::matrix(simd::cofactor(simd::columns(F))); }
 /// P(F) of the neo-Hookean law by the pass's operations (the stress its PB came from); F from
 /// the pass, so det F > 0.
 Mat3 first_piola(const NeoHookean& material, const Mat3& F);
