@@ -16,12 +16,19 @@ TEST(PointGrid, MatchesBruteForce) {
   const double r = 0.17;
   PointGrid grid(pts, r);
   for (size_t i = 0; i < pts.size(); i += 7) {
-    std::vector<int> a, b;
+    std::vector<int> a, b, above, b_above;
     grid.for_each_within(pts[i], r, [&](int j) { a.push_back(j); });
+    grid.for_each_within(
+        pts[i], r, [&](int j) { above.push_back(j); }, int32_t(i));
     for (size_t j = 0; j < pts.size(); ++j)
-      if ((pts[j] - pts[i]).norm() < r) b.push_back(int(j));
+      if ((pts[j] - pts[i]).norm() < r) {
+        b.push_back(int(j));
+        if (j > i) b_above.push_back(int(j));
+      }
     std::sort(a.begin(), a.end());
+    std::sort(above.begin(), above.end());
     EXPECT_EQ(a, b) << i;
+    EXPECT_EQ(above, b_above) << i;  // only the points after i (a self-search's pairs once)
   }
   // a query outside the cloud is fine
   int hits = 0;

@@ -66,14 +66,16 @@ void search_candidates(const SolidBody& body, const ContactSettings& s, const Co
     for (auto& p : per) p.clear();
 #pragma omp parallel for schedule(dynamic, 256)
     for (long i = 0; i < long(n); ++i) {
-      grid.for_each_within(body.x[i], radius, [&](int32_t k) {
-        if (k <= i) return;
-        const bool same = body.body_id[i] == body.body_id[k];
-        if (same ? !s.self_contact : !s.between_bodies) return;
-        if (body.bond[i] == body.bond[k] && (body.X[i] - body.X[k]).squaredNorm() < ex2)
-          return;  // reference neighbours interact through the stress, not by contact
-        per[i].push_back({int32_t(i), k});
-      });
+      grid.for_each_within(
+          body.x[i], radius,
+          [&](int32_t k) {
+            const bool same = body.body_id[i] == body.body_id[k];
+            if (same ? !s.self_contact : !s.between_bodies) return;
+            if (body.bond[i] == body.bond[k] && (body.X[i] - body.X[k]).squaredNorm() < ex2)
+              return;  // reference neighbours interact through the stress, not by contact
+            per[i].push_back({int32_t(i), k});
+          },
+          int32_t(i));  // k > i only: each pair once
     }
     for (const auto& p : per) c.body.insert(c.body.end(), p.begin(), p.end());
   }

@@ -13,9 +13,11 @@ class PointGrid {
  public:
   /// Bins `points` into cubic cells of edge `cell` (> 0).
   PointGrid(const std::vector<Vec3>& points, double cell);
-  /// Calls f(j) for every point j with |p - points[j]| < radius (radius <= cell).
+  /// Calls f(j) for every point j > above with |p - points[j]| < radius (radius <= cell);
+  /// above = i visits each pair (i, j) of a self-search once, without the distance test
+  /// for j <= i.
   template <class Fn>
-  void for_each_within(const Vec3& p, double radius, Fn&& f) const;
+  void for_each_within(const Vec3& p, double radius, Fn&& f, int32_t above = -1) const;
 
  private:
   int64_t cell_of(int ix, int iy, int iz) const { return (int64_t(iz) * ny_ + iy) * nx_ + ix; }
@@ -28,7 +30,7 @@ class PointGrid {
 };
 
 template <class Fn>
-void PointGrid::for_each_within(const Vec3& p, double radius, Fn&& f) const {
+void PointGrid::for_each_within(const Vec3& p, double radius, Fn&& f, int32_t above) const {
   const double r2 = radius * radius;
   const Vec3 q = (p - lo_) / cell_;
   const int cx = int(std::floor(q.x())), cy = int(std::floor(q.y())), cz = int(std::floor(q.z()));
@@ -38,7 +40,7 @@ void PointGrid::for_each_within(const Vec3& p, double radius, Fn&& f) const {
         const int64_t c = cell_of(ix, iy, iz);
         for (int32_t k = start_[c]; k < start_[c + 1]; ++k) {
           const int32_t j = order_[k];
-          if ((pts_[j] - p).squaredNorm() < r2) f(j);
+          if (j > above && (pts_[j] - p).squaredNorm() < r2) f(j);
         }
       }
 }
