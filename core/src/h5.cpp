@@ -16,17 +16,11 @@ const SilenceErrors g_silence;  // errors become exceptions below, not HDF5's st
 template <class T>
 hid_t mem_type();
 template <>
-hid_t mem_type<double>() {
-  return H5T_NATIVE_DOUBLE;
-}
+hid_t mem_type<double>() { return H5T_NATIVE_DOUBLE; }
 template <>
-hid_t mem_type<float>() {
-  return H5T_NATIVE_FLOAT;
-}
+hid_t mem_type<float>() { return H5T_NATIVE_FLOAT; }
 template <>
-hid_t mem_type<int32_t>() {
-  return H5T_NATIVE_INT32;
-}
+hid_t mem_type<int32_t>() { return H5T_NATIVE_INT32; }
 
 template <class T>
 void write_t(hid_t parent, const std::string& name, const std::vector<T>& data, size_t cols,
@@ -82,29 +76,14 @@ std::vector<T> read_t(hid_t parent, const std::string& name) {
 void Handle::reset() {
   if (id_ < 0) return;
   switch (H5Iget_type(id_)) {
-    case H5I_FILE:
-      H5Fclose(id_);
-      break;
-    case H5I_GROUP:
-      H5Gclose(id_);
-      break;
-    case H5I_DATASET:
-      H5Dclose(id_);
-      break;
-    case H5I_DATASPACE:
-      H5Sclose(id_);
-      break;
-    case H5I_DATATYPE:
-      H5Tclose(id_);
-      break;
-    case H5I_ATTR:
-      H5Aclose(id_);
-      break;
-    case H5I_GENPROP_LST:
-      H5Pclose(id_);
-      break;
-    default:
-      break;
+    case H5I_FILE: H5Fclose(id_); break;
+    case H5I_GROUP: H5Gclose(id_); break;
+    case H5I_DATASET: H5Dclose(id_); break;
+    case H5I_DATASPACE: H5Sclose(id_); break;
+    case H5I_DATATYPE: H5Tclose(id_); break;
+    case H5I_ATTR: H5Aclose(id_); break;
+    case H5I_GENPROP_LST: H5Pclose(id_); break;
+    default: break;
   }
   id_ = -1;
 }
