@@ -4,11 +4,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 #include "synthetic_valve.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/units.hpp"
 #include "valvesph/structure/layer_face_area.hpp"
+#include "valvesph/structure/leaflet_columns.hpp"
 #include "valvesph/structure/scenario.hpp"
 #include "valvesph/structure/tlsph_deformation.hpp"
 
@@ -115,9 +117,11 @@ TEST(MitralModel, PreloadIsUnloadedAndHoldsTheTips) {
 
 namespace {
 
-MitralOptions secondary_preload(double remodel_interval, bool remodel_chords = true) {
+MitralOptions secondary_preload(double remodel_interval, bool remodel_chords = true,
+                                bool remodel_thickness = true) {
   return options({{"pathology", "secondary_mr"},
                   {"remodel_chords", remodel_chords},
+                  {"remodel_thickness", remodel_thickness},
                   {"annulus_dilation", 1.2},
                   {"pathology_ramp", 0.004},
                   {"pathology_settle", 0.002},
@@ -143,7 +147,8 @@ double mean_stress_norm(const MitralModel& m) {
 
 TEST(MitralModel, RemodelledPreloadEndsStressFreeWithTheAnnulusDilated) {
   const ParticleSet set = make_synthetic_valve({});
-  MitralModel elastic(set, secondary_preload(0.0)), remodelled(set, secondary_preload(0.001));
+  MitralModel elastic(set, secondary_preload(0.0)),
+      remodelled(set, secondary_preload(0.001, true, false));
   run_preload(elastic);
   run_preload(remodelled);
   EXPECT_EQ(elastic.remodels(), 0);
@@ -184,6 +189,41 @@ TEST(MitralModel, RemodelledPreloadEndsStressFreeWithTheAnnulusDilated) {
                 1e-15);
     EXPECT_NE(ch.rest_length, elastic.chords()[c].rest_length);
   }
+}
+
+// Thickness-keeping remodelling: the dilated leaflets that thin by 8 % on average (26 % at most)
+// when only their shape is taken keep their segmented thickness instead, growing in volume and mass
+// at the same density, and still start the cycle stress-free.
+TEST(MitralModel, ThicknessKeepingRemodellingGrowsTheDilatedLeaflets) {
+  const ParticleSet set = make_synthetic_valve({});
+  MitralModel thin(set, secondary_preload(0.001, true, false)),
+      grown(set, secondary_preload(0.001, true, true));
+  run_preload(thin);
+  run_preload(grown);
+  const auto t = thin.remodel_thickness_ratio(), g = grown.remodel_thickness_ratio();
+  std::cout << "thickness / segmented at the cycle start: thin " << t[0] << " " << t[1] << " "
+            << t[2] << ", grown " << g[0] << " " << g[1] << " " << g[2] << "\n";
+  EXPECT_LT(t[1], 0.95);
+  EXPECT_LT(t[0], 0.8);
+  EXPECT_NEAR(g[1], 1.0, 0.05);  // columns pushed out past t0 are not resorbed
+  EXPECT_GT(g[0], 0.97);
+  const SolidBody &a = thin.leaflets(), &b = grown.leaflets();
+  double ma = 0.0, mb = 0.0, Va = 0.0, Vb = 0.0;
+  for (size_t i = 0; i < b.size(); ++i) {
+    EXPECT_LT((b.F[i] - Mat3::Identity()).norm(), 1e-12);
+    ma += a.mass[i];
+    mb += b.mass[i];
+    Va += a.volume[i];
+    Vb += b.volume[i];
+  }
+  EXPECT_GT(mb, 1.05 * ma);                       // grown tissue
+  EXPECT_NEAR((mb / Vb) / (ma / Va), 1.0, 0.01);  // at the same density
+  EXPECT_LT(mean_stress_norm(grown), 1e-6);
+  // a single-layer sheet cannot keep a thickness: named, not ignored
+  ParticleSet one = set;
+  for (auto& k : one.body("leaflets").at("layer").ints) k = 0;
+  EXPECT_THROW(MitralModel(one, secondary_preload(0.001)), vsph::Error);
+  EXPECT_NO_THROW(MitralModel(one, secondary_preload(0.001, true, false)));
 }
 
 // Chords that keep their segmented length tether the remodelling leaflets: the anchors end
@@ -297,6 +337,25 @@ TEST(MitralModel, PressureAreaIsTheColumnFaceAreaWhateverTheLayerSpacing) {
   const std::vector<double> one =
       layer_face_areas({Vec3::Zero(), Vec3(dp, 0, 0)}, {2e-10, 2e-10}, {0, 0}, {0, 0}, dp, 2 * dp);
   EXPECT_NEAR(one[0], 2e-10 / dp, 1e-20);
+}
+
+TEST(MitralModel, LeafletColumnsFollowTheParticleStageOrder) {
+  // two sheets of two 3-layer columns, layer 0 first, 0.5 mm apart through a 1.5 mm thickness
+  const std::vector<int32_t> layer{0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2},
+      sheet{0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1};
+  const LeafletColumns c = leaflet_columns(layer, sheet);
+  EXPECT_EQ(c.layers, 3);
+  EXPECT_EQ(c.first, (std::vector<int32_t>{0, 3, 6, 9}));
+  std::vector<Vec3> x{Vec3(0, 0, 0), Vec3(0.3e-3, 0, 0.4e-3), Vec3(0.6e-3, 0, 0.8e-3)};
+  EXPECT_NEAR(column_thickness(x, 0, 3), 1.5e-3, 1e-15);
+  // out of order, or a column across two sheets: not columns
+  std::vector<int32_t> swapped = layer;
+  std::swap(swapped[3], swapped[4]);
+  EXPECT_EQ(leaflet_columns(swapped, sheet).layers, 0);
+  std::vector<int32_t> split = sheet;
+  split[4] = 1;
+  EXPECT_EQ(leaflet_columns(layer, split).layers, 0);
+  EXPECT_EQ(leaflet_columns({0, 0, 0}, {0, 0, 0}).layers, 0);
 }
 
 TEST(MitralModel, DefaultWaveformsAndCsv) {

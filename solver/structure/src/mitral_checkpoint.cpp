@@ -19,17 +19,24 @@ ParticleSet MitralModel::checkpoint() const {
       x.real[3 * i + a] = body_.x[i][a];
       v.real[3 * i + a] = body_.v[i][a];
     }
-  s.attributes["mitral_checkpoint"] = {{"time", t_}, {"start_time", t0_}, {"particles", n},
-                                       {"chords", chords_.size()}, {"pathology", opt_.pathology},
-                                       {"remodels", remodels_}, {"closest_spacing", closest_}};
+  s.attributes["mitral_checkpoint"] = {{"time", t_},
+                                       {"start_time", t0_},
+                                       {"particles", n},
+                                       {"chords", chords_.size()},
+                                       {"pathology", opt_.pathology},
+                                       {"remodels", remodels_},
+                                       {"closest_spacing", closest_},
+                                       {"remodel_thickness_ratio", thickness_ratio_}};
   // a remodelled valve's reference shape and chord lengths are part of its state
   if (remodels_ > 0) {
     L.add("reference_position", 3, "m");
     L.add("volume", 1, "m^3");
     L.add("face_area", 1, "m^2");
     L.add("reference_normal", 3, "1");
+    L.add("mass", 1, "kg");  // thickness-keeping remodelling grows it
     for (size_t i = 0; i < n; ++i) {
       L.at("volume").real[i] = body_.volume[i];
+      L.at("mass").real[i] = body_.mass[i];
       L.at("face_area").real[i] = body_.area0[i];
       for (int a = 0; a < 3; ++a) {
         L.at("reference_position").real[3 * i + a] = body_.X[i][a];
@@ -67,6 +74,8 @@ void MitralModel::restore(const ParticleSet& cp, const std::string& what) {
     }
   t_ = a.at("time").get<double>();
   remodels_ = a.value("remodels", 0);
+  if (a.contains("remodel_thickness_ratio"))
+    thickness_ratio_ = a.at("remodel_thickness_ratio").get<std::array<double, 3>>();
   if (remodels_ == 0) return;
   VSPH_CHECK(L.has("reference_position") && L.has("volume") && L.has("face_area") &&
                  L.has("reference_normal") && a.contains("closest_spacing") &&
@@ -78,6 +87,7 @@ void MitralModel::restore(const ParticleSet& cp, const std::string& what) {
   if (opt_.chordae_contact) build_obstacles();
   for (size_t i = 0; i < body_.size(); ++i) {
     body_.volume[i] = L.at("volume").real[i];
+    if (L.has("mass")) body_.mass[i] = L.at("mass").real[i];  // absent: kept (before 2026-12-21)
     body_.area0[i] = L.at("face_area").real[i];
     for (int k = 0; k < 3; ++k) {
       body_.X[i][k] = L.at("reference_position").real[3 * i + k];

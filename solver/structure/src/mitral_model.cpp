@@ -130,6 +130,11 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
       if (body_.loaded[i] && body_.normal0[i].isZero())
         body_.normal0[i] = Vec3(nf.real[3 * i], nf.real[3 * i + 1], nf.real[3 * i + 2]);
   }
+  // the sheets' columns and their segmented thickness (thickness-keeping remodelling)
+  if (L.has("layer")) columns_ = leaflet_columns(L.at("layer").ints, leaflet_id_);
+  thickness0_.resize(columns_.first.size());
+  for (size_t c = 0; c < columns_.first.size(); ++c)
+    thickness0_[c] = column_thickness(body_.X, columns_.first[c], columns_.layers);
   // the leaflets must start apart by at least the contact distance (issue 6, segmented phase)
   {
     double closest = std::numeric_limits<double>::infinity();
@@ -212,6 +217,9 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
   VSPH_CHECK(opt_.remodel_interval <= 0.0 || opt_.pathology == "secondary_mr",
              "remodel_interval: only the secondary MR preload remodels (pathology is "
                  << opt_.pathology << ")");
+  VSPH_CHECK(opt_.remodel_interval <= 0.0 || !opt_.remodel_thickness || columns_.layers >= 2,
+             "remodel_thickness: particles.h5 leaflets are not in columns of 2 or more layers "
+             "(field layer, each column's particles in a row); set remodel_thickness false");
   annulus0_ = body_.X;
   if (opt_.chordae_contact) build_obstacles();
   build_insertions();
@@ -236,6 +244,9 @@ void MitralModel::build_insertions() {
 // rest length becomes its current length (the segmented-phase rule, with the same slack).
 // With remodel_chords false the chords keep theirs: the leaflets remodel towards the displaced
 // tips (tented, as in functional MR); on 008 they creep into spikes at the insertions.
+// With remodel_thickness the leaflets keep their thickness (keep_thickness) in the preload's
+// resets; the one at the cycle start only takes the current shape, so the cycle starts
+// stress-free.
 void MitralModel::remodel() {
   update_deformation(body_, model_.material);
   for (size_t i = 0; i < body_.size(); ++i) {
@@ -250,6 +261,7 @@ void MitralModel::remodel() {
     body_.volume[i] *= J;
     body_.X[i] = body_.x[i];
   }
+  keep_thickness();
   build_reference(body_, model_.kernel);
   closest_ = std::min(closest_, closest_spacing(body_.X, model_.kernel.h));
   const std::vector<Vec3> tips = papillary_tips(t_);
@@ -259,8 +271,46 @@ void MitralModel::remodel() {
   if (opt_.chordae_contact) build_obstacles();
   build_insertions();
   state_.contact_cache = ContactCache{};  // the contact exclusion follows the new reference
-  update_deformation(body_, model_.material);  // F = I, P = 0 in the new reference
+  update_deformation(body_, model_.material);  // F = I, P = 0 unless thickness was restored
   ++remodels_;
+}
+
+// Thickness-keeping remodelling: dilated, tethered mitral leaflets grow in area (Chaput et al.
+// 2008, Circulation 118:845) instead of thinning as a stretched incompressible sheet would; the
+// thickness is kept (an assumption). Each free column thinner than its segmented thickness t0
+// gets a new reference stretched along the column about its centre back to t0 (s = t0 / t, at
+// most 1.5 per reset), and its particles' volume and mass grow by s (same density); the
+// elastic layers then push the sheet out to t0. Tissue grows, it is not resorbed: a column
+// stretched thicker (by a chord's pull) is taken as it is, as are columns with a fixed
+// (annulus) particle. (Along the column, not the face normal: where the sheet folds, the
+// normal can lie across the column and a thickness measured along it would vanish.)
+void MitralModel::keep_thickness() {
+  const int L = columns_.layers;
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0, sum = 0.0;
+  size_t counted = 0;
+  for (size_t c = 0; c < columns_.first.size(); ++c) {
+    const int32_t f = columns_.first[c];
+    bool fixed = false;
+    for (int k = 0; k < L; ++k) fixed = fixed || body_.fixed[f + k];
+    const Vec3 d = body_.X[f + L - 1] - body_.X[f];
+    if (fixed || d.isZero() || !(thickness0_[c] > 0.0)) continue;
+    const Vec3 e = d.normalized();
+    const double ratio = column_thickness(body_.X, f, L) / thickness0_[c];
+    lo = std::min(lo, ratio);
+    hi = std::max(hi, ratio);
+    sum += ratio;
+    ++counted;
+    if (!opt_.remodel_thickness || t_ >= t0_) continue;
+    const double s = std::clamp(1.0 / ratio, 1.0, 1.5);
+    Vec3 centre = Vec3::Zero();
+    for (int k = 0; k < L; ++k) centre += body_.X[f + k] / double(L);
+    for (int k = 0; k < L; ++k) {
+      body_.X[f + k] += (s - 1.0) * (body_.X[f + k] - centre).dot(e) * e;
+      body_.volume[f + k] *= s;
+      body_.mass[f + k] *= s;
+    }
+  }
+  if (counted > 0) thickness_ratio_ = {lo, sum / double(counted), hi};
 }
 
 // a reset every remodel_interval from the preload's start, and one at the cycle start

@@ -59,6 +59,10 @@ std::shared_ptr<Schema> schema() {
                "secondary MR remodelling: the chords' rest lengths follow the valve too; false: "
                "they keep their segmented length, so the displaced tips tether the remodelling "
                "leaflets towards the ventricle (tenting)")
+      .boolean("remodel_thickness", true,
+               "secondary MR remodelling: the leaflets keep their segmented thickness and grow "
+               "in volume and mass as they dilate; false: they thin as the stretched sheet does "
+               "(volume and mass kept)")
       .number("cycle_period", "s", 0.8, 0.2, 3.0, "cardiac cycle length")
       .number("cycles", "1", 1.0, 0.001, 10.0, "cycles to simulate")
       .number("duration", "s", 0.0, 0.0, 30.0, "simulated time; > 0 overrides cycles")
@@ -104,6 +108,7 @@ MitralOptions options_from_config(const Config& c, const std::string& phase, con
   o.preload_damping = c.si("preload_damping");
   o.remodel_interval = c.si("remodel_interval");
   o.remodel_chords = c.boolean("remodel_chords");
+  o.remodel_thickness = c.boolean("remodel_thickness");
   o.pressure_ramp = c.si("pressure_ramp");
   const double T = c.si("cycle_period");
   auto path = [&](const std::string& p) { return kase ? kase->resolve(p) : fs::path(p); };
@@ -217,8 +222,14 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   progress.resume_at(model.time() - t_first);
   while (model.time() < t_end - 1e-12) {
     // a preload ends exactly at the cycle start, where the results begin
+    const int remodels = model.remodels();
     const double dt = model.advance(model.time() < t_start ? t_start - model.time() : 1e30);
     ++steps;
+    if (model.remodels() != remodels) {
+      const auto& r = model.remodel_thickness_ratio();
+      log::info() << "remodelled at t = " << model.time() << " s: thickness / segmented min "
+                  << r[0] << ", mean " << r[1] << ", max " << r[2];
+    }
     dt_min = std::min(dt_min, dt);
     dt_max = std::max(dt_max, dt);
     const bool last = model.time() >= t_end - 1e-12;
@@ -271,6 +282,11 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
                               {"pathology", opt.pathology},
                               {"preload_s", model.preload()},
                               {"remodels", model.remodels()},
+                              // thickness / segmented thickness at the last reset
+                              {"remodel_thickness_ratio",
+                               {{"min", model.remodel_thickness_ratio()[0]},
+                                {"mean", model.remodel_thickness_ratio()[1]},
+                                {"max", model.remodel_thickness_ratio()[2]}}},
                               {"steps", steps},
                               {"dt_min_s", dt_min},
                               {"dt_max_s", dt_max},

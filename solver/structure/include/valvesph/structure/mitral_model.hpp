@@ -3,6 +3,7 @@
 // pressure on the ventricular face, contact between leaflets, within a leaflet and (optionally,
 // Rim et al. 2014) between leaflets and chordae; pathologies as case options.
 #pragma once
+#include <array>
 #include <limits>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "valvesph/core/particles.hpp"
 #include "valvesph/structure/chordae_springs.hpp"
+#include "valvesph/structure/leaflet_columns.hpp"
 #include "valvesph/structure/solid_stepper.hpp"
 #include "valvesph/structure/waveforms.hpp"
 
@@ -41,6 +43,8 @@ struct MitralOptions {
   double remodel_interval = 0.0;     // s; > 0: the preload makes the current shape (leaflets,
                                      // chord lengths) stress-free this often (0: elastic)
   bool remodel_chords = true;        // false: chords keep their length and tether the leaflets
+  bool remodel_thickness = true;     // true: the remodelled leaflets keep their segmented
+                                     // thickness (they grow); false: they thin as stretched
   double pressure_ramp = 0.02;       // s over which the pressure is ramped from zero
   double start_time = 0.0;           // time in the cycle of the segmented phase (s)
   Waveform pressure = default_transvalvular_pressure(0.8);
@@ -62,6 +66,9 @@ class MitralModel {
   double preload() const { return preload_; }
   /// Times the valve's stress-free shape was reset to its current one (remodel_interval).
   int remodels() const { return remodels_; }
+  /// Min, mean and max over the free leaflet columns of thickness / segmented thickness at the
+  /// latest remodelling reset, before any thickness was restored (all 1 before the first).
+  const std::array<double, 3>& remodel_thickness_ratio() const { return thickness_ratio_; }
   double dt_limit() const;
   const SolidBody& leaflets() const { return body_; }
   const std::vector<Chord>& chords() const { return chords_; }
@@ -85,6 +92,7 @@ class MitralModel {
   void build_obstacles();
   void build_insertions();
   void remodel();
+  void keep_thickness();
   void maybe_remodel(double t_before);
   double ramp(double t, double origin, double duration) const;
 
@@ -102,6 +110,9 @@ class MitralModel {
   double closest_ = 0.0;  // the lattice's closest spacing (1st percentile nearest distance)
   std::vector<Vec3> annulus0_;  // segmented positions the annulus motion is prescribed from
   int remodels_ = 0;
+  LeafletColumns columns_;          // the leaflet sheets' particle columns
+  std::vector<double> thickness0_;  // per column: its segmented thickness (m)
+  std::array<double, 3> thickness_ratio_{1.0, 1.0, 1.0};
   std::vector<int32_t> leaflet_id_, region_, flags_;
   // chordae particles for leaflet-to-chordae contact
   ContactObstacles obstacles_;
