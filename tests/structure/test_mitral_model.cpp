@@ -252,6 +252,35 @@ TEST(MitralModel, ChordsKeepingTheirLengthTetherTheRemodelledLeaflets) {
   EXPECT_GT(taut, int(nc) / 2);
 }
 
+// A chord's insertion is material: remodelling reweighs its particles by their new volumes
+// but keeps who they are, however far the chord has pulled the anchor out of the sheet.
+TEST(MitralModel, RemodellingKeepsTheChordInsertionsParticles) {
+  const ParticleSet set = make_synthetic_valve({});
+  MitralOptions o = secondary_preload(0.001, false);
+  o.chord_insertion_radius = 1.1e-3;
+  const MitralModel segmented(set, o);
+  MitralModel tether(set, o);
+  run_preload(tether);
+  ASSERT_GE(tether.remodels(), 6);
+  const SolidBody& b = tether.leaflets();
+  size_t spread = 0;
+  for (size_t c = 0; c < tether.chords().size(); ++c) {
+    const ChordInsertion &now = tether.chord_insertions()[c],
+                         &then = segmented.chord_insertions()[c];
+    ASSERT_EQ(now.size(), then.size()) << "chord " << c;
+    double vsum = 0.0, wsum = 0.0;
+    for (const auto& [j, w] : now) vsum += b.volume[j];
+    for (size_t k = 0; k < now.size(); ++k) {
+      EXPECT_EQ(now[k].first, then[k].first);
+      EXPECT_NEAR(now[k].second, b.volume[now[k].first] / vsum, 1e-15);
+      wsum += now[k].second;
+    }
+    EXPECT_NEAR(wsum, 1.0, 1e-12);
+    spread += now.size() > 1;
+  }
+  EXPECT_EQ(spread, tether.chords().size());
+}
+
 TEST(MitralModel, RemodelledCheckpointRestoresBitIdentically) {
   const ParticleSet set = make_synthetic_valve({});
   MitralModel a(set, secondary_preload(0.001));

@@ -95,7 +95,7 @@ void MitralModel::restore(const ParticleSet& cp, const std::string& what) {
     }
   }
   build_reference(body_, model_.kernel);
-  build_insertions();
+  weigh_insertions();
   closest_ = a.at("closest_spacing").get<double>();
   state_.contact_cache = ContactCache{};
 }

@@ -227,13 +227,26 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
 
 void MitralModel::build_insertions() {
   insertions_.clear();
-  chord_mass_.clear();
-  for (const Chord& ch : chords_) {
+  for (const Chord& ch : chords_)
     insertions_.push_back(chord_insertion(body_, ch.anchor, opt_.chord_insertion_radius));
+  weigh_insertions();
+}
+
+// An insertion is material: the particles within its radius in the segmented shape. A
+// remodelling reset changes their volumes, so their shares follow, but not who they are
+// (taken anew from a reference that the chord had pulled out of the sheet, fewer particles
+// would share the pull at each reset, and 008's tethered anchors drew out into threads).
+void MitralModel::weigh_insertions() {
+  chord_mass_.clear();
+  for (size_t c = 0; c < chords_.size(); ++c) {
+    ChordInsertion& in = insertions_[c];
+    double vsum = 0.0;
+    for (const auto& [j, w] : in) vsum += body_.volume[j];
+    for (auto& [j, w] : in) w = body_.volume[j] / vsum;
     // each particle of the insertion moves with its share w of the force (mass m / w); never
     // above the anchor alone, so a spread chord keeps the single-anchor step limit or less
-    double m = body_.mass[ch.anchor];
-    for (const auto& [j, w] : insertions_.back()) m = std::min(m, body_.mass[j] / w);
+    double m = body_.mass[chords_[c].anchor];
+    for (const auto& [j, w] : in) m = std::min(m, body_.mass[j] / w);
     chord_mass_.push_back(m);
   }
 }
@@ -269,7 +282,7 @@ void MitralModel::remodel() {
     for (Chord& ch : chords_)
       ch.rest_length = (body_.x[ch.anchor] - (tips[ch.papillary] + ch.tip_offset)).norm();
   if (opt_.chordae_contact) build_obstacles();
-  build_insertions();
+  weigh_insertions();
   state_.contact_cache = ContactCache{};  // the contact exclusion follows the new reference
   update_deformation(body_, model_.material);  // F = I, P = 0 unless thickness was restored
   ++remodels_;

@@ -73,6 +73,8 @@ class MitralModel {
   const SolidBody& leaflets() const { return body_; }
   const std::vector<Chord>& chords() const { return chords_; }
   const std::vector<double>& chord_tension() const { return tension_; }
+  /// Per chord: the leaflet particles its force is spread over, with their shares.
+  const std::vector<ChordInsertion>& chord_insertions() const { return insertions_; }
   const StepState& step_state() const { return state_; }
   std::vector<Vec3> papillary_tips(double t) const;
   double transvalvular_pressure(double t) const;
@@ -91,6 +93,7 @@ class MitralModel {
   void prescribe_annulus(SolidBody& b, double t) const;
   void build_obstacles();
   void build_insertions();
+  void weigh_insertions();
   void remodel();
   void keep_thickness();
   void maybe_remodel(double t_before);
