@@ -252,6 +252,23 @@ TEST(MitralModel, ChordsKeepingTheirLengthTetherTheRemodelledLeaflets) {
   EXPECT_GT(taut, int(nc) / 2);
 }
 
+// Chords that remodel follow the valve through the whole preload and pull on nothing there;
+// tethering chords pull.
+TEST(MitralModel, RemodellingChordsPullOnNothingInThePreload) {
+  const ParticleSet set = make_synthetic_valve({});
+  MitralModel follow(set, secondary_preload(0.001)), tether(set, secondary_preload(0.001, false));
+  const auto pull = [](MitralModel& m) {
+    double most = 0.0;
+    while (m.time() < m.cycle_start()) {
+      m.advance(m.cycle_start() - m.time());
+      for (double f : m.chord_tension()) most = std::max(most, f);
+    }
+    return most;
+  };
+  EXPECT_EQ(pull(follow), 0.0);
+  EXPECT_GT(pull(tether), 1e-3);  // N
+}
+
 // A chord's insertion is material: remodelling reweighs its particles by their new volumes
 // but keeps who they are, however far the chord has pulled the anchor out of the sheet.
 TEST(MitralModel, RemodellingKeepsTheChordInsertionsParticles) {

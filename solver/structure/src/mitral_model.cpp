@@ -411,10 +411,18 @@ double MitralModel::advance(double max_dt) {
   // the preload is a dynamic relaxation towards the diseased geometry: damped more
   model_.damping = t_ < t0_ ? std::max(opt_.damping, opt_.preload_damping) : opt_.damping;
   const std::vector<Vec3> tips = papillary_tips(t_);
+  // remodelling chords follow the valve all through the preload (their rest length is the
+  // anchor-tip distance), so they pull on nothing until the cycle starts; between resets the
+  // moving tips would otherwise tug at the anchors, and each reset kept the tugged shape (008:
+  // anchor columns drawn out to 4.5 times their thickness)
+  const bool chords_follow = opt_.remodel_interval > 0.0 && opt_.remodel_chords && t_ < t0_;
   StepHooks hooks;
   hooks.external = [&](SolidBody& b, double t) {
     add_pressure_load(b, transvalvular_pressure(t));
-    add_chordae_forces(b, chords_, tips, tension_, &insertions_);
+    if (chords_follow)
+      tension_.assign(chords_.size(), 0.0);
+    else
+      add_chordae_forces(b, chords_, tips, tension_, &insertions_);
   };
   hooks.prescribe = [&](SolidBody& b, double t_next) { prescribe_annulus(b, t_next); };
   if (opt_.chordae_contact && !obstacle_s_.empty()) {
