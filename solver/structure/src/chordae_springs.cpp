@@ -15,14 +15,16 @@ ChordInsertion chord_insertion(const SolidBody& body, int32_t anchor, double rad
              "chord insertion: anchor " << anchor << " is not a leaflet particle");
   if (radius <= 0.0) return {{anchor, 1.0}};
   ChordInsertion in;
-  double vsum = 0.0;
   for (size_t j = 0; j < body.size(); ++j)
-    if ((body.X[j] - body.X[anchor]).norm() <= radius) {
-      in.push_back({int32_t(j), body.volume[j]});
-      vsum += body.volume[j];
-    }
-  for (auto& [j, w] : in) w /= vsum;
+    if ((body.X[j] - body.X[anchor]).norm() <= radius) in.push_back({int32_t(j), 0.0});
+  weigh_by_volume(in, body);
   return in;
+}
+
+void weigh_by_volume(ChordInsertion& in, const SolidBody& body) {
+  double vsum = 0.0;
+  for (const auto& [j, w] : in) vsum += body.volume[j];
+  for (auto& [j, w] : in) w = body.volume[j] / vsum;
 }
 
 void add_chordae_forces(SolidBody& body, const std::vector<Chord>& chords,

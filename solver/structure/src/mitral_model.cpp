@@ -240,9 +240,7 @@ void MitralModel::weigh_insertions() {
   chord_mass_.clear();
   for (size_t c = 0; c < chords_.size(); ++c) {
     ChordInsertion& in = insertions_[c];
-    double vsum = 0.0;
-    for (const auto& [j, w] : in) vsum += body_.volume[j];
-    for (auto& [j, w] : in) w = body_.volume[j] / vsum;
+    weigh_by_volume(in, body_);
     // each particle of the insertion moves with its share w of the force (mass m / w); never
     // above the anchor alone, so a spread chord keeps the single-anchor step limit or less
     double m = body_.mass[chords_[c].anchor];

@@ -28,6 +28,9 @@ using ChordInsertion = std::vector<std::pair<int32_t, double>>;
 /// weighted by its volume (radius 0: the anchor alone, as in the mitral SPH paper).
 ChordInsertion chord_insertion(const SolidBody& body, int32_t anchor, double radius);
 
+/// Sets each share of `in` to its particle's volume over the insertion's total volume.
+void weigh_by_volume(ChordInsertion& in, const SolidBody& body);
+
 /// Adds each chord's force (along anchor - tip, its length measured at the anchor) to
 /// body.force, spread over insertions[c] when given (else on the anchor); `tips` are the current
 /// papillary tips; `tension` (resized) receives each chord's force magnitude (N).
