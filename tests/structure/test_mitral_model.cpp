@@ -269,6 +269,25 @@ TEST(MitralModel, RemodellingChordsPullOnNothingInThePreload) {
   EXPECT_GT(pull(tether), 1e-3);  // N
 }
 
+// Chords pre-tensioned at the segmented phase (p < 1) carry nothing at the stress-free start
+// and their full pre-tension once the pressure ramp is over.
+TEST(MitralModel, PreTensionedChordsAreLoadedWithThePressure) {
+  const ParticleSet set = make_synthetic_valve({});
+  MitralModel m(set,
+                options({{"chord_slack", 0.9}, {"pressure_ramp", 2e-4}, {"mass_scaling", 100.0}}));
+  m.advance();
+  for (double f : m.chord_tension()) EXPECT_LT(f, 1e-9);  // N
+  while (m.time() < 2e-4) m.advance(2e-4 - m.time());
+  m.advance();
+  size_t pulling = 0;
+  for (size_t c = 0; c < m.chords().size(); ++c) {
+    const Chord& ch = m.chords()[c];
+    // anchors moved little in 0.2 ms: the tension is close to K (1 - p) L0
+    if (m.chord_tension()[c] > 0.5 * ch.stiffness * 0.1 * ch.rest_length) ++pulling;
+  }
+  EXPECT_EQ(pulling, m.chords().size());
+}
+
 // A chord's insertion is material: remodelling reweighs its particles by their new volumes
 // but keeps who they are, however far the chord has pulled the anchor out of the sheet.
 TEST(MitralModel, RemodellingKeepsTheChordInsertionsParticles) {

@@ -301,6 +301,19 @@ TEST(Chordae, TensionOnlyAbovePrestretch) {
   EXPECT_THROW(add_chordae_forces(b, {c}, {Vec3::Zero()}, t), vsph::Error);
 }
 
+TEST(Chordae, PreTensionIsLoadedByItsFraction) {
+  Chord c;
+  c.rest_length = 0.02;
+  c.slack = 0.9;  // pre-tensioned: full onset at 0.018 m
+  c.stiffness = 300.0;
+  EXPECT_EQ(chord_tension(c, 0.02, 0.0), 0.0);  // unloaded: taut at its rest length
+  EXPECT_NEAR(chord_tension(c, 0.02, 0.5), 0.001 * 300.0, 1e-12);
+  EXPECT_NEAR(chord_tension(c, 0.02), 0.002 * 300.0, 1e-12);
+  c.slack = 1.05;  // a slack chord is slack whatever the fraction
+  EXPECT_EQ(chord_tension(c, 0.0209, 0.0), 0.0);
+  EXPECT_NEAR(chord_tension(c, 0.022, 0.3), (0.022 - 0.021) * 300.0, 1e-12);
+}
+
 TEST(Chordae, InsertionSpreadsTheSameForceByVolume) {
   // Anchor at the origin plane z = 22 mm; two particles within 0.6 mm (volumes 1 and 2), one
   // at 1 mm (outside).

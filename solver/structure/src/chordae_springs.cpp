@@ -4,9 +4,10 @@
 
 namespace vsph::structure {
 
-double chord_tension(const Chord& c, double length) {
+double chord_tension(const Chord& c, double length, double pretension) {
   // Mitral SPH paper eq. (7): f_s = (L - p L0) K if L >= p L0, else 0
-  const double onset = c.slack * c.rest_length;
+  const double p = c.slack < 1.0 ? 1.0 - (1.0 - c.slack) * pretension : c.slack;
+  const double onset = p * c.rest_length;
   return length >= onset ? (length - onset) * c.stiffness : 0.0;
 }
 
@@ -29,7 +30,7 @@ void weigh_by_volume(ChordInsertion& in, const SolidBody& body) {
 
 void add_chordae_forces(SolidBody& body, const std::vector<Chord>& chords,
                         const std::vector<Vec3>& tips, std::vector<double>& tension,
-                        const std::vector<ChordInsertion>* insertions) {
+                        const std::vector<ChordInsertion>* insertions, double pretension) {
   tension.assign(chords.size(), 0.0);
   for (size_t c = 0; c < chords.size(); ++c) {
     const Chord& ch = chords[c];
@@ -39,7 +40,7 @@ void add_chordae_forces(SolidBody& body, const std::vector<Chord>& chords,
                "chord " << c << ": papillary id " << ch.papillary << " unknown");
     const Vec3 d = body.x[ch.anchor] - (tips[ch.papillary] + ch.tip_offset);
     const double L = d.norm();
-    const double f = chord_tension(ch, L);
+    const double f = chord_tension(ch, L, pretension);
     tension[c] = f;
     if (!(f > 0.0)) continue;
     if (!insertions) {

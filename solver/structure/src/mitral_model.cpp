@@ -417,10 +417,13 @@ double MitralModel::advance(double max_dt) {
   StepHooks hooks;
   hooks.external = [&](SolidBody& b, double t) {
     add_pressure_load(b, transvalvular_pressure(t));
+    // chords pre-tensioned at the segmented phase (p < 1) are loaded with the pressure, so the
+    // segmented shape stays the stress-free start
     if (chords_follow)
       tension_.assign(chords_.size(), 0.0);
     else
-      add_chordae_forces(b, chords_, tips, tension_, &insertions_);
+      add_chordae_forces(b, chords_, tips, tension_, &insertions_,
+                         ramp(t, t0_, opt_.pressure_ramp));
   };
   hooks.prescribe = [&](SolidBody& b, double t_next) { prescribe_annulus(b, t_next); };
   if (opt_.chordae_contact && !obstacle_s_.empty()) {

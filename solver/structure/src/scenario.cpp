@@ -33,7 +33,9 @@ std::shared_ptr<Schema> schema() {
       .boolean("self_contact", true, "contact within one leaflet")
       .boolean("chordae_contact", true, "contact between leaflets and chordae (Rim et al. 2014)")
       .number("chord_stiffness", "N/m", 0.0, 0.0, 1e6, "chord K; 0 takes particles.h5's")
-      .number("chord_slack", "1", 0.0, 0.0, 2.0, "chord onset factor p; 0 takes particles.h5's")
+      .number("chord_slack", "1", 0.0, 0.0, 2.0,
+              "chord onset factor p: pulls once L >= p L0; p < 1 pre-tensions the chords "
+              "at the segmented phase, loaded over the pressure ramp; 0 takes particles.h5's")
       .number("chord_insertion_radius", "mm", 0.0, 0.0, 5.0,
               "0: each chord pulls on its anchor particle (mitral SPH paper); > 0: on the leaflet "
               "particles within this radius of it, by volume (a chord fans out at its insertion)")

@@ -18,8 +18,10 @@ struct Chord {
   int32_t region = 0;              // RegionTag of the anchor
 };
 
-/// Spring force magnitude of eq. 7 for a chord of current length L (>= 0, tension only).
-double chord_tension(const Chord& c, double length);
+/// Spring force magnitude of eq. 7 for a chord of current length L (>= 0, tension only). A chord
+/// pre-tensioned at its rest length (p < 1) takes `pretension` (0..1) of its shortening
+/// (onset L0 (1 - (1 - p) pretension)), so it can be loaded together with the pressure.
+double chord_tension(const Chord& c, double length, double pretension = 1.0);
 
 /// Where a chord's force acts: leaflet particles and the share of the force each takes (sum 1).
 using ChordInsertion = std::vector<std::pair<int32_t, double>>;
@@ -33,9 +35,11 @@ void weigh_by_volume(ChordInsertion& in, const SolidBody& body);
 
 /// Adds each chord's force (along anchor - tip, its length measured at the anchor) to
 /// body.force, spread over insertions[c] when given (else on the anchor); `tips` are the current
-/// papillary tips; `tension` (resized) receives each chord's force magnitude (N).
+/// papillary tips; `tension` (resized) receives each chord's force magnitude (N); `pretension` as
+/// in chord_tension.
 void add_chordae_forces(SolidBody& body, const std::vector<Chord>& chords,
                         const std::vector<Vec3>& tips, std::vector<double>& tension,
-                        const std::vector<ChordInsertion>* insertions = nullptr);
+                        const std::vector<ChordInsertion>* insertions = nullptr,
+                        double pretension = 1.0);
 
 }  // namespace vsph::structure
