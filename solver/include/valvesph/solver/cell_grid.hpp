@@ -100,8 +100,9 @@ void CellGrid::for_each_run(const double* x, BodyMask mask, F&& f) const {
   // corner is beyond the support holds no neighbour, since a particle sorted into a cell never
   // lies on the near side of that cell's face (particles outside the box sit beyond the far
   // face of an edge cell). The margin keeps the test conservative against rounding: the
-  // neighbours stay exactly those within the radius.
-  double gap2[3][2 * kMaxReach + 1];
+  // neighbours stay exactly those within the radius. Zeroed only to quiet GCC's
+  // -Wmaybe-uninitialized: every entry read is set below.
+  double gap2[3][2 * kMaxReach + 1] = {};
   for (int a = 0; a < 3; ++a) {
     const double w = 1.0 / inv_cell_[a], lo = domain_.lo[a] + c[a] * w;
     const double below = std::max(0.0, x[a] - lo), above = std::max(0.0, lo + w - x[a]);
