@@ -160,9 +160,13 @@ TEST(Chordae, CountAnchorsSidesRestLengthsAndRegions) {
     const Vec3 a = lpos[anc[j]];
     const int flags = b.at("flags").ints[anc[j]];
     EXPECT_TRUE(flags & kFlagChordAnchor);
-    if (!strut[j]) EXPECT_TRUE(flags & kFlagFreeEdge);
+    if (!strut[j]) {
+      EXPECT_TRUE(flags & kFlagFreeEdge);
+    }
     // Side: anchors with y > 0 lie towards the anterolateral commissure (+75 deg).
-    if (std::abs(a.y()) > 2e-3) EXPECT_EQ(pid[j], a.y() > 0 ? 0 : 1) << j;
+    if (std::abs(a.y()) > 2e-3) {
+      EXPECT_EQ(pid[j], a.y() > 0 ? 0 : 1) << j;
+    }
     const Vec3 t(tip[3 * j], tip[3 * j + 1], tip[3 * j + 2]);
     EXPECT_NEAR(L0[j], (t - a).norm(), 1e-12);
     EXPECT_EQ(reg[j], b.at("region").ints[anc[j]]);

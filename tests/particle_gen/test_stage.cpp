@@ -143,8 +143,9 @@ TEST(ParticlesStage, SewingCuffClosesTheGapBetweenHousingAndWall) {
   // No fluid or buffer particle in the ring beside the housing.
   for (const char* b : {"fluid", "inlet_buffer", "outlet_buffer"})
     for (const auto& p : body_positions(s.body(b)))
-      if (std::abs(p.z() - c.z()) < 0.5 * H)
+      if (std::abs(p.z() - c.z()) < 0.5 * H) {
         EXPECT_LT(std::hypot(p.x() - c.x(), p.y() - c.y()), Ro - 1e-3) << b;
+      }
   fs::remove_all(root);
 }
 

@@ -63,7 +63,9 @@ TEST(ReportBrowser, ChromiumLoadsEveryImageAndTheScreenshotIsNotBlank) {
   for (size_t p = html.find("<img "); p != std::string::npos; p = html.find("<img ", p + 1))
     ++expected_images;
   bool can_render = std::getenv("DISPLAY") || !vsph::reports::find_in_path("xvfb-run").empty();
-  if (can_render) EXPECT_GE(expected_images, 6u) << "pictures were not rendered";
+  if (can_render) {
+    EXPECT_GE(expected_images, 6u) << "pictures were not rendered";
+  }
 
   // 1. Every image decodes, every SVG plot has a size (the check script runs after load).
   std::string checked = html;

@@ -344,8 +344,9 @@ TEST(WallCollision, PutsAParticlePastTheSurfaceBackWithoutItsVelocityIntoTheWall
   EXPECT_NEAR(wc.totals().max_depth, 0.9 * kDp, 1e-15);
   const double* after = sim.s.store.real("position");
   for (size_t k = 0; k < sim.s.store.size(); ++k)
-    if (k != i)
+    if (k != i) {
       for (int a = 0; a < 3; ++a) ASSERT_EQ(after[3 * k + a], before[3 * k + a]) << k;
+    }
   // Now inside: a second pass does nothing.
   sim.integ.evaluate(sim.s);
   EXPECT_EQ(wc.collide(sim.s), 0);

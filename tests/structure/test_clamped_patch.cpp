@@ -147,9 +147,10 @@ TEST(ClampedPatch, CentreDeflectionConvergesToThickPlateTheory) {
         kAoverT, L, r.particles, r.steps, q, r.w0, w_ref, kirchhoff_deflection(q), 100.0 * err,
         100.0 * drift);
     EXPECT_LT(drift, 0.01) << L << " layers: not settled (quasi-static)";
-    if (!w.empty())
+    if (!w.empty()) {
       EXPECT_LT(std::abs(r.w0 - w_ref), std::abs(w.back() - w_ref))
           << L << " layers: the error does not shrink with spacing";
+    }
     w.push_back(r.w0);
   }
   const auto [w_inf, order] = extrapolate(layers, w);
