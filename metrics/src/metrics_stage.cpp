@@ -55,6 +55,15 @@ std::shared_ptr<Schema> metrics_schema() {
   s->number("closed_area_fraction", "", 0.05, 1e-4, 0.9,
             "valve counted closed below this share "
             "of the cycle's largest orifice area");
+  s->number("neighbour_exclusion", "mm", 0.0, 0.0, 100.0,
+            "penetration check: particles of one leaflet closer than this in the reference "
+            "(reference_position, else the first saved step) are neighbours, and leaflet particles "
+            "this close to a chord's anchor belong "
+            "to its insertion; default: 3 particle spacings (beyond the kernel support)")
+      .optional();
+  s->number("penetration_fraction", "", 0.5, 0.01, 1.0,
+            "penetration check: a leaflet particle closer than this share of the contact "
+            "distance to another leaflet, itself or a chord counts as inside it");
   s->number("slab_spacings", "", 2.0, 0.5, 20.0,
             "thickness of a plane's sampling slab in "
             "particle spacings");
@@ -107,6 +116,8 @@ Settings Settings::from(const Config& c, const std::string& scenario) {
   if (c.has("raster_cell")) s.raster_cell = c.si("raster_cell");
   s.closed_fraction = c.number("closed_area_fraction");
   s.slab_factor = c.number("slab_spacings");
+  if (c.has("neighbour_exclusion")) s.neighbour_exclusion = c.si("neighbour_exclusion");
+  s.penetration_fraction = c.number("penetration_fraction");
   s.opening_offset = c.si("opening_offset");
   s.tawss_low = c.si("tawss_low");
   s.tawss_high = c.si("tawss_high");
@@ -260,7 +271,10 @@ void run_metrics(StageContext& ctx) {
   peak_systole_metrics(run);
   orifice_metrics(run);
   if (scenario == "mitral_structural" || data.has_body("leaflets")) leaflet_stress_metrics(run);
-  if (scenario == "mitral_structural") coaptation_metrics(run);
+  if (scenario == "mitral_structural") {
+    coaptation_metrics(run);
+    separation_metrics(run);
+  }
   if (scenario == "aortic_fsi") {
     flow_metrics(run);
     wall_shear_metrics(run);

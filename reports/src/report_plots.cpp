@@ -13,6 +13,7 @@ namespace vsph::reports {
 std::string curve_panel(const std::string& n) {
   auto has = [&](const char* k) { return n.find(k) != std::string::npos; };
   if (has("contact") || has("coaptation")) return "Leaflet contact over time";
+  if (has("separation")) return "Leaflet separation over time (penetration check)";
   if (has("orifice") || has("eoa") || has("area")) return "Orifice area over time";
   if (has("velocity")) return "Jet velocity over time";
   if (has("opening") || has("angle") || has("gap") || has("coaptation"))

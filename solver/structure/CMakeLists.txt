@@ -1,6 +1,6 @@
 # valvesph_structure: total-Lagrangian SPH leaflets, contact, chordae, mitral loading.
 add_library(valvesph_structure
-  src/neo_hookean.cpp src/solid_body.cpp src/point_grid.cpp src/tlsph_reference.cpp
+  src/neo_hookean.cpp src/solid_body.cpp src/tlsph_reference.cpp
   src/tlsph_deformation.cpp src/tlsph_stress_force.cpp
   src/hourglass_ganzenmueller.cpp src/surface_normals.cpp src/contact_wang.cpp
   src/chordae_springs.cpp src/pressure_load.cpp src/solid_stepper.cpp src/waveforms.cpp

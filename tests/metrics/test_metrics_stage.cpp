@@ -162,6 +162,26 @@ TEST(MetricsStage, MitralSyntheticCycle) {
   EXPECT_NEAR(open, (0.56 + 0.08 * (0.15 * Ao - Ac) / (Ao - Ac)) / 0.8, 0.01);
 }
 
+// Leaflet separation: the closed free edges y = +-1 mm are 2 mm apart, 47 particles each
+// (x = -11.5 .. 11.5 mm). With a declared contact distance of 2.4 mm (search 4.8 mm) and every
+// particle closer than it counted inside, the 94 free-edge particles are inside while closed.
+TEST(MetricsStage, MitralLeafletSeparation) {
+  fs::path solver = synth::fresh_dir("mitral_separation_solver");
+  synth::write_mitral(solver);
+  Sheet s = run_case("mitral_separation", R"({"id": "synth_mitral", "scenario":
+    "mitral_structural", "metrics": {"contact_distance": 2.4, "penetration_fraction": 1.0}})",
+                     solver);
+  EXPECT_NEAR(s.value("leaflet_separation_min"), 2.0, 1e-9);
+  const json& inside = s.get("leaflet_penetration_particles_max");
+  EXPECT_EQ(inside.value("value", -1), 94);
+  EXPECT_GT(inside.value("time_s", 0.0), 0.2);  // a closed step
+  EXPECT_LT(inside.value("time_s", 1.0), 0.6);
+  // the disc maps onto the open cylinder without folding: no non-neighbour comes closer
+  // than it was in the reference, so nothing closer than the 1.5 mm (3 spacings) exclusion
+  EXPECT_GE(s.value("self_separation_min"), 1.5 - 1e-9);
+  EXPECT_NE(s.reason("chord_separation_min").find("chordae"), std::string::npos);
+}
+
 TEST(MetricsStage, AorticSyntheticCycle) {
   fs::path solver = synth::fresh_dir("aortic_solver");
   synth::Aortic a;

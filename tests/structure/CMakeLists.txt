@@ -4,7 +4,7 @@ if(NOT TARGET valvesph_structure)
 endif()
 
 valvesph_add_test(NAME test_structure LABEL unit
-  SOURCES test_neo_hookean.cpp test_point_grid.cpp test_tlsph.cpp test_mitral_model.cpp
+  SOURCES test_neo_hookean.cpp test_tlsph.cpp test_mitral_model.cpp
   LIBS valvesph_structure)
 
 valvesph_add_test(NAME test_structure_validation LABEL validation

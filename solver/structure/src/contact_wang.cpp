@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/point_grid.hpp"
 #include "valvesph/solver/parallel.hpp"
-#include "valvesph/structure/point_grid.hpp"
 #include "valvesph/structure/surface_normals.hpp"
 
 namespace vsph::structure {

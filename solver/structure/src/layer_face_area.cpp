@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "valvesph/core/check.hpp"
-#include "valvesph/structure/point_grid.hpp"
+#include "valvesph/core/point_grid.hpp"
 
 namespace vsph::structure {
 

@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/point_grid.hpp"
 #include "valvesph/structure/layer_face_area.hpp"
-#include "valvesph/structure/point_grid.hpp"
 #include "valvesph/structure/pressure_load.hpp"
 #include "valvesph/structure/surface_normals.hpp"
 #include "valvesph/structure/tlsph_deformation.hpp"
@@ -503,6 +503,7 @@ ParticleSet MitralModel::snapshot() const {
   C.add("force", 1, "N");
   C.add("papillary_tip", 3, "m");
   C.add("anchor", 1, "1", true);
+  C.add("stiffness", 1, "N/m");  // 0: ruptured (the chord is gone)
   Field& f = C.at("force");
   Field& tp = C.at("papillary_tip");
   Field& an = C.at("anchor");
@@ -512,6 +513,7 @@ ParticleSet MitralModel::snapshot() const {
     const Vec3 T = tips[chords_[k].papillary] + chords_[k].tip_offset;
     for (int a = 0; a < 3; ++a) tp.real[3 * k + a] = T[a];
     an.ints[k] = chords_[k].anchor;
+    C.at("stiffness").real[k] = chords_[k].stiffness;
   }
   return s;
 }

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "valvesph/core/check.hpp"
-#include "valvesph/structure/point_grid.hpp"
+#include "valvesph/core/point_grid.hpp"
 
 namespace vsph::structure {
 namespace {

@@ -32,6 +32,8 @@ struct Settings {
   double footprint_factor = 0.71;
   std::optional<double> raster_cell;  // default: spacing / 4
   double closed_fraction = 0.05;
+  std::optional<double> neighbour_exclusion;  // default: 3 spacings
+  double penetration_fraction = 0.5;
   double slab_factor = 2.0;  // slab thickness in particle spacings
   double opening_offset = 3e-3;
   double tawss_low = 0.4, tawss_high = 2.5, ecap_high = 1.38;
@@ -74,6 +76,7 @@ void peak_systole_metrics(Run& run);
 void orifice_metrics(Run& run);
 void leaflet_stress_metrics(Run& run);
 void coaptation_metrics(Run& run);
+void separation_metrics(Run& run);
 void flow_metrics(Run& run);
 void wall_shear_metrics(Run& run);
 

@@ -1,16 +1,16 @@
 // Uniform cell list over a fixed point cloud: all points within a radius of a query point.
-// Used for the reference neighbourhoods (built once) and the contact search (rebuilt each
-// contact update). Tested against brute force.
+// Used for the solid's reference neighbourhoods and contact search, and for the metrics'
+// leaflet separation checks. Tested against brute force.
 #pragma once
+#include <Eigen/Dense>
 #include <cstdint>
 #include <vector>
 
-#include "valvesph/structure/neo_hookean.hpp"
-
-namespace vsph::structure {
+namespace vsph {
 
 class PointGrid {
  public:
+  using Vec3 = Eigen::Vector3d;
   /// Bins `points` into cubic cells of edge `cell` (> 0).
   PointGrid(const std::vector<Vec3>& points, double cell);
   /// Calls f(j) for every point j > above with |p - points[j]| < radius (radius <= cell);
@@ -45,4 +45,4 @@ void PointGrid::for_each_within(const Vec3& p, double radius, Fn&& f, int32_t ab
       }
 }
 
-}  // namespace vsph::structure
+}  // namespace vsph

@@ -1,10 +1,10 @@
-#include "valvesph/structure/point_grid.hpp"
+#include "valvesph/core/point_grid.hpp"
 
 #include <cmath>
 
 #include "valvesph/core/check.hpp"
 
-namespace vsph::structure {
+namespace vsph {
 
 PointGrid::PointGrid(const std::vector<Vec3>& points, double cell) : pts_(points), cell_(cell) {
   VSPH_CHECK(cell > 0.0, "PointGrid: cell size must be > 0, got " << cell);
@@ -38,4 +38,4 @@ PointGrid::PointGrid(const std::vector<Vec3>& points, double cell) : pts_(points
   for (size_t i = 0; i < points.size(); ++i) order_[fill[cell_id[i]]++] = int32_t(i);
 }
 
-}  // namespace vsph::structure
+}  // namespace vsph

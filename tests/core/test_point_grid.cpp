@@ -4,9 +4,10 @@
 #include <algorithm>
 #include <random>
 
-#include "valvesph/structure/point_grid.hpp"
+#include "valvesph/core/point_grid.hpp"
 
-using namespace vsph::structure;
+using vsph::PointGrid;
+using Vec3 = PointGrid::Vec3;
 
 TEST(PointGrid, MatchesBruteForce) {
   std::mt19937 rng(3);
