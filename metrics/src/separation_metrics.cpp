@@ -50,20 +50,20 @@ void separation_metrics(Run& run) {
       declare("leaflet_separation_min", g, "mm",
               "smallest distance between particles of different leaflets (pairs with a "
               "prescribed annulus particle skipped: the leaflets meet there at the "
-              "commissures) over the saved steps; touching leaflets sit at the contact distance " +
+              "commissures) over the saved steps of the cycle; touching leaflets sit at the contact distance " +
                   mm(dc) + cap);
   Metric lcount = declare("leaflet_penetration_particles_max", g, "1",
                           "largest number of leaflet particles at one saved step " + inside +
                               " to a particle of another leaflet");
   Metric smin = declare("self_separation_min", g, "mm",
-                        "smallest distance between " + self_who + " over the saved steps" + cap);
+                        "smallest distance between " + self_who + " over the saved steps of the cycle" + cap);
   Metric scount = declare("self_penetration_particles_max", g, "1",
                           "largest number of leaflet particles at one saved step " + inside +
                               " to a non-neighbouring particle of their own leaflet");
   Metric cmin = declare("chord_separation_min", g, "mm",
                         "smallest distance from a chord (straight, papillary tip to anchor) to a "
                         "leaflet particle farther than " +
-                            mm(exclusion) + " from its anchor, over the saved steps" + cap);
+                            mm(exclusion) + " from its anchor, over the saved steps of the cycle" + cap);
   Metric ccount =
       declare("chord_penetration_particles_max", g, "1",
               "largest number of leaflet particles at one saved step " + inside + " to a chord");
