@@ -10,6 +10,7 @@
 #include "valvesph/core/config.hpp"
 #include "valvesph/core/stage.hpp"
 #include "valvesph/metrics/metrics_stage.hpp"
+#include "valvesph/metrics/separation.hpp"
 
 namespace fs = std::filesystem;
 
@@ -66,4 +67,34 @@ TEST(MetricsBench, MitralCycle) {
   std::cout << "metrics bench: mitral, ~" << static_cast<int>(M_PI * 225 / 0.0625 / 1000)
             << "k leaflet particles x 11 steps: " << t << " s\n";
   fs::remove_all(solver);
+}
+
+// The penetration check at one saved step of a patient-008-sized valve: two 3-layer sheets
+// of ~13 k particles each, 0.73 mm apart (inside the 1 mm search), and 156 chords.
+TEST(MetricsBench, LeafletSeparationStep) {
+  using vsph::metrics::Vec3;
+  const double s = 0.5e-3;
+  vsph::metrics::SeparationInput in;
+  for (int leaflet = 0; leaflet < 2; ++leaflet)
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 60; ++j)
+        for (int i = 0; i < 72; ++i) {
+          Vec3 p(i * s, j * s, leaflet * 1.4e-3 + k * s / 1.5);
+          in.x.push_back(p);
+          in.x_ref.push_back(p + Vec3(0, 0, 0.1 * leaflet));
+          in.leaflet.push_back(leaflet);
+        }
+  for (int c = 0; c < 156; ++c) {
+    in.chord_anchor.push_back(c * 83);
+    in.chord_tip.push_back(in.x[c * 83] + Vec3(2e-3, 1e-3, -20e-3));
+  }
+  const vsph::metrics::SeparationParams p{s, 3 * s, 2 * s, 0.5};
+  auto t0 = std::chrono::steady_clock::now();
+  const int reps = 5;
+  vsph::metrics::Separation r;
+  for (int k = 0; k < reps; ++k) r = vsph::metrics::separation(in, p);
+  double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
+  EXPECT_NEAR(r.leaflets, 1.4e-3 - 2 * s / 1.5, 1e-12);
+  std::cout << "metrics bench: penetration check, " << in.x.size() << " leaflet particles, "
+            << in.chord_tip.size() << " chords: " << t * 1e3 << " ms per saved step\n";
 }
