@@ -368,6 +368,37 @@ TEST(Contact, PlasticCollisionWithFrictionConservesMomentum) {
   EXPECT_EQ(b.v[0], v0);
 }
 
+TEST(Contact, FloorMovesOverlappingPairApartKeepingVelocitiesAndCentreOfMass) {
+  SolidBody b;
+  b.add(Vec3(0, 0, 0), 1e-9, 2e-6, 0);
+  b.add(Vec3(0.2e-3, 0, 0), 1e-9, 1e-6, 1);  // 0.2 delta_c apart
+  b.resize_derived();
+  b.v[0] = Vec3(0, 0.3, 0);  // sliding, not approaching
+  const Vec3 c0 = (2e-6 * b.x[0] + 1e-6 * b.x[1]) / 3e-6, p0 = b.momentum();
+  ContactSettings s;
+  s.distance = 1e-3;
+  std::vector<int32_t> flag;
+  std::vector<double> pres;
+  apply_contact(b, s, 1e-6, flag, pres);  // floor 0 (default): the plastic collision alone
+  EXPECT_NEAR((b.x[1] - b.x[0]).norm(), 0.2e-3, 1e-15);
+  s.floor = 0.6;
+  const ContactStats st = apply_contact(b, s, 1e-6, flag, pres);
+  EXPECT_EQ(st.pushed, 1u);
+  EXPECT_NEAR((b.x[1] - b.x[0]).norm(), 0.6e-3, 1e-15);  // moved apart to the floor
+  EXPECT_NEAR(b.x[0].x(), -0.4e-3 / 3, 1e-15);           // the heavier one moves half as far
+  EXPECT_LT(((2e-6 * b.x[0] + 1e-6 * b.x[1]) / 3e-6 - c0).norm(), 1e-18);
+  EXPECT_LT((b.momentum() - p0).norm(), 1e-18);  // velocities untouched
+  // a pair beyond the floor, and a fixed partner: only the free particle moves
+  s.floor = 0.5;
+  EXPECT_EQ(apply_contact(b, s, 1e-6, flag, pres).pushed, 0u);
+  b.fixed[0] = 1;
+  b.x[1] = b.x[0] + Vec3(0.1e-3, 0, 0);
+  const Vec3 fixed_at = b.x[0];
+  apply_contact(b, s, 1e-6, flag, pres);
+  EXPECT_EQ(b.x[0], fixed_at);
+  EXPECT_NEAR((b.x[1] - b.x[0]).norm(), 0.5e-3, 1e-15);
+}
+
 TEST(Contact, ChordObstacleStopsLeafletParticleAndReportsImpulse) {
   SolidBody b;
   b.add(Vec3(0, 0, 0), 1e-9, 1e-6, 0);

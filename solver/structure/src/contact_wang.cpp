@@ -91,6 +91,32 @@ void search_candidates(const SolidBody& body, const ContactSettings& s, const Co
   ++c.searches;
 }
 
+// Position-based projection of the non-penetration constraint (Mueller et al. 2007, J. Vis.
+// Commun. Image Represent. 18:109, eq. 9-10: corrections inverse to the masses, along the
+// constraint gradient, here the line of centres): the ideal plastic collision only stops the
+// approach, so an overlap that slipped in stays; this moves each pair closer than d_min back
+// towards it, velocities untouched. A particle's share is 1 / its pair count (Jacobi), so
+// several partners do not overshoot. Pairs with a chord point are left to the impulses.
+void push_apart(SolidBody& body, double d_min, const std::vector<Pair>& pairs,
+                const std::vector<int32_t>& count, const std::vector<int32_t>& touched,
+                std::vector<Vec3>& dx, ContactStats& stats) {
+  for (const int32_t i : touched) dx[i].setZero();
+  for (const Pair& p : pairs) {
+    if (p.k < 0) continue;
+    const Vec3 xik = body.x[p.k] - body.x[p.i];
+    const double d = xik.norm();
+    if (d >= d_min || (body.fixed[p.i] && body.fixed[p.k])) continue;
+    ++stats.pushed;
+    const Vec3 u = d > 0.0 ? Vec3(xik / d) : p.n;
+    const double wi = body.fixed[p.i] ? 0.0 : 1.0 / body.mass[p.i];
+    const double wk = body.fixed[p.k] ? 0.0 : 1.0 / body.mass[p.k];
+    const double share = (d_min - d) / (wi + wk);
+    dx[p.i] -= share * wi / double(count[p.i]) * u;
+    dx[p.k] += share * wk / double(count[p.k]) * u;
+  }
+  for (const int32_t i : touched) body.x[i] += dx[i];
+}
+
 }  // namespace
 
 ContactStats apply_contact(SolidBody& body, const ContactSettings& s, double dt,
@@ -202,6 +228,7 @@ ContactStats apply_contact(SolidBody& body, const ContactSettings& s, double dt,
     if (obs)
       for (size_t o = 0; o < obs->size(); ++o) obs->v[o] += odv[o];
   }
+  if (s.floor > 0.0) push_apart(body, s.distance * s.floor, pairs, count, touched, dv, stats);
   stats.impulse_seconds = seconds_since(t1);
   return stats;
 }

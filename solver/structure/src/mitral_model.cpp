@@ -73,6 +73,7 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
   model_.contact_on = opt_.leaflet_contact || opt_.self_contact || opt_.chordae_contact;
   model_.contact.distance = opt_.contact_distance_dp * dp_;
   model_.contact.friction = opt_.friction;
+  model_.contact.floor = opt_.contact_floor;
   model_.contact.between_bodies = opt_.leaflet_contact;
   model_.contact.self_contact = opt_.self_contact;
   model_.contact.exclusion = model_.kernel.support();

@@ -29,6 +29,10 @@ std::shared_ptr<Schema> schema() {
               "density factor for the time step only (>1 speeds up, adds inertia)")
       .number("contact_distance", "1", 1.0, 0.1, 3.0, "contact distance / particle spacing")
       .number("friction", "1", 0.05, 0.0, 2.0, "Coulomb friction coefficient of contact")
+      .number("contact_floor", "1", 0.67, 0.0, 1.0,
+              "pairs closer than this x the contact distance are moved apart to it "
+              "(positions only; 0.67: where the faces of two 1 mm, 3-layer sheets meet at "
+              "0.5 mm spacing; 0: the paper's plastic collision alone)")
       .boolean("leaflet_contact", true, "contact between the two leaflets")
       .boolean("self_contact", true, "contact within one leaflet")
       .boolean("chordae_contact", true, "contact between leaflets and chordae (Rim et al. 2014)")
@@ -92,6 +96,7 @@ MitralOptions options_from_config(const Config& c, const std::string& phase, con
   o.mass_scaling = c.number("mass_scaling");
   o.contact_distance_dp = c.number("contact_distance");
   o.friction = c.number("friction");
+  o.contact_floor = c.number("contact_floor");
   o.leaflet_contact = c.boolean("leaflet_contact");
   o.self_contact = c.boolean("self_contact");
   o.chordae_contact = c.boolean("chordae_contact");

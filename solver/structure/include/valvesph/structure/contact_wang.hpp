@@ -18,6 +18,7 @@ struct ContactSettings {
   double exclusion = 0.0;      // same bond group closer than this in the reference (2h) are
                                // reference neighbours, never contact partners
   double skin = 0.0;           // Verlet skin of the candidate search (m; with a ContactCache)
+  double floor = 0.0;          // fraction of distance: closer pairs are moved apart to it (0: off)
 };
 
 /// Kinematic contact partners (chordae particles): position, velocity, effective mass; the
@@ -33,6 +34,7 @@ struct ContactObstacles {
 struct ContactStats {
   size_t pairs = 0;          // particle pairs within the contact distance
   size_t active = 0;         // of those, approaching ones that got an impulse
+  size_t pushed = 0;         // of those, pairs closer than the floor, moved apart
   double max_impulse = 0.0;  // N s
   double search_seconds = 0.0, impulse_seconds = 0.0;  // wall-clock time of this call's parts
 };
@@ -59,6 +61,8 @@ struct ContactCache {
 };
 
 /// Applies the contact impulses to body.v (fixed particles act as infinite mass) for step dt.
+/// With s.floor > 0, pairs closer than floor x distance are then moved apart along their line
+/// of centres towards it (positions only, mass-weighted, shared among a particle's pairs).
 /// Sets `contact` (1 if within delta_c of a partner) and `pressure` (normal force / area0).
 /// `obstacle_anchor[k]` (optional) is the particle that obstacle k hangs from: particles
 /// within `exclusion` of it in the reference do not touch obstacle k.

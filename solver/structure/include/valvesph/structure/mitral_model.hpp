@@ -27,6 +27,7 @@ struct MitralOptions {
   double mass_scaling = 1.0;         // density x this (>= 1): larger dt, slower inertia
   double contact_distance_dp = 1.0;  // delta_c / spacing
   double friction = 0.05;
+  double contact_floor = 0.67;  // fraction of delta_c below which pairs are moved apart
   bool leaflet_contact = true, self_contact = true, chordae_contact = true;
   double chord_stiffness = 0.0;         // N/m; > 0 overrides particles.h5
   double chord_slack = 0.0;             // p; > 0 overrides particles.h5
