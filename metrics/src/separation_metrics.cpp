@@ -46,39 +46,30 @@ void separation_metrics(Run& run) {
   const std::string self_who =
       "non-neighbouring particles of one leaflet (farther than " + mm(exclusion) +
       " apart in the reference: the reference_position field, else the first saved step)";
-  Metric lmin =
-      declare("leaflet_separation_min", g, "mm",
-              "smallest distance between particles of different leaflets (pairs with a "
-              "prescribed annulus particle skipped: the leaflets meet there at the "
-              "commissures) over the saved steps of the cycle; touching leaflets sit at the contact distance " +
-                  mm(dc) + cap);
+  Metric lmin = declare("leaflet_separation_min", g, "mm",
+                        "smallest distance between particles of different leaflets (pairs with a "
+                        "prescribed annulus particle skipped: the leaflets meet there at the "
+                        "commissures) over the saved steps of the cycle; touching leaflets sit at "
+                        "the contact distance " +
+                            mm(dc) + cap);
   Metric lcount = declare("leaflet_penetration_particles_max", g, "1",
                           "largest number of leaflet particles at one saved step " + inside +
                               " to a particle of another leaflet");
-  Metric smin = declare("self_separation_min", g, "mm",
-                        "smallest distance between " + self_who + " over the saved steps of the cycle" + cap);
+  Metric smin =
+      declare("self_separation_min", g, "mm",
+              "smallest distance between " + self_who + " over the saved steps of the cycle" + cap);
   Metric scount = declare("self_penetration_particles_max", g, "1",
                           "largest number of leaflet particles at one saved step " + inside +
                               " to a non-neighbouring particle of their own leaflet");
-  Metric cmin = declare("chord_separation_min", g, "mm",
-                        "smallest distance from a chord (straight, papillary tip to anchor) to a "
-                        "leaflet particle farther than " +
-                            mm(exclusion) + " from its anchor, over the saved steps of the cycle" + cap);
+  Metric cmin =
+      declare("chord_separation_min", g, "mm",
+              "smallest distance from a chord (straight, papillary tip to anchor) to a "
+              "leaflet particle farther than " +
+                  mm(exclusion) + " from its anchor, over the saved steps of the cycle" + cap);
   Metric ccount =
       declare("chord_penetration_particles_max", g, "1",
               "largest number of leaflet particles at one saved step " + inside + " to a chord");
   std::vector<Metric> leaflet_set{lmin, lcount, smin, scount}, chord_set{cmin, ccount};
-  std::string error;
-  if (!(spacing > 0)) error = "no particle spacing in the results, particles.h5 or landmarks";
-  if (error.empty() && !run.data.has_field("leaflets", "leaflet_id"))
-    error = "results.h5: body leaflets has no field leaflet_id";
-  if (error.empty() && !run.data.has_field("leaflets", "position"))
-    error = "results.h5: body leaflets has no field position";
-  if (!error.empty()) {
-    run.sheet.fail(leaflet_set, error);
-    run.sheet.fail(chord_set, error);
-    return;
-  }
   std::string chord_error;
   if (!run.data.has_field("chordae", "papillary_tip") || !run.data.has_field("chordae", "anchor"))
     chord_error = "results.h5: no body chordae with fields papillary_tip and anchor";
@@ -88,6 +79,8 @@ void separation_metrics(Run& run) {
   std::vector<Vec3> x_ref;
   const auto [t0, t1] = run.search_window();
   try {
+    VSPH_CHECK(spacing > 0, "no particle spacing in the results, particles.h5 or landmarks");
+    run.data.require("leaflets", {"position", "leaflet_id"}, "the penetration check");
     for (size_t k = 0; k < run.data.steps(); ++k) {
       const double t = run.data.times()[k];
       ParticleSet set = run.data.step(k, {"position", "reference_position", "leaflet_id", "flags",
