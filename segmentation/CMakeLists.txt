@@ -7,6 +7,8 @@ find_package(ZLIB REQUIRED)
 # build cheap; everything else is Eigen.
 add_library(valvesph_segmentation
   src/label_io_itk.cpp src/vtk_io.cpp
+  src/image_header.cpp src/image_header_nifti.cpp src/image_header_nrrd.cpp
+  src/image_header_meta.cpp src/image_header_check.cpp
   src/label_grid.cpp src/mesh.cpp src/curve.cpp src/leaflet_surface.cpp src/mitral.cpp
   src/papillary.cpp src/aorta.cpp src/caps.cpp src/inputs.cpp src/segment_stage.cpp
   src/segment_aorta.cpp src/lumen_regions.cpp src/leaflet_voxels.cpp)

@@ -4,7 +4,6 @@
 #include <itkMetaDataObject.h>
 #include <itkVectorImage.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <cmath>
 #include <map>
@@ -13,27 +12,12 @@
 #include <vector>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/segmentation/image_header.hpp"
 #include "valvesph/segmentation/label_grid.hpp"
 
 namespace vsph::seg {
 
 namespace {
-
-// ITK fills a gzip stream that ends early with zeros; read it through once to catch that.
-void check_gzip_complete(const std::string& f) {
-  gzFile z = gzopen(f.c_str(), "rb");
-  VSPH_CHECK(z, f << ": cannot open compressed file");
-  std::vector<char> buf(1 << 16);
-  int n;
-  while ((n = gzread(z, buf.data(), static_cast<unsigned>(buf.size()))) > 0) {
-  }
-  int err = Z_OK;
-  const char* msg = gzerror(z, &err);
-  std::string what = msg ? msg : "";
-  gzclose(z);
-  VSPH_CHECK(n == 0 && err == Z_OK,
-             f << ": compressed data is truncated or corrupt (" << what << ")");
-}
 
 // 3D Slicer's segment keys: Segment<N>_Name, Segment<N>_LabelValue, Segment<N>_Layer.
 std::vector<Segment> slicer_segments(const itk::MetaDataDictionary& dict, const std::string& f) {
@@ -66,7 +50,16 @@ std::vector<Segment> slicer_segments(const itk::MetaDataDictionary& dict, const 
 LabelGrid read_label_map(const std::filesystem::path& path) {
   const std::string f = path.string();
   VSPH_CHECK(std::filesystem::is_regular_file(path), f << ": label map does not exist");
-  if (f.size() > 3 && f.compare(f.size() - 3, 3, ".gz") == 0) check_gzip_complete(f);
+  // What ITK would repair quietly (short data, bad spacing) or allocate regardless.
+  const ImageHeader header = read_image_header(path);
+  const uint64_t available = available_memory_bytes();
+  check_image_header(header, path, available);
+  const auto out_of_memory = [&] {
+    const uint64_t need = read_memory_bytes(header) / 1000000;
+    VSPH_FAIL(f << ": not enough memory to read the label map ("
+                << (need ? "it needs about " + std::to_string(need) + " MB, " : "")
+                << available / 1000000 << " MB available)");
+  };
   using Image = itk::VectorImage<float, 3>;
   auto reader = itk::ImageFileReader<Image>::New();
   reader->SetFileName(f);
@@ -88,6 +81,12 @@ LabelGrid read_label_map(const std::filesystem::path& path) {
     for (char& ch : d)
       if (ch == '\n' || ch == '\r') ch = ' ';
     VSPH_FAIL(f << ": cannot read label map (" << d << ")");
+  } catch (const std::bad_alloc&) {
+    restore();
+    out_of_memory();
+  } catch (const std::exception& e) {
+    restore();
+    VSPH_FAIL(f << ": cannot read label map (" << e.what() << ")");
   }
   Image::Pointer img = reader->GetOutput();
   LabelGrid g;
@@ -110,8 +109,12 @@ LabelGrid read_label_map(const std::filesystem::path& path) {
              f << ": image direction matrix is not orthonormal");
   const float* p = img->GetBufferPointer();
   const size_t nc = img->GetNumberOfComponentsPerPixel(), nv = g.size.cast<size_t>().prod();
-  g.labels.resize(nv);
-  g.more_layers.assign(nc - 1, std::vector<int32_t>(nv));
+  try {
+    g.labels.resize(nv);
+    g.more_layers.assign(nc - 1, std::vector<int32_t>(nv));
+  } catch (const std::bad_alloc&) {
+    out_of_memory();
+  }
   for (size_t i = 0; i < nv; ++i)
     for (size_t c = 0; c < nc; ++c) {
       const float v = p[i * nc + c];

@@ -5,8 +5,11 @@ valvesph_add_test(NAME test_segment_stage LABEL integration SOURCES test_segment
                   LIBS valvesph_segmentation TIMEOUT 120)
 valvesph_add_test(NAME test_segment_real_cases LABEL integration SOURCES test_segment_real_cases.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
+find_package(ZLIB REQUIRED)
 valvesph_add_test(NAME test_segment_bad_input LABEL integration SOURCES test_segment_bad_input.cpp
-                  LIBS valvesph_segmentation TIMEOUT 120)
+                  LIBS valvesph_segmentation ZLIB::ZLIB TIMEOUT 120)
+valvesph_add_test(NAME test_image_header LABEL unit SOURCES test_image_header.cpp
+                  LIBS valvesph_segmentation ZLIB::ZLIB)
 valvesph_add_test(NAME test_seg_geometry LABEL unit SOURCES test_seg_geometry.cpp
                   LIBS valvesph_segmentation)
 valvesph_add_test(NAME bench_segment_ct LABEL bench SOURCES bench_segment_ct.cpp
@@ -15,7 +18,6 @@ valvesph_add_test(NAME test_segment_caps LABEL integration SOURCES test_segment_
                   LIBS valvesph_segmentation TIMEOUT 120)
 valvesph_add_test(NAME test_lumen_regions LABEL integration SOURCES test_lumen_regions.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
-find_package(ZLIB REQUIRED)
 valvesph_add_test(NAME test_label_formats LABEL integration SOURCES test_label_formats.cpp
                   LIBS valvesph_segmentation ZLIB::ZLIB TIMEOUT 120)
 valvesph_add_test(NAME test_mitral_surfaces LABEL integration SOURCES test_mitral_surfaces.cpp
