@@ -44,10 +44,12 @@ struct RunResult {
   std::string err;  // stderr
 };
 
-/// Writes `kase` to dir/case.json and runs valvesph-segment --out dir/out.
-inline RunResult run_segment(const json& kase, const fs::path& dir) {
+/// Writes `kase` to dir/case.json and runs valvesph-segment --out dir/out, after
+/// `shell_prefix` in the same shell (e.g. "ulimit -v 2000000; ").
+inline RunResult run_segment(const json& kase, const fs::path& dir,
+                             const std::string& shell_prefix = "") {
   std::ofstream(dir / "case.json") << kase.dump(2);
-  std::string cmd = std::string(VALVESPH_BIN_DIR) + "/valvesph-segment --case " +
+  std::string cmd = shell_prefix + std::string(VALVESPH_BIN_DIR) + "/valvesph-segment --case " +
                     (dir / "case.json").string() + " --out " + (dir / "out").string() +
                     " --log-level error 2> " + (dir / "err.txt").string() + " > /dev/null";
   int st = std::system(cmd.c_str());

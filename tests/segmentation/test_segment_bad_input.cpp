@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "seg_test_util.hpp"
+#include "tiny_images.hpp"
 #include "valvesph/phantom/phantoms.hpp"
 
 using namespace segtest;
@@ -14,9 +15,9 @@ namespace {
 
 // Runs the case and checks the failure contract; returns the message.
 std::string expect_failure(const json& kase, const std::string& name,
-                           const std::string& must_contain) {
+                           const std::string& must_contain, const std::string& shell_prefix = "") {
   fs::path d = tmp_dir(name);
-  auto r = run_segment(kase, d);
+  auto r = run_segment(kase, d, shell_prefix);
   EXPECT_NE(r.rc, 0) << name;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << name << ": " << r.err;
   EXPECT_NE(r.err.find(must_contain), std::string::npos) << name << ": " << r.err;
@@ -32,20 +33,6 @@ json mitral_case(const fs::path& map, json labels = json::object()) {
 
 json aorta_case(const json& inputs) {
   return {{"id", "bad"}, {"scenario", "aortic_fsi"}, {"inputs", inputs}};
-}
-
-// A 16^3 MetaImage with a block of label 1 and the given spacing text.
-fs::path write_mha(const fs::path& dir, const std::string& spacing) {
-  fs::path p = dir / "block.mha";
-  std::ofstream f(p, std::ios::binary);
-  f << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
-    << "ElementSpacing = " << spacing << "\nDimSize = 16 16 16\nElementType = MET_UCHAR\n"
-    << "ElementDataFile = LOCAL\n";
-  for (int k = 0; k < 16; ++k)
-    for (int j = 0; j < 16; ++j)
-      for (int i = 0; i < 16; ++i)
-        f.put(i > 3 && i < 12 && j > 3 && j < 12 && k > 3 && k < 12 ? 1 : 0);
-  return p;
 }
 
 fs::path mitral_phantom_file(const fs::path& dir) {
@@ -86,10 +73,59 @@ TEST(SegmentBadInput, DeclaredLabelAbsent) {
 TEST(SegmentBadInput, ZeroAndNanSpacing) {
   for (const char* sp : {"0 1 1", "nan 1 1"}) {
     fs::path d = tmp_dir(std::string("spacing_src_") + sp[0]);
-    fs::path img = write_mha(d, sp);
+    fs::path img = d / "rod.mha";
+    tiny::write(img,
+                tiny::mha_header("ElementSpacing = " + std::string(sp) + "\n") + tiny::block());
     expect_failure(aorta_case({{"label_map", img.string()}}), std::string("spacing_") + sp[0],
                    img.string());
   }
+}
+
+// Label maps ITK would read wrongly without a word (short data as zeros, bad spacing as 1 mm),
+// abort on (a NaN sform) or allocate gigabytes for (a few bytes claiming 800^3 voxels).
+TEST(SegmentBadInput, LabelMapHeadersItkWouldRepair) {
+  fs::path d = tmp_dir("header_src");
+  const std::string v = tiny::block(), nii = tiny::nifti({}, v);
+  // The good file reads; each copy below spoils one thing of it.
+  tiny::write(d / "good.nii", nii);
+  auto r = run_segment(aorta_case({{"label_map", (d / "good.nii").string()}}), tmp_dir("good"));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  tiny::write(d / "cut.nii", nii.substr(0, nii.size() - 100));
+  tiny::write(d / "short.nii.gz", tiny::gzip(nii.substr(0, nii.size() - 100)));
+  tiny::Nifti bad;
+  bad.pixdim[0] = 0;
+  tiny::write(d / "pixdim0.nii", tiny::nifti(bad, v));
+  bad.pixdim[0] = std::nanf("");
+  tiny::write(d / "pixdim_nan.nii", tiny::nifti(bad, v));
+  bad.pixdim[0] = 0.5f;
+  bad.srow = std::array<float, 12>{std::nanf(""), 0, 0, 0, 0, 0.6f, 0, 0, 0, 0, 2.0f, 0};
+  tiny::write(d / "sform_nan.nii", tiny::nifti(bad, v));
+  tiny::write(d / "cut.mha", tiny::mha_header("ElementSpacing = 0.5 0.6 2\n") + v.substr(50));
+  for (auto [file, want] : {std::pair{"cut.nii", "voxel data is cut short"},
+                            {"short.nii.gz", "voxel data is cut short"},
+                            {"pixdim0.nii", "pixdim[1] is 0"},
+                            {"pixdim_nan.nii", "pixdim[1] is nan"},
+                            {"sform_nan.nii", "srow_x[0] is nan"},
+                            {"cut.mha", "voxel data is cut short"}}) {
+    const std::string e =
+        expect_failure(aorta_case({{"label_map", (d / file).string()}}), file, want);
+    EXPECT_NE(e.find((d / file).string()), std::string::npos) << e;
+  }
+  // A few bytes claiming 800^3 voxels: refused before anything is allocated, for memory
+  // under a 2 GB address-space limit, else for the data it lacks.
+  tiny::Nifti big;
+  big.dims = {800, 800, 800};
+  tiny::write(d / "big.nii.gz", tiny::gzip(tiny::nifti(big, "")));
+  const json kase = aorta_case({{"label_map", (d / "big.nii.gz").string()}});
+  std::string e = expect_failure(kase, "big_limited",
+                                 "needs about 4.6 GB of memory (800 x 800 x "
+                                 "800 values), more than the",
+                                 "ulimit -v 2000000; ");
+  EXPECT_NE(e.find((d / "big.nii.gz").string()), std::string::npos) << e;
+  e = expect_failure(kase, "big", (d / "big.nii.gz").string());
+  EXPECT_TRUE(e.find("of memory") != std::string::npos ||
+              e.find("the decompressed data holds 0") != std::string::npos)
+      << e;
 }
 
 TEST(SegmentBadInput, OpenSurfaceThatShouldBeClosed) {
