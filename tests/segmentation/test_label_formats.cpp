@@ -4,7 +4,6 @@
 // same cylinder of lumen (radius 8 mm along the third axis, leaving the image at both ends)
 // on an anisotropic grid, so each must give the same lumen and openings.
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <cmath>
 #include <cstdint>
@@ -12,6 +11,7 @@
 #include <sstream>
 
 #include "seg_test_util.hpp"
+#include "tiny_images.hpp"
 #include "valvesph/segmentation/label_grid.hpp"
 #include "valvesph/segmentation/mesh.hpp"
 
@@ -44,17 +44,7 @@ std::vector<uint8_t> layer(int which, uint8_t lumen_value) {
 }
 
 std::string gzip(const std::vector<uint8_t>& data) {
-  z_stream z{};
-  EXPECT_EQ(deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
-  std::string out(deflateBound(&z, data.size()) + 64, '\0');
-  z.next_in = const_cast<Bytef*>(data.data());
-  z.avail_in = static_cast<uInt>(data.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = static_cast<uInt>(out.size());
-  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  return out;
+  return tiny::gzip(std::string(data.begin(), data.end()));
 }
 
 void write_mha(const fs::path& p) {
