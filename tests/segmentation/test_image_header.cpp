@@ -62,7 +62,11 @@ TEST(ImageHeader, GoodFilesOfEachFormatRead) {
   // Two gzip members: zlib (and so ITK) reads them as one stream.
   const std::string whole = tiny::nifti({}, v);
   tiny::write(d / "two.nii.gz", tiny::gzip(whole.substr(0, 1000)) + tiny::gzip(whole.substr(1000)));
-  for (const char* f : {"le.nii", "be.nii", "a.nii.gz", "two.nii.gz"})
+  tiny::Nifti pair;
+  pair.pair = true;
+  tiny::write(d / "p.hdr", tiny::nifti(pair, ""));
+  tiny::write(d / "p.img", v);
+  for (const char* f : {"le.nii", "be.nii", "a.nii.gz", "two.nii.gz", "p.hdr"})
     expect_block(d / f, kNiftiSpacing);
 
   const auto h = vsph::seg::read_image_header(d / "be.nii");
@@ -104,6 +108,11 @@ TEST(ImageHeader, ShortVoxelDataIsRefused) {
   }
   tiny::write(d / "short.nii.gz", tiny::gzip(nii.substr(0, nii.size() - 100)));
   expect_refused(d / "short.nii.gz", "the decompressed data holds 3996 after its first 352 bytes");
+  tiny::Nifti pair;
+  pair.pair = true;
+  tiny::write(d / "p.hdr", tiny::nifti(pair, ""));
+  tiny::write(d / "p.img", v.substr(10));
+  expect_refused(d / "p.hdr", "(in " + (d / "p.img").string() + ")");
   // A gzip stream itself cut short.
   const std::string gz = tiny::gzip(nii);
   tiny::write(d / "cut.nii.gz", gz.substr(0, gz.size() - 30));

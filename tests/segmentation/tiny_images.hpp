@@ -68,11 +68,12 @@ struct Nifti {
   std::optional<std::array<float, 6>> quatern;  // b, c, d, qoffset x, y, z (qform_code 1)
   std::optional<std::array<float, 12>> srow;    // srow_x, srow_y, srow_z (sform_code 1)
   bool big_endian = false;
+  bool pair = false;  // the header of a .hdr/.img pair (magic ni1, data at byte 0 of the .img)
 };
 
-/// A single-file NIfTI-1 (.nii) holding `voxels` after its header.
+/// A single-file NIfTI-1 (.nii) holding `voxels` after its header; for a pair, the .hdr alone.
 inline std::string nifti(const Nifti& n, const std::string& voxels) {
-  std::string h(352, '\0');
+  std::string h(n.pair ? 348 : 352, '\0');
   auto put = [&](size_t off, auto v) {
     char b[sizeof v];
     std::memcpy(b, &v, sizeof v);
@@ -87,7 +88,7 @@ inline std::string nifti(const Nifti& n, const std::string& voxels) {
   put(72, int16_t{8});
   put(76, 1.0f);
   for (int a = 0; a < 3; ++a) put(80 + 4 * a, n.pixdim[a]);
-  put(108, 352.0f);
+  put(108, n.pair ? 0.0f : 352.0f);
   put(112, 1.0f);  // scl_slope
   h[123] = 2;      // xyzt_units: mm
   if (n.quatern) {
@@ -98,8 +99,8 @@ inline std::string nifti(const Nifti& n, const std::string& voxels) {
     put(254, int16_t{1});
     for (int i = 0; i < 12; ++i) put(280 + 4 * i, (*n.srow)[i]);
   }
-  std::memcpy(&h[344], "n+1", 4);
-  return h + voxels;
+  std::memcpy(&h[344], n.pair ? "ni1" : "n+1", 4);
+  return n.pair ? h : h + voxels;
 }
 
 /// A NRRD header (uchar, 16^3, little endian) with `fields` ("key: value\n" lines), ending
