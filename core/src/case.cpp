@@ -41,7 +41,11 @@ Case load_case(const fs::path& file) {
   VSPH_CHECK(c.raw.is_object(), f << ": a case file must hold a JSON object");
   for (auto it = c.raw.begin(); it != c.raw.end(); ++it) {
     const std::string& k = it.key();
-    if (k == "id" || k == "scenario" || k == "description" || (!k.empty() && k[0] == '_')) continue;
+    if (k == "id" || k == "scenario" || (!k.empty() && k[0] == '_')) continue;
+    if (k == "description") {
+      VSPH_CHECK(it->is_string(), f << ": description: expected a string");
+      continue;
+    }
     bool known = false;
     for (const auto& s : case_sections()) known = known || s == k;
     VSPH_CHECK(known, f << ": " << k << ": unknown key");

@@ -33,6 +33,12 @@ std::string fmt(double v) {
   return os.str();
 }
 
+// A value as quoted in an error message: at most a line, however large the value.
+std::string brief(const json& v) {
+  std::string s = v.dump();
+  return s.size() <= 60 ? s : s.substr(0, 57) + "...";
+}
+
 void check_range(const Param& p, double v, const std::string& path) {
   VSPH_CHECK(std::isfinite(v), path << ": " << v << " is not a finite number");
   if (p.min && v < *p.min) VSPH_FAIL(path << ": " << fmt(v) << " is below the minimum " << fmt(*p.min));
@@ -116,21 +122,24 @@ const Param* Schema::find(const std::string& name) const {
 json Schema::load_value(const Param& p, const json& v, const std::string& path) const {
   switch (p.type) {
     case ParamType::Number:
-      VSPH_CHECK(v.is_number(), path << ": expected a number, got " << v.dump());
+      VSPH_CHECK(v.is_number(), path << ": expected a number, got " << brief(v));
       check_range(p, v.get<double>(), path);
       return v.get<double>();
     case ParamType::Integer: {
       VSPH_CHECK(v.is_number_integer() ||
                      (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()),
-                 path << ": expected an integer, got " << v.dump());
+                 path << ": expected an integer, got " << brief(v));
       check_range(p, v.get<double>(), path);
+      // Beyond 2^53 a double no longer holds every integer (and 2^63 overflows long long).
+      VSPH_CHECK(std::abs(v.get<double>()) <= 9007199254740992.0,
+                 path << ": " << brief(v) << " is too large for an integer");
       return static_cast<long long>(v.get<double>());
     }
     case ParamType::Boolean:
-      VSPH_CHECK(v.is_boolean(), path << ": expected true or false, got " << v.dump());
+      VSPH_CHECK(v.is_boolean(), path << ": expected true or false, got " << brief(v));
       return v;
     case ParamType::String: {
-      VSPH_CHECK(v.is_string(), path << ": expected a string, got " << v.dump());
+      VSPH_CHECK(v.is_string(), path << ": expected a string, got " << brief(v));
       if (!p.choices.empty()) {
         bool ok = false;
         std::string all;
@@ -138,16 +147,16 @@ json Schema::load_value(const Param& p, const json& v, const std::string& path) 
           ok = ok || c == v.get<std::string>();
           all += (all.empty() ? "" : ", ") + c;
         }
-        VSPH_CHECK(ok, path << ": " << v.dump() << " is not one of " << all);
+        VSPH_CHECK(ok, path << ": " << brief(v) << " is not one of " << all);
       }
       return v;
     }
     case ParamType::NumberList: {
-      VSPH_CHECK(v.is_array(), path << ": expected a list of numbers, got " << v.dump());
+      VSPH_CHECK(v.is_array(), path << ": expected a list of numbers, got " << brief(v));
       json out = json::array();
       for (size_t i = 0; i < v.size(); ++i) {
         std::string ip = path + "[" + std::to_string(i) + "]";
-        VSPH_CHECK(v[i].is_number(), ip << ": expected a number, got " << v[i].dump());
+        VSPH_CHECK(v[i].is_number(), ip << ": expected a number, got " << brief(v[i]));
         check_range(p, v[i].get<double>(), ip);
         out.push_back(v[i].get<double>());
       }
@@ -156,7 +165,7 @@ json Schema::load_value(const Param& p, const json& v, const std::string& path) 
     case ParamType::Section:
       return p.sub->load(v, path).values();
     case ParamType::SectionList: {
-      VSPH_CHECK(v.is_array(), path << ": expected a list of objects, got " << v.dump());
+      VSPH_CHECK(v.is_array(), path << ": expected a list of objects, got " << brief(v));
       json out = json::array();
       for (size_t i = 0; i < v.size(); ++i)
         out.push_back(p.sub->load(v[i], path + "[" + std::to_string(i) + "]").values());
@@ -167,8 +176,8 @@ json Schema::load_value(const Param& p, const json& v, const std::string& path) 
 }
 
 Config Schema::load(const json& j, const std::string& path) const {
-  VSPH_CHECK(j.is_null() || j.is_object(),
-             (path.empty() ? "case" : path) << ": expected an object, got " << j.dump());
+  VSPH_CHECK(j.is_null() || j.is_object(), (path.empty() ? "case" : path)
+                                               << ": expected an object, got " << brief(j));
   json out = json::object();
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
@@ -287,11 +296,27 @@ std::vector<Config> Config::sections(const std::string& name) const {
 json read_json_file(const std::string& path) {
   std::ifstream in(path);
   VSPH_CHECK(in.good(), path << ": cannot open file");
+  // Refused while parsing, before any recursive copy or dump of the value could overflow the
+  // stack (or echo gigabytes of indentation into a record).
+  const json::parser_callback_t depth_limit = [&path](int depth, json::parse_event_t event, json&) {
+    if (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start)
+      VSPH_CHECK(depth < kMaxJsonDepth,
+                 path << ": invalid JSON: nested deeper than " << kMaxJsonDepth << " levels");
+    return true;
+  };
   try {
-    return json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    VSPH_FAIL(path << ": invalid JSON (" << e.what() << ")");
+    return json::parse(in, depth_limit, true, /*ignore_comments=*/true);
+  } catch (const json::exception& e) {  // syntax errors, and numbers beyond double (1e400)
+    VSPH_FAIL(path << ": invalid JSON: " << json_error_text(e));
   }
+}
+
+std::string json_error_text(const std::exception& e) {
+  // nlohmann prefixes "[json.exception.<kind>.<id>] ": the rest is the sentence.
+  std::string s = e.what();
+  if (s.rfind("[json.exception.", 0) == 0 && s.find("] ") != std::string::npos)
+    s = s.substr(s.find("] ") + 2);
+  return s.size() <= 160 ? s : s.substr(0, 157) + "...";  // it quotes the offending token
 }
 
 }  // namespace vsph

@@ -74,6 +74,14 @@ TEST(Case, TopLevelValidation) {
             f + ": scenario: 'tricuspid' is not one of mitral_structural, aortic_fsi");
   EXPECT_NE(msg(R"({"id": "p01", )").find("invalid JSON"), std::string::npos);
   EXPECT_NE(msg("").find("invalid JSON"), std::string::npos);
+  // Issue 32: each error of the file names it; a deep or odd value is refused before any echo.
+  EXPECT_EQ(msg(R"({"id": "p01", "scenario": "aortic_fsi", "particles": {"spacing_mm": 1e400}})"),
+            f + ": invalid JSON: number overflow parsing '1e400'");
+  EXPECT_EQ(msg(R"({"id": "p01", "scenario": "aortic_fsi", "particles": {"x": )" +
+                std::string(50000, '[') + std::string(50000, ']') + "}}"),
+            f + ": invalid JSON: nested deeper than 64 levels");
+  EXPECT_EQ(msg(R"({"id": "p01", "scenario": "aortic_fsi", "description": [[1]]})"),
+            f + ": description: expected a string");
   fs::remove_all(d);
 }
 

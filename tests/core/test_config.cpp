@@ -1,9 +1,14 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/config.hpp"
 
 using namespace vsph;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -88,4 +93,67 @@ TEST(Config, ResolvedValuesEchoEveryParameter) {
   EXPECT_EQ(c.values().at("layers"), 5);
   EXPECT_TRUE(c.values().contains("spacing_mm"));
   EXPECT_TRUE(c.values().at("chordae").contains("count"));
+}
+
+TEST(Config, IntegerBeyondExactDoublesIsRefused) {
+  auto s = Schema::make("counts");
+  s->integer("steps", 1, 0, std::nullopt, "steps (no upper bound)");
+  try {
+    s->load({{"steps", 1e30}}, "solver");
+    FAIL() << "1e30 accepted as an integer";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "solver.steps: 1e+30 is too large for an integer");
+  }
+}
+
+TEST(Config, LargeWrongValuesAreQuotedInOneShortLine) {
+  const std::string e = error_of({{"spacing_mm", std::vector<double>(100000, 0.5)}});
+  EXPECT_EQ(e.rfind("particles.spacing_mm: expected a number, got [0.5,0.5,", 0), 0u) << e;
+  EXPECT_LT(e.size(), 120u);
+  EXPECT_EQ(e.substr(e.size() - 3), "...");
+}
+
+namespace {
+
+// The one-line error read_json_file gives for `text`, or "" if it parses.
+std::string json_file_error(const std::string& text) {
+  const fs::path f = fs::temp_directory_path() / ("vsph_json_" + std::to_string(::getpid()));
+  std::ofstream(f) << text;
+  std::string msg;
+  try {
+    read_json_file(f.string());
+  } catch (const Error& e) {
+    msg = e.what();
+  }
+  fs::remove(f);
+  return msg.empty() ? msg : msg.substr(f.string().size());  // the file name comes first
+}
+
+}  // namespace
+
+TEST(JsonFile, NumbersBeyondDoubleNameTheFile) {
+  EXPECT_EQ(json_file_error(R"({"particles": {"spacing_mm": 1e400}})"),
+            ": invalid JSON: number overflow parsing '1e400'");
+  // An integer too large even for a double: quoted, but cut to one short line.
+  const std::string e = json_file_error("{\"n\": " + std::string(400, '9') + "}");
+  EXPECT_EQ(e.rfind(": invalid JSON: number overflow parsing '999", 0), 0u) << e;
+  EXPECT_LT(e.size(), 200u);
+  EXPECT_EQ(json_file_error(R"({"id": )").rfind(": invalid JSON: parse error at line 1, column", 0),
+            0u);
+}
+
+TEST(JsonFile, DeepNestingIsRefusedWhileParsing) {
+  // 200,000 levels overflowed the stack of the recursive copy and dump (a segfault).
+  const int deep = 200000;
+  EXPECT_EQ(json_file_error(std::string(deep, '[') + std::string(deep, ']')),
+            ": invalid JSON: nested deeper than 64 levels");
+  std::string objects;
+  for (int i = 0; i < deep; ++i) objects += "{\"a\":";
+  objects += "1" + std::string(deep, '}');
+  EXPECT_EQ(json_file_error(objects), ": invalid JSON: nested deeper than 64 levels");
+  // The limit itself is fine.
+  EXPECT_EQ(json_file_error(std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']')), "");
+  EXPECT_NE(
+      json_file_error(std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']')),
+      "");
 }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "valvesph/core/check.hpp"
+
 namespace vsph {
 
 using json = nlohmann::json;
@@ -96,7 +98,27 @@ class Schema : public std::enable_shared_from_this<Schema> {
   std::string doc_;
 };
 
-/// Reads a JSON file; errors name the file and the parse position.
+/// Deepest nesting of objects and lists a JSON file may have (case files need about 5).
+constexpr int kMaxJsonDepth = 64;
+
+/// Reads a JSON file (comments allowed); errors name the file and the parse position, and
+/// refuse numbers beyond the range of a double and nesting deeper than kMaxJsonDepth.
 json read_json_file(const std::string& path);
+
+/// The message of a nlohmann::json exception without its "[json.exception...]" prefix.
+std::string json_error_text(const std::exception& e);
+
+/// Reads a JSON file and converts it with `read(const json&)`; a nlohmann error inside `read`
+/// (a value of the wrong type or a missing key the reader did not check) becomes one line
+/// naming the file.
+template <class Read>
+auto read_json_file(const std::string& path, Read&& read) {
+  const json j = read_json_file(path);
+  try {
+    return read(j);
+  } catch (const json::exception& e) {
+    throw Error(path + ": " + json_error_text(e));
+  }
+}
 
 }  // namespace vsph
