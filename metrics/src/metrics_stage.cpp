@@ -217,7 +217,7 @@ Geometry load_geometry(const ResultsData& data, const std::vector<fs::path>& in_
       if (h5::has_attr(f.id(), "attributes"))
         take(g, json::parse(h5::attr_string(f.id(), "attributes")), false);
     } else if (m->stage == "segmentation" && fs::exists(d / "landmarks.json")) {
-      take(g, read_json_file((d / "landmarks.json").string()), true);
+      read_json_file((d / "landmarks.json").string(), [&g](const json& j) { take(g, j, true); });
     }
   }
   return g;

@@ -26,21 +26,25 @@ std::vector<Vec3> points_mm(const json& j, const std::string& where) {
 }
 
 Vec3 unit(const json& j, const std::string& where) {
-  VSPH_CHECK(j.is_array() && j.size() == 3, where << ": expected [x, y, z]");
+  VSPH_CHECK(
+      j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number(),
+      where << ": expected [x, y, z]");
   Vec3 v(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
   VSPH_CHECK(v.norm() > 1e-12, where << ": zero vector");
   return v.normalized();
 }
 
-}  // namespace
+std::string text(const json& o, const char* key, const std::string& def, const std::string& where) {
+  if (!o.contains(key)) return def;
+  VSPH_CHECK(o[key].is_string(), where << "." << key << ": expected a string");
+  return o[key].get<std::string>();
+}
 
-Landmarks read_landmarks(const fs::path& file) {
+Landmarks landmarks_from(const json& j, const fs::path& file) {
   Landmarks L;
   L.file = file;
-  VSPH_CHECK(fs::is_regular_file(file), file.string() << ": landmarks file does not exist");
-  L.raw = read_json_file(file.string());
+  L.raw = j;
   const std::string f = file.string();
-  const json& j = L.raw;
   VSPH_CHECK(j.is_object(), f << ": expected a JSON object");
   if (j.contains("units"))
     VSPH_CHECK(j["units"] == "mm", f << ": units: '" << j["units"].dump() << "' (expected mm)");
@@ -79,8 +83,8 @@ Landmarks read_landmarks(const fs::path& file) {
       const std::string w = f + ": openings[" + std::to_string(i) + "]";
       VSPH_CHECK(o.is_object(), w << ": expected an object");
       Opening op;
-      op.name = o.value("name", "opening_" + std::to_string(i));
-      op.kind = o.value("kind", "");
+      op.name = text(o, "name", "opening_" + std::to_string(i), w);
+      op.kind = text(o, "kind", "", w);
       VSPH_CHECK(op.kind == "inlet" || op.kind == "outlet",
                  w << ": kind: '" << op.kind << "' is not inlet or outlet");
       VSPH_CHECK(o.contains("centre"), w << ": centre: required");
@@ -97,6 +101,13 @@ Landmarks read_landmarks(const fs::path& file) {
     }
   }
   return L;
+}
+
+}  // namespace
+
+Landmarks read_landmarks(const fs::path& file) {
+  VSPH_CHECK(fs::is_regular_file(file), file.string() << ": landmarks file does not exist");
+  return read_json_file(file.string(), [&](const json& j) { return landmarks_from(j, file); });
 }
 
 SegmentationInputs read_segmentation(const fs::path& dir) {

@@ -23,6 +23,12 @@ std::string text_key(const json& j, const std::string& key, const std::string& w
   return j[key].get<std::string>();
 }
 
+std::string optional_text(const json& j, const std::string& key, const std::string& where) {
+  if (!j.contains(key) || j[key].is_null()) return "";
+  VSPH_CHECK(j[key].is_string(), where << ": " << key << ": expected a string");
+  return j[key].get<std::string>();
+}
+
 Metric read_metric(const json& j, const std::string& where) {
   VSPH_CHECK(j.is_object(), where << ": expected an object");
   Metric m;
@@ -30,7 +36,7 @@ Metric read_metric(const json& j, const std::string& where) {
   const std::string w = where + " (" + m.name + ")";
   m.group = j.contains("group") && j["group"].is_string() ? j["group"].get<std::string>() : "";
   m.unit = text_key(j, "unit", w);
-  m.definition = j.value("definition", std::string());
+  m.definition = optional_text(j, "definition", w);
   m.status = text_key(j, "status", w);
   VSPH_CHECK(m.status == "ok" || m.status == "not_computed",
              w << ": status: '" << m.status << "' is not ok or not_computed");
@@ -42,7 +48,7 @@ Metric read_metric(const json& j, const std::string& where) {
   VSPH_CHECK(m.value.is_number() || m.value.is_null() || list_ok,
              w << ": value: expected a number, a list of numbers or null");
   if (m.status == "ok") VSPH_CHECK(!m.value.is_null(), w << ": value: null although status is ok");
-  if (m.status == "not_computed") m.reason = j.value("reason", std::string());
+  if (m.status == "not_computed") m.reason = optional_text(j, "reason", w);
   if (j.contains("time_s") && !j["time_s"].is_null()) {
     VSPH_CHECK(j["time_s"].is_number(), w << ": time_s: expected a number or null");
     m.time_s = j["time_s"].get<double>();
@@ -57,11 +63,7 @@ Metric read_metric(const json& j, const std::string& where) {
   return m;
 }
 
-}  // namespace
-
-MetricsFile read_metrics_file(const fs::path& path) {
-  const std::string f = path.string();
-  json j = read_json_file(f);
+MetricsFile metrics_from(const json& j, const std::string& f) {
   VSPH_CHECK(j.is_object(), f << ": expected a JSON object");
   MetricsFile mf;
   mf.case_id = text_key(j, "case_id", f);
@@ -73,6 +75,13 @@ MetricsFile read_metrics_file(const fs::path& path) {
     mf.metrics.push_back(std::move(m));
   }
   return mf;
+}
+
+}  // namespace
+
+MetricsFile read_metrics_file(const fs::path& path) {
+  const std::string f = path.string();
+  return read_json_file(f, [&f](const json& j) { return metrics_from(j, f); });
 }
 
 std::pair<std::string, std::string> split_header(const std::string& header) {

@@ -32,7 +32,7 @@ std::optional<std::array<double, 3>> valve_axis(const ReportBuild& b) {
     }
   if (const StageFolder* s = b.main.stage("segmentation"))
     if (fs::exists(s->dir / "landmarks.json"))
-      return axis_from(read_json_file((s->dir / "landmarks.json").string()));
+      return read_json_file((s->dir / "landmarks.json").string(), axis_from);
   return std::nullopt;
 }
 

@@ -12,6 +12,7 @@
 #include "valvesph/particle_gen/cell_list.hpp"
 #include "valvesph/particle_gen/diagnostics.hpp"
 #include "valvesph/particle_gen/geometry.hpp"
+#include "valvesph/particle_gen/inputs.hpp"
 #include "valvesph/particle_gen/lumen.hpp"
 #include "valvesph/particle_gen/mechanical_valve.hpp"
 #include "valvesph/particle_gen/native_aortic.hpp"
@@ -212,6 +213,33 @@ double seg_y2(double R, double g) {
   return 2 * (G(R) - G(g));
 }
 }  // namespace
+
+TEST(Landmarks, WrongTypesNameTheFileAndKey) {
+  const fs::path d = temp_dir("landmarks_types");
+  const fs::path f = d / "landmarks.json";
+  auto error = [&](const json& opening) {
+    std::ofstream(f) << json{{"units", "mm"}, {"openings", {opening}}}.dump();
+    try {
+      read_landmarks(f);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const json ok{{"name", "inlet"},
+                {"kind", "inlet"},
+                {"centre", {0, 0, 0}},
+                {"normal", {0, 0, -1}},
+                {"diameter_mm", 20}};
+  EXPECT_EQ(error(ok), "accepted");
+  json bad = ok;
+  bad["normal"] = {"a", 0, -1};
+  EXPECT_EQ(error(bad), f.string() + ": openings[0].normal: expected [x, y, z]");
+  bad = ok;
+  bad["name"] = 5;
+  EXPECT_EQ(error(bad), f.string() + ": openings[0].name: expected a string");
+  fs::remove_all(d);
+}
 
 TEST(MechanicalValve, MassCentreAndInertiaAgainstTheParametricShape) {
   MechanicalValveOptions o;

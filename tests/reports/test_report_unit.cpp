@@ -62,6 +62,22 @@ TEST(ReportMetrics, RejectsBadEntriesNamingThem) {
   EXPECT_THROW(read_metrics_file(write(R"({"case_id":"a","scenario":"s","metrics":[{"name":"x",)"
                                        R"("unit":"1","value":"big","status":"ok"}]})")),
                vsph::Error);
+  // Issue 32: a wrong type in an optional text, or a number beyond double, names the file.
+  const std::string f = (d / "m.json").string();
+  auto error = [&](const std::string& text) {
+    try {
+      read_metrics_file(write(text));
+    } catch (const vsph::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error(R"({"case_id":"a","scenario":"s","metrics":[{"name":"x","unit":"1",)"
+                  R"("value":1,"status":"ok","definition":5}]})"),
+            f + ": metrics[0] (x): definition: expected a string");
+  EXPECT_EQ(error(R"({"case_id":"a","scenario":"s","metrics":[{"name":"x","unit":"1",)"
+                  R"("value":1e400,"status":"ok"}]})"),
+            f + ": invalid JSON: number overflow parsing '1e400'");
   vsph::test::remove_output(d);
 }
 
