@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/csv.hpp"
 
 namespace vsph::metrics {
 
@@ -33,20 +33,15 @@ const std::vector<double>& Curves::series(const std::string& name) const {
 }
 
 std::string Curves::csv() const {
-  std::ostringstream os;
-  os.precision(10);
-  os << "time_s";
-  for (const Column& c : cols_) os << "," << c.name << " [" << c.unit << "]";
-  os << "\n";
+  std::vector<std::string> cells{"time_s"};
+  for (const Column& c : cols_) cells.push_back(c.name + " [" + c.unit + "]");
+  std::string out = csv_line(cells) + "\n";
   for (size_t k = 0; k < times_.size(); ++k) {
-    os << times_[k];
-    for (const Column& c : cols_) {
-      os << ",";
-      if (std::isfinite(c.v[k])) os << c.v[k];
-    }
-    os << "\n";
+    cells = {csv_number(times_[k])};
+    for (const Column& c : cols_) cells.push_back(std::isfinite(c.v[k]) ? csv_number(c.v[k]) : "");
+    out += csv_line(cells) + "\n";
   }
-  return os.str();
+  return out;
 }
 
 void Curves::write(const std::filesystem::path& file) const { write_file_atomic(file, csv()); }

@@ -5,9 +5,9 @@
 
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/csv.hpp"
 #include "valvesph/core/manifest.hpp"
 #include "valvesph/reports/case_data.hpp"
-#include "valvesph/reports/csv.hpp"
 #include "valvesph/reports/html.hpp"
 #include "valvesph/reports/reference_ranges.hpp"
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "valvesph/core/check.hpp"
-#include "valvesph/reports/csv.hpp"
+#include "valvesph/core/csv.hpp"
 
 namespace vsph::reports {
 

@@ -4,7 +4,7 @@ valvesph_add_test(NAME test_metrics_math LABEL unit
   LIBS valvesph_metrics)
 valvesph_add_test(NAME test_metrics_stage LABEL integration
   SOURCES test_metrics_stage.cpp synthetic_results.cpp
-  LIBS valvesph_metrics)
+  LIBS valvesph_metrics valvesph_reports)
 valvesph_add_test(NAME bench_metrics LABEL bench
   SOURCES bench_metrics.cpp synthetic_results.cpp
   LIBS valvesph_metrics)

@@ -12,6 +12,7 @@
 #include "valvesph/core/results.hpp"
 #include "valvesph/core/units.hpp"
 #include "valvesph/metrics/metrics_stage.hpp"
+#include "valvesph/reports/metrics_data.hpp"
 
 using vsph::json;
 namespace fs = std::filesystem;
@@ -245,6 +246,26 @@ TEST(MetricsStage, AorticSyntheticCycle) {
   // No valve body in these results: the geometric orifice area is listed, not computed.
   EXPECT_NE(s.reason("geometric_orifice_area").find("no leaflets or mechanical_valve"),
             std::string::npos);
+}
+
+TEST(MetricsStage, PlaneNameWithCommaAndQuoteRoundTripsThroughCurvesCsv) {
+  fs::path solver = synth::fresh_dir("aortic_quoted_solver");
+  synth::write_aortic(solver);
+  // The plane's name holds a comma and a quote: curves.csv must quote its column header.
+  Sheet s = run_case("aortic_quoted", aortic_case("", R"(, {"name": "a,\"b\"", "centre": [0, 0, 6],
+      "normal": [0, 0, 1], "radius": 4.4})"),
+                     solver);
+  const vsph::reports::Curves c = vsph::reports::read_curves_file(s.dir / "curves.csv");
+  bool found = false;
+  for (const auto& series : c.series) {
+    EXPECT_EQ(series.values.size(), c.time_s.size()) << series.name;
+    if (series.name == "flow_a,\"b\"") {
+      found = true;
+      EXPECT_EQ(series.unit, "mL/s");
+    }
+  }
+  EXPECT_TRUE(found) << "no column flow_a,\"b\" in curves.csv";
+  EXPECT_NEAR(s.value("flow_rate_peak_a,\"b\""), s.value("flow_rate_peak_lvot"), 0.6);
 }
 
 TEST(MetricsStage, MechanicalValveOrificeAndAngle) {

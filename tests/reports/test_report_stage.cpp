@@ -10,8 +10,8 @@
 
 #include "fixture_tree.hpp"
 #include "valvesph/core/config.hpp"
+#include "valvesph/core/csv.hpp"
 #include "valvesph/core/manifest.hpp"
-#include "valvesph/reports/csv.hpp"
 #include "valvesph/reports/html.hpp"
 #include "valvesph/reports/process.hpp"
 
@@ -219,7 +219,7 @@ TEST(ReportCohort, CsvTablesParseBackToTheSameValues) {
   int rc = run(kReport + " --cohort " + out.string() + " --out " + (out / "cohort").string(),
                out / "log.txt");
   ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
-  using vsph::reports::parse_csv;
+  using vsph::parse_csv;
   auto longt = parse_csv(read_text(out / "cohort" / "cohort_long.csv"), "long");
   auto wide = parse_csv(read_text(out / "cohort" / "cohort_wide.csv"), "wide");
   auto units = parse_csv(read_text(out / "cohort" / "cohort_units.csv"), "units");

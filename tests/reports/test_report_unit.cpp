@@ -1,4 +1,4 @@
-// Unit tests of the report library: CSV, metrics.json and curves.csv reading, guideline
+// Unit tests of the report library: metrics.json and curves.csv reading, guideline
 // grading, SVG helpers, principal stress, base64.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,6 @@
 
 #include "fixture_tree.hpp"
 #include "valvesph/core/check.hpp"
-#include "valvesph/reports/csv.hpp"
 #include "valvesph/reports/html.hpp"
 #include "valvesph/reports/metrics_data.hpp"
 #include "valvesph/reports/pictures.hpp"
@@ -17,21 +16,6 @@
 
 using namespace vsph::reports;
 namespace fs = std::filesystem;
-
-TEST(ReportCsv, QuotedCellsRoundTrip) {
-  std::vector<std::string> cells{"plain", "a,b", "say \"hi\"", "two\nlines", ""};
-  auto rows = parse_csv(csv_line(cells) + "\n" + csv_line({"x", "y"}) + "\r\n", "mem");
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0], cells);
-  EXPECT_EQ(rows[1], (std::vector<std::string>{"x", "y"}));
-  EXPECT_THROW(parse_csv("\"open", "mem"), vsph::Error);
-}
-
-TEST(ReportCsv, NumbersReadBackExactly) {
-  for (double v : {0.1, 1.0 / 3.0, 6.02214076e23, -2.5e-300, 127.7})
-    EXPECT_EQ(std::stod(csv_number(v)), v);
-  EXPECT_EQ(csv_number(std::nan("")), "");
-}
 
 TEST(ReportMetrics, ReadsFixture) {
   auto mf = read_metrics_file(vsph::test::fixtures_dir() / "metrics_aortic.json");

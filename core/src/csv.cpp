@@ -1,11 +1,11 @@
-#include "valvesph/reports/csv.hpp"
+#include "valvesph/core/csv.hpp"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 
 #include "valvesph/core/check.hpp"
 
-namespace vsph::reports {
+namespace vsph {
 
 std::string csv_cell(const std::string& s) {
   if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
@@ -72,8 +72,8 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text, const s
 std::string csv_number(double v) {
   if (std::isnan(v)) return "";
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that reads back v
+  return std::string(buf, r.ptr);
 }
 
-}  // namespace vsph::reports
+}  // namespace vsph

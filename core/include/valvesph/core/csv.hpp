@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace vsph::reports {
+namespace vsph {
 
 /// A cell as written: quoted when it holds a comma, quote or line break.
 std::string csv_cell(const std::string& s);
@@ -11,7 +11,7 @@ std::string csv_cell(const std::string& s);
 std::string csv_line(const std::vector<std::string>& cells);
 /// Parses a whole CSV text into rows of cells; throws vsph::Error naming `where` on a bad quote.
 std::vector<std::vector<std::string>> parse_csv(const std::string& text, const std::string& where);
-/// A number with enough digits to read back the same double ("" for NaN).
+/// The shortest text that reads back the same double ("" for NaN).
 std::string csv_number(double v);
 
-}  // namespace vsph::reports
+}  // namespace vsph
