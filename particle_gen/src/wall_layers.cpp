@@ -49,7 +49,7 @@ WallLayers offset_wall_layers(const SurfaceIndex& W, const SurfaceIndex& S,
       const double r0 = offset_area_ratio(W, h.face, orient, k * dp),
                    rm = offset_area_ratio(W, h.face, orient, off),
                    r1 = offset_area_ratio(W, h.face, orient, (k + 1) * dp);
-      wv[q] = ss.area[s] * dp * (getenv("NOCURV") ? 1.0 : (r0 + 4 * rm + r1) / 6);
+      wv[q] = ss.area[s] * dp * (r0 + 4 * rm + r1) / 6;
       // Offsets that fold back towards another part of the surface, or into the lumen, go.
       ok[q] = S.closest(w).distance >= 0.9 * off && !S.inside(w);
     }

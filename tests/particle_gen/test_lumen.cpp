@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -93,7 +94,11 @@ TEST(Lumen, WallLayerVolumesFollowTheOffsetShell) {
   LumenOptions o;
   o.spacing = dp;
   o.h = 1.4 * dp;
+  // Issue 33: an undeclared NOCURV variable once dropped the curvature term (outside the
+  // configuration and the manifest hash); the environment must change nothing.
+  setenv("NOCURV", "1", 1);
   const LumenParticles lp = build_lumen(t, tube_openings(R, L), o);
+  unsetenv("NOCURV");
   const double A = n * 2 * R * std::sin(M_PI / n) * L;
   EXPECT_NEAR(lp.lumen_area, A, 1e-9 * A);
   std::vector<double> v(lp.wall_layers, 0.0);
