@@ -6,7 +6,7 @@ valvesph_find_cgal()
 add_library(valvesph_particle_gen
   src/geometry.cpp src/surface_io.cpp src/mesh.cpp src/inputs.cpp src/schema.cpp src/cell_list.cpp
   src/surface_sampler.cpp src/leaflets.cpp src/chordae.cpp src/lumen.cpp src/wall_layers.cpp
-  src/lumen_caps.cpp src/sewing_cuff.cpp
+  src/lumen_caps.cpp src/sewing_cuff.cpp src/memory_estimate.cpp
   src/mechanical_valve.cpp src/native_aortic.cpp src/diagnostics.cpp src/particles_stage.cpp)
 target_include_directories(valvesph_particle_gen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(valvesph_particle_gen PUBLIC valvesph_core Eigen3::Eigen

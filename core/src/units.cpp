@@ -7,8 +7,8 @@
 namespace vsph::units {
 namespace {
 
-const std::array<Unit, 37>& table() {
-  static const std::array<Unit, 37> t{{
+const std::array<Unit, 38>& table() {
+  static const std::array<Unit, 38> t{{
       {"1", "dimensionless", 1.0},
       {"%", "dimensionless", 0.01},
       {"m", "length", 1.0},
@@ -46,6 +46,7 @@ const std::array<Unit, 37>& table() {
       {"N", "force", 1.0},
       {"rad", "angle", 1.0},
       {"deg", "angle", 3.14159265358979323846 / 180.0},
+      {"GB", "memory", 1e9},  // bytes
   }};
   return t;
 }

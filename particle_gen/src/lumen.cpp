@@ -278,6 +278,10 @@ RelaxStats relax_near_wall(std::vector<Vec3>& fluid, const std::vector<Vec3>& wa
   return st;
 }
 
+int wall_layer_count(int declared, double h, double dp) {
+  return declared > 0 ? declared : int(std::ceil(2 * h / dp - 1e-9));
+}
+
 LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& openings,
                            const LumenOptions& opt) {
   const double dp = opt.spacing;
@@ -288,7 +292,7 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
   const double vol = S.volume();
   const double orient = vol < 0 ? -1.0 : 1.0;  // make normals point out of the lumen
   L.lumen_volume = std::abs(vol);
-  L.wall_layers = opt.wall_layers > 0 ? opt.wall_layers : int(std::ceil(2 * opt.h / dp - 1e-9));
+  L.wall_layers = wall_layer_count(opt.wall_layers, opt.h, dp);
   VSPH_CHECK(L.wall_layers * dp >= 2 * opt.h * (1 - 1e-9),
              "particles.aorta.wall_layers: " << L.wall_layers << " layers of " << dp * 1e3
                                              << " mm are thinner than 2h = " << 2 * opt.h * 1e3

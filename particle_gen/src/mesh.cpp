@@ -1,6 +1,21 @@
 #include "valvesph/particle_gen/mesh.hpp"
 
+#include <cmath>
+
 namespace vsph::pgen {
+
+double mesh_area(const TriMesh& m) {
+  double a = 0;
+  for (const auto& t : m.tris)
+    a += (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).norm();
+  return 0.5 * a;
+}
+
+double mesh_volume(const TriMesh& m) {
+  double v = 0;  // divergence theorem: sum of signed tetrahedra from the origin
+  for (const auto& t : m.tris) v += m.points[t[0]].dot(m.points[t[1]].cross(m.points[t[2]]));
+  return std::abs(v) / 6;
+}
 
 TriMesh submesh(const TriMesh& m, const std::vector<bool>& keep) {
   TriMesh out;

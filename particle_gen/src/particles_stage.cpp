@@ -14,6 +14,7 @@
 #include "valvesph/particle_gen/leaflets.hpp"
 #include "valvesph/particle_gen/lumen.hpp"
 #include "valvesph/particle_gen/mechanical_valve.hpp"
+#include "valvesph/particle_gen/memory_estimate.hpp"
 #include "valvesph/particle_gen/native_aortic.hpp"
 #include "valvesph/particle_gen/schema.hpp"
 #include "valvesph/particle_gen/sewing_cuff.hpp"
@@ -405,6 +406,9 @@ ParticleSet generate_particles(const SegmentationInputs& in, const Config& cfg,
   c.h = cfg.number("smoothing_factor") * c.dp;
   c.dc = cfg.has("contact_distance_mm") ? cfg.si("contact_distance_mm") : c.dp;
   c.min_across = int(cfg.integer("min_particles_across"));
+  const MemoryEstimate need = estimate_memory(in, cfg, scenario);
+  log::info() << "particles: estimated " << need.describe();
+  check_memory(need, cfg);
   ParticleSet set;
   set.attributes["spacing"] = c.dp;
   set.attributes["smoothing_length"] = c.h;

@@ -124,6 +124,10 @@ std::shared_ptr<Schema> particles_schema() {
       .optional()
       .integer("min_particles_across", 4, 1, 1000,
                "fewest particles across an opening or a leaflet before the spacing is too coarse")
+      .number("max_memory_gb", "GB", 0, 0.001, 1e5,
+              "refuse a run estimated to need more memory (default: the machine's available "
+              "memory, MemAvailable)")
+      .optional()
       .section("leaflets", leaflets_schema(), "leaflets")
       .section("chordae", chordae_schema(), "chordae tendineae")
       .section("aorta", aorta_schema(), "aortic lumen")

@@ -1,6 +1,7 @@
 // valvesph-particles end to end on synthetic segmentations, the shared aortic leaflets and,
 // when the segmentation stage is built, the phantoms (integration).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -91,6 +92,32 @@ TEST(ParticlesStage, BadInputsFailWithOneLineAndNoOutput) {
   EXPECT_NE(slurp(root / "log2.txt").find("too coarse"), std::string::npos)
       << slurp(root / "log2.txt");
   EXPECT_FALSE(fs::exists(root / "out2" / "particles.h5"));
+  fs::remove_all(root);
+}
+
+// Issue 32: a fine spacing within its range used to allocate until std::bad_alloc. The run
+// is refused before any allocation with the estimate and the key to change.
+TEST(ParticlesStage, SpacingNeedingMoreThanTheMemoryLimitIsRefusedUpFront) {
+  const fs::path root = temp_dir("stage_memory");
+  const fs::path seg = root / "seg";
+  write_segmentation(seg, {tube(12.5e-3, 40e-3, 96, 40)}, tube_landmarks(12.5e-3, 40e-3));
+  // 0.1 mm fills the 19.6 cm^3 tube with about 20 million particles (some GB): over 0.5 GB.
+  const fs::path kase =
+      write_case(root, "aortic_fsi", {{"spacing_mm", 0.1}, {"max_memory_gb", 0.5}});
+  const int rc = run(kase, seg, root / "out", root / "log.txt");
+  EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 1) << rc;  // an error, not a crash
+  const std::string log = slurp(root / "log.txt");
+  EXPECT_NE(log.find("error: particles.spacing_mm: 0.1 mm needs about 2"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("more than particles.max_memory_gb = 0.5 GB: use a larger "
+                     "particles.spacing_mm\n"),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(root / "out"));
+  // The same limit lets a coarse spacing through.
+  const fs::path ok =
+      write_case(root / "ok", "aortic_fsi", {{"spacing_mm", 1.0}, {"max_memory_gb", 0.5}});
+  EXPECT_EQ(run(ok, seg, root / "out", root / "log_ok.txt"), 0) << slurp(root / "log_ok.txt");
   fs::remove_all(root);
 }
 

@@ -9,6 +9,9 @@
 
 namespace vsph::pgen {
 
+/// Wall layers a lumen gets: `declared`, or (0) enough to cover the kernel support 2h.
+int wall_layer_count(int declared, double h, double dp);
+
 struct LumenOptions {
   double spacing = 0;
   double h = 0;

@@ -19,6 +19,11 @@ struct TriMesh {
   std::vector<int> cell_opening;        // lumen: opening index of cap triangles, -1 wall (or empty)
 };
 
+/// Total triangle area (m^2).
+double mesh_area(const TriMesh& m);
+/// Volume enclosed by a closed mesh (m^3, either orientation).
+double mesh_volume(const TriMesh& m);
+
 /// The mesh restricted to the triangles with keep[f] true (points renumbered, data kept).
 TriMesh submesh(const TriMesh& m, const std::vector<bool>& keep);
 

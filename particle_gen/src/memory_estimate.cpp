@@ -1,0 +1,87 @@
+#include "valvesph/particle_gen/memory_estimate.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "valvesph/core/check.hpp"
+#include "valvesph/particle_gen/lumen.hpp"
+
+namespace vsph::pgen {
+
+namespace {
+
+// Peak resident bytes per particle: twice those measured (peak RSS less the 39 MB of the
+// process at start) on the synthetic tube (0.8 to 0.2 mm: 125 per fluid particle once the
+// wall's share is taken off) and mitral valve (0.5 to 0.08 mm: 270 per leaflet particle, with
+// its dense surface samples and relaxation arrays); vector growth and larger meshes need more.
+constexpr double kBytesPerVolumeParticle = 250;
+constexpr double kBytesPerSurfaceParticle = 600;
+
+std::string gb(double bytes) {
+  std::ostringstream os;
+  os.precision(3);
+  os << bytes / 1e9 << " GB";
+  return os.str();
+}
+
+}  // namespace
+
+double MemoryEstimate::bytes() const {
+  return volume_particles * kBytesPerVolumeParticle + surface_particles * kBytesPerSurfaceParticle;
+}
+
+std::string MemoryEstimate::describe() const {
+  std::ostringstream os;
+  os.precision(3);
+  os << "about " << particles() / 1e6 << " million particles and " << gb(bytes()) << " of memory";
+  return os.str();
+}
+
+MemoryEstimate estimate_memory(const SegmentationInputs& in, const Config& particles,
+                               const std::string& scenario) {
+  const double dp = particles.si("spacing_mm");
+  const double h = particles.number("smoothing_factor") * dp;
+  const double leaflet_layers = double(particles.section("leaflets").integer("layers"));
+  MemoryEstimate e;
+  auto leaflet = [&](const TriMesh& m) {
+    e.surface_particles += mesh_area(m) / (dp * dp) * leaflet_layers;
+  };
+  if (scenario == "mitral_structural") {
+    if (in.anterior) leaflet(*in.anterior);
+    if (in.posterior) leaflet(*in.posterior);
+    return e;
+  }
+  if (in.lumen) {
+    const int walls =
+        wall_layer_count(int(particles.section("aorta").integer("wall_layers")), h, dp);
+    e.volume_particles = mesh_volume(*in.lumen) / (dp * dp * dp);
+    e.surface_particles = mesh_area(*in.lumen) / (dp * dp) * walls;
+  }
+  if (particles.section("aortic_valve").string("kind") == "native")
+    for (const TriMesh& m : in.aortic_leaflets) leaflet(m);
+  return e;
+}
+
+std::optional<double> available_memory() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  std::string unit;
+  while (in >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024;
+  return std::nullopt;
+}
+
+void check_memory(const MemoryEstimate& e, const Config& particles) {
+  const bool declared = particles.has("max_memory_gb");
+  const std::optional<double> limit =
+      declared ? std::optional<double>(particles.si("max_memory_gb")) : available_memory();
+  if (!limit || e.bytes() <= *limit) return;
+  VSPH_FAIL("particles.spacing_mm: " << particles.number("spacing_mm") << " mm needs "
+                                     << e.describe() << ", more than "
+                                     << (declared ? "particles.max_memory_gb = " + gb(*limit)
+                                                  : "the " + gb(*limit) + " available")
+                                     << ": use a larger particles.spacing_mm");
+}
+
+}  // namespace vsph::pgen
