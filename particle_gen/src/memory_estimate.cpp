@@ -1,6 +1,7 @@
 #include "valvesph/particle_gen/memory_estimate.hpp"
 
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "valvesph/core/check.hpp"
@@ -17,12 +18,17 @@ namespace {
 constexpr double kBytesPerVolumeParticle = 250;
 constexpr double kBytesPerSurfaceParticle = 600;
 
-std::string gb(double bytes) {
+// Three significant digits, never in exponent form (1240, not 1.24e+03).
+std::string digits3(double v) {
   std::ostringstream os;
-  os.precision(3);
-  os << bytes / 1e9 << " GB";
+  if (v >= 1000)
+    os << std::fixed << std::setprecision(0) << v;
+  else
+    os << std::setprecision(3) << v;
   return os.str();
 }
+
+std::string gb(double bytes) { return digits3(bytes / 1e9) + " GB"; }
 
 }  // namespace
 
@@ -31,10 +37,8 @@ double MemoryEstimate::bytes() const {
 }
 
 std::string MemoryEstimate::describe() const {
-  std::ostringstream os;
-  os.precision(3);
-  os << "about " << particles() / 1e6 << " million particles and " << gb(bytes()) << " of memory";
-  return os.str();
+  return "about " + digits3(particles() / 1e6) + " million particles and " + gb(bytes()) +
+         " of memory";
 }
 
 MemoryEstimate estimate_memory(const SegmentationInputs& in, const Config& particles,
