@@ -15,6 +15,7 @@ namespace {
 // process at start) on the synthetic tube (0.8 to 0.2 mm: 125 per fluid particle once the
 // wall's share is taken off) and mitral valve (0.5 to 0.08 mm: 270 per leaflet particle, with
 // its dense surface samples and relaxation arrays); vector growth and larger meshes need more.
+// The aorta phantom at 0.5 mm (1.5 million particles): estimated 0.49 GB, peak 0.39 GB.
 constexpr double kBytesPerVolumeParticle = 250;
 constexpr double kBytesPerSurfaceParticle = 600;
 
@@ -68,11 +69,8 @@ MemoryEstimate estimate_memory(const SegmentationInputs& in, const Config& parti
 
 std::optional<double> available_memory() {
   std::ifstream in("/proc/meminfo");
-  std::string key;
-  double kib = 0;
-  std::string unit;
-  while (in >> key >> kib >> unit)
-    if (key == "MemAvailable:") return kib * 1024;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("MemAvailable:", 0) == 0) return std::stod(line.substr(13)) * 1024;  // kB
   return std::nullopt;
 }
 

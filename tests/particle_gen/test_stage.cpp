@@ -114,6 +114,14 @@ TEST(ParticlesStage, SpacingNeedingMoreThanTheMemoryLimitIsRefusedUpFront) {
             std::string::npos)
       << log;
   EXPECT_FALSE(fs::exists(root / "out"));
+  // Without a declared limit the machine's available memory is the limit: 0.01 mm (the
+  // smallest spacing allowed) would need about 5 TB here.
+  const fs::path fine = write_case(root / "fine", "aortic_fsi", {{"spacing_mm", 0.01}});
+  EXPECT_NE(run(fine, seg, root / "out", root / "log_fine.txt"), 0);
+  EXPECT_NE(slurp(root / "log_fine.txt").find(" GB available: use a larger particles.spacing_mm"),
+            std::string::npos)
+      << slurp(root / "log_fine.txt");
+  EXPECT_FALSE(fs::exists(root / "out"));
   // The same limit lets a coarse spacing through.
   const fs::path ok =
       write_case(root / "ok", "aortic_fsi", {{"spacing_mm", 1.0}, {"max_memory_gb", 0.5}});
