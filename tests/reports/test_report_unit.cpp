@@ -1,4 +1,4 @@
-// Unit tests of the report library: CSV, metrics.json and curves.csv reading, guideline
+// Unit tests of the report library: metrics.json and curves.csv reading, guideline
 // grading, SVG helpers, principal stress, base64.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,6 @@
 
 #include "fixture_tree.hpp"
 #include "valvesph/core/check.hpp"
-#include "valvesph/reports/csv.hpp"
 #include "valvesph/reports/html.hpp"
 #include "valvesph/reports/metrics_data.hpp"
 #include "valvesph/reports/pictures.hpp"
@@ -17,21 +16,6 @@
 
 using namespace vsph::reports;
 namespace fs = std::filesystem;
-
-TEST(ReportCsv, QuotedCellsRoundTrip) {
-  std::vector<std::string> cells{"plain", "a,b", "say \"hi\"", "two\nlines", ""};
-  auto rows = parse_csv(csv_line(cells) + "\n" + csv_line({"x", "y"}) + "\r\n", "mem");
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0], cells);
-  EXPECT_EQ(rows[1], (std::vector<std::string>{"x", "y"}));
-  EXPECT_THROW(parse_csv("\"open", "mem"), vsph::Error);
-}
-
-TEST(ReportCsv, NumbersReadBackExactly) {
-  for (double v : {0.1, 1.0 / 3.0, 6.02214076e23, -2.5e-300, 127.7})
-    EXPECT_EQ(std::stod(csv_number(v)), v);
-  EXPECT_EQ(csv_number(std::nan("")), "");
-}
 
 TEST(ReportMetrics, ReadsFixture) {
   auto mf = read_metrics_file(vsph::test::fixtures_dir() / "metrics_aortic.json");
@@ -62,6 +46,22 @@ TEST(ReportMetrics, RejectsBadEntriesNamingThem) {
   EXPECT_THROW(read_metrics_file(write(R"({"case_id":"a","scenario":"s","metrics":[{"name":"x",)"
                                        R"("unit":"1","value":"big","status":"ok"}]})")),
                vsph::Error);
+  // Issue 32: a wrong type in an optional text, or a number beyond double, names the file.
+  const std::string f = (d / "m.json").string();
+  auto error = [&](const std::string& text) {
+    try {
+      read_metrics_file(write(text));
+    } catch (const vsph::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error(R"({"case_id":"a","scenario":"s","metrics":[{"name":"x","unit":"1",)"
+                  R"("value":1,"status":"ok","definition":5}]})"),
+            f + ": metrics[0] (x): definition: expected a string");
+  EXPECT_EQ(error(R"({"case_id":"a","scenario":"s","metrics":[{"name":"x","unit":"1",)"
+                  R"("value":1e400,"status":"ok"}]})"),
+            f + ": invalid JSON: number overflow parsing '1e400'");
   vsph::test::remove_output(d);
 }
 
