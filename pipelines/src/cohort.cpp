@@ -5,6 +5,7 @@
 
 #include "valvesph/core/case.hpp"
 #include "valvesph/core/check.hpp"
+#include "valvesph/pipelines/out_layout.hpp"
 
 namespace vsph::pipe {
 
@@ -71,6 +72,11 @@ std::vector<CohortEntry> read_cohort(const fs::path& csv_in) {
       e.case_id = load_case(e.case_file).id;
     } catch (const Error& err) {
       e.load_error = err.what();
+    }
+    try {
+      check_case_id(e.case_id, e.case_file);
+    } catch (const Error& err) {
+      VSPH_FAIL(f << ":" << lineno << ": " << err.what());
     }
     out.push_back(e);
   }

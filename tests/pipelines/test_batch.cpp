@@ -107,3 +107,18 @@ TEST(PipeBatch, BadInputTouchesNothing) {
   EXPECT_NE(c.error().find("valvesph-metrics: stage executable not found"), std::string::npos);
   EXPECT_TRUE(fs::is_empty(c.out));
 }
+
+TEST(PipeBatch, ACaseIdThatIsTheDriversOwnFolderIsRefused) {
+  Cohort c("batch_reserved");
+  fs::path bad = write_case(c.dir, "cohort");
+  std::ofstream(c.csv) << "case\np01.json\ncohort.json\n";
+  EXPECT_EQ(c.error(), c.csv.string() + ":3: " + bad.string() +
+                           ": id: 'cohort' is reserved (OUT/cohort/ holds the cohort tables); "
+                           "choose another case id");
+  EXPECT_FALSE(fs::exists(c.out));
+  bad = write_case(c.dir, "logs");
+  std::ofstream(c.csv) << "case\nlogs.json\n";
+  EXPECT_NE(c.error().find(bad.string() + ": id: 'logs' is reserved (OUT/logs/"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(c.out));
+}

@@ -20,8 +20,8 @@ struct CohortEntry {
 /// Splits one CSV line (RFC 4180 quoting: "a, b" and "" inside quotes).
 std::vector<std::string> split_csv_line(const std::string& line);
 
-/// Reads and checks a cohort: every case file exists, no two cases share an id. Throws one
-/// line naming the CSV, line and value otherwise.
+/// Reads and checks a cohort: every case file exists, no two cases share an id, no id is one
+/// of the driver's own names under OUT. Throws one line naming the CSV, line and value otherwise.
 std::vector<CohortEntry> read_cohort(const fs::path& csv);
 
 }  // namespace vsph::pipe
