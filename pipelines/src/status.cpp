@@ -1,5 +1,6 @@
 #include "valvesph/pipelines/status.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -14,18 +15,42 @@ namespace vsph::pipe {
 
 namespace {
 
+// Where a stage's recorded input is now, so that a moved output folder stays done: a key
+// relative to the stage folder, or "case:" and a path relative to the case file's folder; an
+// absolute key (older manifests) naming an earlier stage's output is looked up first in this
+// case's folder of that stage.
+fs::path input_now(const std::string& key, const StageInfo& s, const fs::path& case_dir,
+                   const fs::path& case_file) {
+  const std::string case_prefix = "case:";
+  if (key.starts_with(case_prefix))
+    return (case_file.parent_path() / key.substr(case_prefix.size())).lexically_normal();
+  fs::path p(key);
+  if (p.is_relative()) return (case_dir / s.name / p).lexically_normal();
+  std::vector<fs::path> parts(p.begin(), p.end());
+  for (std::size_t i = parts.size(); i-- > 0;) {
+    if (std::find(s.inputs.begin(), s.inputs.end(), parts[i].string()) == s.inputs.end()) continue;
+    fs::path here = case_dir;
+    for (std::size_t j = i; j < parts.size(); ++j) here /= parts[j];
+    if (fs::exists(here)) return here;
+    break;
+  }
+  return p;
+}
+
 // Why a finished stage no longer matches what it would run with now; empty if it matches.
 // The stage's own skip rule is the authority; this repeats its checks from the driver's side
 // (the configuration by comparing the case sections the stage recorded in its manifest).
-std::string stale_reason(const Manifest& m, const fs::path& dir, const StageRecord* rec,
-                         const json* case_now) {
+std::string stale_reason(const Manifest& m, const StageInfo& s, const fs::path& case_dir,
+                         const fs::path& case_file, const StageRecord* rec, const json* case_now) {
   if (m.status != "ok") return "last run " + m.status;
   if (m.tool_version != tool_version())
     return "built by " + m.tool_version + ", tools are now " + tool_version();
-  for (const auto& [path, sha] : m.inputs) {
-    if (!fs::is_regular_file(path)) return "input missing: " + path;
-    if (sha256_file(path) != sha) return "input changed: " + path;
+  for (const auto& [key, sha] : m.inputs) {
+    const fs::path path = input_now(key, s, case_dir, case_file);
+    if (!fs::is_regular_file(path)) return "input missing: " + path.string();
+    if (sha256_file(path) != sha) return "input changed: " + path.string();
   }
+  const fs::path dir = case_dir / s.name;
   for (const auto& [rel, sha] : m.outputs) {
     if (!fs::exists(dir / rel)) return "output missing: " + rel;
     if (sha256_file(dir / rel) != sha) return "output modified: " + rel;
@@ -97,7 +122,7 @@ CaseStatus case_status(const fs::path& case_dir) {
       if (!case_error.empty()) {
         why = "case file unreadable: " + case_error;
       } else {
-        why = stale_reason(*m, case_dir / s.name, sr, rec ? &case_now : nullptr);
+        why = stale_reason(*m, s, case_dir, cs.case_file, sr, rec ? &case_now : nullptr);
       }
       if (why.empty() && !upstream.empty()) why = "upstream stage " + upstream + " is not done";
       st.state = why.empty() ? "done" : "stale";
@@ -113,7 +138,9 @@ CaseStatus case_status(const fs::path& case_dir) {
 }
 
 std::vector<CaseStatus> tree_status(const fs::path& out_root) {
-  VSPH_CHECK(fs::is_directory(out_root), out_root.string() << ": output folder does not exist");
+  VSPH_CHECK(fs::exists(out_root), out_root.string() << ": output folder does not exist");
+  VSPH_CHECK(fs::is_directory(out_root),
+             out_root.string() << ": not a folder (status takes the --out folder of run or batch)");
   std::vector<fs::path> dirs;
   for (const auto& e : fs::directory_iterator(out_root)) {
     if (!e.is_directory()) continue;

@@ -45,3 +45,26 @@ TEST(PipelineReruns, OnlyWhatDependsOnAChangeReruns) {
   EXPECT_EQ(r.out.find("stale"), std::string::npos) << r.out;
   fs::remove_all(d);
 }
+
+// Disabled until the stage manifests key their inputs by content rather than absolute path
+// (core, the lead's part of issue 32): today every stage after segmentation sees a "new input"
+// under the moved folder and reruns. The driver's part (status) is PipeStatus.AMovedOutputFolder*.
+TEST(PipelineReruns, DISABLED_AMovedOutputFolderRerunsNothing) {
+  fs::path d = fresh_dir("it_moved");
+  fs::path bin = fake_bin(d);
+  fs::path c = write_case(d, "p01");
+  auto run = [&](const fs::path& out) {
+    return sh(q(driver()) + " --bin " + q(bin) + " run " + q(c) + " --out " + q(out) +
+              " --threads 1 --quiet");
+  };
+  ASSERT_EQ(run(d / "out").rc, 0);
+  auto m0 = manifests(d / "out/p01");
+  fs::rename(d / "out", d / "moved");
+  next_second();
+  Shell r = run(d / "moved");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(changed(m0, manifests(d / "moved/p01")), V{}) << r.out;
+  r = sh(q(driver()) + " --bin " + q(bin) + " status " + q(d / "moved"));
+  EXPECT_EQ(r.out.find("stale"), std::string::npos) << r.out;
+  fs::remove_all(d);
+}

@@ -96,3 +96,18 @@ TEST(PipeStatus, NotAvailableAndTheWholeTree) {
   EXPECT_NE(table.find("metrics       not_available  "), std::string::npos) << table;
   EXPECT_THROW(tree_status(f.dir / "nowhere"), Error);
 }
+
+TEST(PipeStatus, AMovedOutputFolderIsStillDone) {
+  Fixture f("status_moved");
+  fs::path c = write_case(f.dir, "p01");
+  ASSERT_FALSE(f.run(c).failed());
+  fs::rename(f.out, f.dir / "moved");
+  EXPECT_EQ(
+      states(case_status(f.dir / "moved/p01")),
+      (V{"segmentation=done", "particles=done", "solver=done", "metrics=done", "report=done"}));
+  // Still judged by content: an edited output there makes the stages after it stale.
+  std::ofstream(f.dir / "moved/p01/particles/particles.txt") << "edited\n";
+  CaseStatus s = case_status(f.dir / "moved/p01");
+  EXPECT_EQ(of(s, "solver").detail,
+            "input changed: " + (f.dir / "moved/p01/particles/particles.txt").string());
+}
