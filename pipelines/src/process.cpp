@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 
 #include "valvesph/core/check.hpp"
 
@@ -29,8 +30,16 @@ struct LineScan {
 
 }  // namespace
 
+bool process_alive(pid_t pid) {
+  if (::kill(pid, 0) != 0 && errno == ESRCH) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), {});
+  auto close = text.rfind(')');
+  return close == std::string::npos || close + 2 >= text.size() || text[close + 2] != 'Z';
+}
+
 ChildResult run_child(const std::vector<std::string>& argv, const fs::path& log_file,
-                      const std::function<void(const std::string&)>& echo) {
+                      const std::function<void(const std::string&)>& echo, int keep_fd) {
   VSPH_CHECK(!argv.empty(), "run_child: no command");
   std::ofstream log(log_file, std::ios::trunc);
   VSPH_CHECK(log, log_file.string() << ": cannot write the stage log");
@@ -55,6 +64,7 @@ ChildResult run_child(const std::vector<std::string>& argv, const fs::path& log_
     // Child: only async-signal-safe calls until exec.
     ::dup2(fds[1], STDOUT_FILENO);
     ::dup2(fds[1], STDERR_FILENO);
+    if (keep_fd >= 0) ::fcntl(keep_fd, F_SETFD, 0);  // this copy only: not close-on-exec
     ::execv(args[0], args.data());
     const char msg[] = ": error: cannot execute\n";
     ssize_t n = ::write(STDERR_FILENO, args[0], std::strlen(args[0]));

@@ -15,6 +15,8 @@ json case_content(const json& raw) {
 std::optional<CaseRecord> CaseRecord::read(const fs::path& case_dir) {
   fs::path p = case_dir / "pipeline.json";
   if (!fs::exists(p)) return std::nullopt;
+  VSPH_CHECK(fs::is_regular_file(p), p.string()
+                                         << ": not a file (the driver's record of the case)");
   json j = read_json_file(p.string());
   CaseRecord r;
   try {

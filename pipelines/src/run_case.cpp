@@ -14,6 +14,8 @@
 #include "valvesph/core/case.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/manifest.hpp"
+#include "valvesph/pipelines/case_lock.hpp"
+#include "valvesph/pipelines/out_layout.hpp"
 #include "valvesph/pipelines/process.hpp"
 #include "valvesph/pipelines/record.hpp"
 #include "valvesph/pipelines/stages.hpp"
@@ -24,6 +26,13 @@ bool CaseOutcome::any_ran() const {
   for (const auto& s : stages)
     if (s.outcome == "ran") return true;
   return false;
+}
+
+std::vector<std::string> CaseOutcome::errors() const {
+  std::vector<std::string> v;
+  for (const std::string* e : {&error, &record_error})
+    if (!e->empty()) v.push_back(*e);
+  return v;
 }
 
 bool CaseOutcome::all_available() const {
@@ -63,16 +72,6 @@ int threads_per_job(int total, int jobs) {
 
 namespace {
 
-// A process that exists and is not a zombie (a killed stage whose parent was killed too may
-// stay a zombie where nothing reaps orphans, as in some containers).
-bool process_alive(pid_t pid) {
-  if (::kill(pid, 0) != 0 && errno == ESRCH) return false;
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string text((std::istreambuf_iterator<char>(stat)), {});
-  auto close = text.rfind(')');
-  return close == std::string::npos || close + 2 >= text.size() || text[close + 2] != 'Z';
-}
-
 // A stage killed mid-run (kill -9) leaves its staging folder "<stage>.partial-<pid>-<n>";
 // remove those whose process is gone. The scratch folder (checkpoints) is kept for --resume.
 void remove_dead_staging(const fs::path& case_dir, const std::string& stage) {
@@ -101,8 +100,7 @@ std::shared_ptr<Schema> pipeline_schema() {
   std::vector<std::string> names;
   for (const auto& s : stages()) names.push_back(s.name);
   auto sc = Schema::make("pipeline");
-  sc->string("last_stage", names.back(), "last stage this case runs; later ones are not run",
-             names)
+  sc->string("last_stage", names.back(), "last stage this case runs; later ones are not run", names)
       .string("reason", "", "why the case stops early (shown by the driver)");
   return sc;
 }
@@ -114,6 +112,53 @@ std::string seconds(double s) {
   return os.str();
 }
 
+// Writes pipeline.json; a failure (a full disk) is returned as a line, never thrown, so that it
+// is shown beside the stage's own error and not instead of it.
+std::string try_write(const CaseRecord& rec, const fs::path& case_dir) {
+  try {
+    rec.write(case_dir);
+    return {};
+  } catch (const std::exception& e) {
+    return std::string("pipeline record not updated: ") + e.what();
+  }
+}
+
+// `--check` of every built stage from segmentation to `last`, whatever --from/--to select: a
+// bad section anywhere makes the case file bad, and finding it costs one process start per
+// stage instead of the stages before it. Returns the first rejecting stage and its error line.
+std::optional<std::pair<std::size_t, std::string>> check_sections(const fs::path& case_file,
+                                                                  const fs::path& case_dir,
+                                                                  std::size_t last,
+                                                                  const RunOptions& opt) {
+  for (std::size_t i = 0; i <= last; ++i) {
+    fs::path exe = stage_executable(opt.bin_dir, stages()[i]);
+    if (exe.empty()) continue;
+    ChildResult r = run_child({exe.string(), "--case", case_file.string(), "--check"},
+                              case_dir / "logs" / "check.log");
+    if (!r.ok()) return std::pair{i, r.error};
+  }
+  return std::nullopt;
+}
+
+// The stage's command line: the case, its earlier stages' folders, its own folder.
+std::vector<std::string> stage_argv(const fs::path& exe, const StageInfo& s,
+                                    const fs::path& case_file, const fs::path& case_dir,
+                                    const RunOptions& opt) {
+  std::vector<std::string> argv{exe.string(), "--case", case_file.string()};
+  for (const auto& in : s.inputs) {
+    argv.push_back("--in");
+    argv.push_back((case_dir / in).string());
+  }
+  argv.push_back("--out");
+  argv.push_back((case_dir / s.name).string());
+  if (opt.force) argv.push_back("--force");
+  if (opt.threads > 0) {
+    argv.push_back("--threads");
+    argv.push_back(std::to_string(opt.threads));
+  }
+  return argv;
+}
+
 }  // namespace
 
 CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const RunOptions& opt,
@@ -123,6 +168,7 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
   Case c;
   try {
     c = load_case(out.case_file);
+    check_case_id(c.id, out.case_file);
   } catch (const Error& e) {
     out.error = e.what();
     report(out.case_file.string() + ": FAILED: " + out.error);
@@ -131,43 +177,63 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
   out.case_id = c.id;
   out.case_dir = fs::absolute(out_root).lexically_normal() / c.id;
   const std::string tag = c.id + ": ";
-  CaseRecord rec;
-  try {
-    fs::create_directories(out.case_dir / "logs");
-    rec = CaseRecord::read(out.case_dir).value_or(CaseRecord{});
-  } catch (const std::exception& e) {
-    out.error = out.case_dir.string() + ": " + e.what();
+  auto fail = [&](const std::string& error) {
+    out.error = error;
     report(tag + "FAILED: " + out.error);
     return out;
+  };
+  CaseRecord rec;
+  std::optional<CaseLock> lock;
+  try {
+    fs::create_directories(out.case_dir);
+    lock.emplace(out.case_dir);
+    fs::create_directories(out.case_dir / "logs");
+    rec = CaseRecord::read(out.case_dir).value_or(CaseRecord{});
+  } catch (const Error& e) {
+    return fail(e.what());
+  } catch (const std::exception& e) {
+    return fail(out.case_dir.string() + ": " + e.what());
   }
   rec.case_id = c.id;
   rec.case_file = out.case_file;
+  auto save = [&] {
+    out.record_error = try_write(rec, out.case_dir);
+    if (!out.record_error.empty()) report(tag + "FAILED: " + out.record_error);
+  };
   const json content = case_content(c.raw);
-  std::size_t last = opt.to;
+  std::size_t case_last = stages().size() - 1;  // the case's own pipeline.last_stage
   std::string stop_note;
   try {
     Config pc = c.config("pipeline", *pipeline_schema());
-    for (std::size_t i = 0; i < stages().size(); ++i)
-      if (stages()[i].name == pc.string("last_stage") && i < last) {
-        last = i;
-        stop_note = "the case stops after " + stages()[i].name +
-                    (pc.string("reason").empty() ? "" : ": " + pc.string("reason"));
-      }
+    case_last = stage_index(pc.string("last_stage"));
+    stop_note = "the case stops after " + stages()[case_last].name +
+                (pc.string("reason").empty() ? "" : ": " + pc.string("reason"));
   } catch (const Error& e) {
-    out.error = e.what();
-    report(tag + "FAILED: " + out.error);
+    return fail(e.what());
+  }
+  const std::size_t last = std::min(opt.to, case_last);
+
+  if (auto bad = check_sections(out.case_file, out.case_dir, case_last, opt)) {
+    const StageInfo& s = stages()[bad->first];
+    StageRecord& sr = rec.stages[s.name];
+    sr.outcome = "failed";
+    sr.error = bad->second;
+    sr.time = now_iso8601();
+    sr.log = "logs/check.log";
+    for (std::size_t i = opt.from; i <= opt.to; ++i)
+      out.stages.push_back({stages()[i].name, i == bad->first ? "failed" : "not_run", {}});
+    report(tag + s.name + ": FAILED: " + bad->second + " (checked before any stage runs)");
+    out.error = s.name + ": " + bad->second;
+    save();
     return out;
   }
 
   for (std::size_t i = 0; i < opt.from; ++i) {
     const StageInfo& s = stages()[i];
-    if (!finished(out.case_dir / s.name)) {
-      out.error = (out.case_dir / s.name).string() + ": stage " + s.name +
+    if (!finished(out.case_dir / s.name))
+      return fail((out.case_dir / s.name).string() + ": stage " + s.name +
                   " has not finished; run it first (without --from/--only " +
-                  stages()[opt.from].name + ")";
-      report(tag + "FAILED: " + out.error);
-      return out;
-    }
+                  stages()[opt.from].name + ")");
   }
 
   for (std::size_t i = opt.from; i <= opt.to; ++i) {
@@ -199,25 +265,13 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
       } else {
         report(tag + s.name + ": not available (" + so.error + "); the chain stops here");
       }
-      rec.write(out.case_dir);
+      save();
       break;
     }
-    const fs::path stage_dir = out.case_dir / s.name;
-    fs::path scratch = stage_dir;
+    fs::path scratch = out.case_dir / s.name;
     scratch += ".scratch";
     remove_dead_staging(out.case_dir, s.name);
-    std::vector<std::string> argv{exe.string(), "--case", out.case_file.string()};
-    for (const auto& in : s.inputs) {
-      argv.push_back("--in");
-      argv.push_back((out.case_dir / in).string());
-    }
-    argv.push_back("--out");
-    argv.push_back(stage_dir.string());
-    if (opt.force) argv.push_back("--force");
-    if (opt.threads > 0) {
-      argv.push_back("--threads");
-      argv.push_back(std::to_string(opt.threads));
-    }
+    std::vector<std::string> argv = stage_argv(exe, s, out.case_file, out.case_dir, opt);
     std::error_code ec;
     const bool resume = s.resumable && fs::is_directory(scratch) && !fs::is_empty(scratch, ec);
     if (resume) {
@@ -225,7 +279,7 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
       report(tag + s.name + ": resuming from the checkpoint in " + scratch.string());
     }
     so.log = out.case_dir / "logs" / (s.name + ".log");
-    ChildResult r = run_child(argv, so.log, opt.echo);
+    ChildResult r = run_child(argv, so.log, opt.echo, lock->fd());
     so.wall_s = r.wall_s;
     sr.wall_s = r.wall_s;
     sr.log = fs::relative(so.log, out.case_dir).string();
@@ -246,7 +300,7 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
       report(tag + s.name + ": FAILED: " + r.error + " (log: " + so.log.string() + ")");
     }
     out.stages.push_back(so);
-    rec.write(out.case_dir);
+    save();
   }
   return out;
 }

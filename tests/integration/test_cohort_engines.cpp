@@ -77,7 +77,9 @@ TEST(PipelineCohortEngines, OneBrokenCaseThenFixedAndRerun) {
   r = e.batch(out);
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("3 cases: 1 done, 2 skipped, 0 failed"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("  done     mitral_phantom_small: ran particles, solver, metrics, report"),
+  // Its bad particles section was found before any stage ran, so segmentation runs now too.
+  EXPECT_NE(r.out.find("  done     mitral_phantom_small: ran segmentation, particles, solver, "
+                       "metrics, report"),
             std::string::npos)
       << r.out;
   EXPECT_EQ(changed(before, manifests(out / "mitral_phantom")), std::vector<std::string>{});
@@ -119,6 +121,24 @@ TEST(PipelineCohortEngines, SnakemakeGivesTheSameOutputsAsBatch) {
   r = sh(snake + " -n --forceall --profile " +
          q(fs::path(VALVESPH_SOURCE_DIR) / "pipelines/profiles/slurm"));
   EXPECT_EQ(r.rc, 0) << r.out;
+}
+
+TEST(PipelineCohortEngines, SnakemakeRefusesACaseIdThatIsTheDriversOwnFolder) {
+  if (sh("snakemake --version").rc != 0)
+    GTEST_SKIP() << "snakemake is not installed (scripts/install_deps.sh installs it)";
+  Engines e("it_snake_reserved");
+  fs::path c = e.ex / "cohort/mitral_phantom_small.json";
+  edit_json(c, [](json& j) { j["id"] = "cohort"; });
+  Shell r = sh("cd " + q(e.dir) + " && snakemake -n -s " +
+               q(fs::path(VALVESPH_SOURCE_DIR) / "pipelines/Snakefile") +
+               " --cores 1 --config cohort=" + e.csv.string() + " out=" + (e.dir / "out").string() +
+               " bin=" + e.bin.string());
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.out.find(c.string() + ": id: 'cohort' is reserved (OUT/cohort/ holds the cohort "
+                                    "tables); choose another case id"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(e.dir / "out"));
 }
 
 TEST(PipelineCohortEngines, SlurmArrayTaskRunsItsRow) {

@@ -83,3 +83,36 @@ TEST(PipelineKillResume, AKilledSolverResumesAndMatches) {
             read_text(d / "whole/p01/report/report.html"));
   fs::remove_all(d);
 }
+
+TEST(PipelineKillResume, AStageOutlivingItsKilledDriverKeepsTheCaseLocked) {
+  fs::path d = fresh_dir("it_kill_lock");
+  fs::path bin = fake_bin(d);
+  fs::path c = write_case(d, "p01", {{"solver", {{"steps", 400}, {"step_ms", 50}}}});
+  fs::path out = d / "out";
+  std::vector<std::string> args{driver(), "--bin",      bin.string(), "run", c.string(),
+                                "--out",  out.string(), "--threads",  "1",   "--quiet"};
+  pid_t pid = start(args);
+  fs::path ckpt = out / "p01/solver.scratch/checkpoint.txt";
+  for (int i = 0; i < 400 && checkpoint_step(ckpt) < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  ASSERT_GE(checkpoint_step(ckpt), 2) << "the solver never started";
+  ::kill(pid, SIGKILL);  // the driver only: its solver goes on, holding the case
+  ::waitpid(pid, nullptr, 0);
+  std::string cmd;
+  for (const auto& a : args) cmd += q(a) + " ";
+  Shell r = sh(cmd);
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("case folder in use by a stage that valvesph pid " + std::to_string(pid) +
+                       " started and that outlived it"),
+            std::string::npos)
+      << r.out;
+  // The rest of its process group, the solver: once the kernel has dropped its lock, a run
+  // (quick steps now) works.
+  ::kill(-pid, SIGKILL);
+  write_case(d, "p01", {{"solver", {{"steps", 400}, {"step_ms", 0}}}});
+  for (int i = 0; i < 400 && (r = sh(cmd)).rc != 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_TRUE(fs::exists(out / "p01/report/manifest.json"));
+  fs::remove_all(d);
+}

@@ -64,6 +64,13 @@ void accept_rest(Schema& schema, const json& raw) {
 }
 
 void check_fail(const StageContext& ctx, const std::string& section) {
+  // block_record: the driver's pipeline.json becomes a folder it cannot replace (a full disk's
+  // stand-in: the driver's own write fails after the stage).
+  if (ctx.section(section).boolean("block_record")) {
+    fs::path record = ctx.final_out.parent_path() / "pipeline.json";
+    fs::remove(record);
+    fs::create_directories(record / "blocked");
+  }
   VSPH_CHECK(!ctx.section(section).boolean("fail"),
              section << ".fail: the case asks this stage to fail");
 }
@@ -97,6 +104,7 @@ StageSpec spec_for(const std::string& tool, const json& case_raw) {
   s.purpose = "fake stage for the pipeline tests";
   auto schema = Schema::make("fake");
   schema->boolean("fail", false, "fail with a one-line error");
+  schema->boolean("block_record", false, "make the driver's pipeline.json unwritable");
   std::string file;
   if (tool == "valvesph-segment") {
     s.stage = "segmentation";

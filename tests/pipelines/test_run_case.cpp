@@ -181,8 +181,8 @@ TEST(PipeRunCase, ThreadsAreSharedBetweenJobs) {
 
 TEST(PipeRunCase, ACaseMayDeclareItsLastStage) {
   Fixture f("last_stage");
-  fs::path c = write_case(f.dir, "p01",
-                          {{"pipeline", {{"last_stage", "particles"}, {"reason", "no buffers yet"}}}});
+  fs::path c = write_case(
+      f.dir, "p01", {{"pipeline", {{"last_stage", "particles"}, {"reason", "no buffers yet"}}}});
   CaseOutcome r = f.run(c);
   EXPECT_FALSE(r.failed()) << r.error;
   EXPECT_EQ(outcomes(r), (V{"segmentation=ran", "particles=ran", "solver=not_requested",
@@ -197,4 +197,41 @@ TEST(PipeRunCase, ACaseMayDeclareItsLastStage) {
   EXPECT_TRUE(r.failed());
   EXPECT_NE(r.error.find("pipeline.last_stage: \"postprocess\" is not one of"), std::string::npos)
       << r.error;
+}
+
+TEST(PipeRunCase, ABadSectionStopsTheCaseBeforeAnyStageRuns) {
+  Fixture f("check_first");
+  fs::path c = write_case(f.dir, "p01", {{"metrics", {{"threshold_kPa", -5}}}});
+  CaseOutcome r = f.run(c);
+  ASSERT_TRUE(r.failed());
+  EXPECT_EQ(outcomes(r), (V{"segmentation=not_run", "particles=not_run", "solver=not_run",
+                            "metrics=failed", "report=not_run"}));
+  EXPECT_NE(
+      r.error.find("metrics: valvesph-metrics: error: " + c.string() + ": metrics.threshold_kPa: "),
+      std::string::npos)
+      << r.error;
+  for (const auto& s : stages()) EXPECT_FALSE(fs::exists(f.out / "p01" / s.name)) << s.name;
+  EXPECT_EQ(outcome(f.out / "p01", "metrics"), "failed");
+  // --to stops before metrics: the case file is still checked as a whole.
+  RunOptions o = f.opts();
+  o.to = stage_index("particles");
+  EXPECT_TRUE(f.run(c, o).failed());
+  EXPECT_FALSE(fs::exists(f.out / "p01/segmentation"));
+  // A stage after the case's own last stage is not checked: the case never runs it.
+  write_case(f.dir, "p01",
+             {{"metrics", {{"threshold_kPa", -5}}}, {"pipeline", {{"last_stage", "particles"}}}});
+  r = f.run(c);
+  EXPECT_FALSE(r.failed()) << r.error;
+}
+
+TEST(PipeRunCase, ACaseIdThatIsTheDriversOwnFolderIsRefused) {
+  Fixture f("reserved_run");
+  for (const char* id : {"cohort", "Logs"}) {
+    fs::path c = write_case(f.dir, id);
+    CaseOutcome r = f.run(c);
+    EXPECT_TRUE(r.failed());
+    EXPECT_NE(r.error.find(c.string() + ": id: '" + id + "' is reserved (OUT/"), std::string::npos)
+        << r.error;
+  }
+  EXPECT_FALSE(fs::exists(f.out));
 }

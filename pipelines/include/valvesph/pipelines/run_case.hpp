@@ -33,17 +33,22 @@ struct CaseOutcome {
   fs::path case_file;
   std::string case_id;  // empty when the case file could not be read
   fs::path case_dir;
-  std::string error;  // set when the case failed (the first failing stage's error)
+  std::string error;         // set when the case failed (the first failing stage's error)
+  std::string record_error;  // pipeline.json could not be written (shown after `error`)
   std::vector<StageOutcome> stages;
-  bool failed() const { return !error.empty(); }
+  bool failed() const { return !error.empty() || !record_error.empty(); }
+  /// error, then record_error: the lines to show for a failed case.
+  std::vector<std::string> errors() const;
   bool any_ran() const;
   bool all_available() const;
 };
 
 using Reporter = std::function<void(const std::string&)>;
 
-/// Runs the selected stages of one case; never throws for a stage failure (it is recorded in
-/// the outcome and in OUT/<case_id>/pipeline.json). Lines for the user go to `report`.
+/// Runs the selected stages of one case, holding its folder's lock (case_lock.hpp); first runs
+/// `--check` of every built stage up to the case's last, so a bad section stops the case before
+/// any stage runs. Never throws for a stage failure (it is recorded in the outcome and in
+/// OUT/<case_id>/pipeline.json). Lines for the user go to `report`.
 CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const RunOptions& opt,
                      const Reporter& report);
 
