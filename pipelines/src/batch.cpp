@@ -9,6 +9,7 @@
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/manifest.hpp"
+#include "valvesph/pipelines/out_layout.hpp"
 #include "valvesph/pipelines/process.hpp"
 #include "valvesph/pipelines/stages.hpp"
 
@@ -62,8 +63,13 @@ BatchResult run_batch(const fs::path& csv, const fs::path& out_root, const Batch
     else
       ++res.skipped;
   }
-  if (opt.cohort_tables && opt.run.to == stages().size() - 1)
-    res.cohort = cohort_tables(opt.run.bin_dir, out_root, res.cases, report);
+  if (opt.cohort_tables && opt.run.to == stages().size() - 1) {
+    try {
+      res.cohort = cohort_tables(opt.run.bin_dir, out_root, res.cases, report);
+    } catch (const std::exception& e) {  // the cases' summary is printed all the same
+      res.cohort = {std::string("FAILED: ") + e.what(), false};
+    }
+  }
   return res;
 }
 
@@ -74,7 +80,9 @@ std::string format_summary(const BatchResult& r) {
   for (const auto& c : r.cases) {
     std::string name = c.case_id.empty() ? c.case_file.string() : c.case_id;
     if (c.failed()) {
-      os << "  failed   " << name << ": " << c.error << "\n";
+      const auto errors = c.errors();
+      os << "  failed   " << name << ": " << errors[0] << "\n";
+      for (std::size_t i = 1; i < errors.size(); ++i) os << "           " << errors[i] << "\n";
       continue;
     }
     std::string ran;
@@ -86,18 +94,18 @@ std::string format_summary(const BatchResult& r) {
       if (s.outcome == "not_available") os << "; " << s.stage << " and after not available";
     os << "\n";
   }
-  if (!r.cohort.empty()) os << "cohort tables: " << r.cohort << "\n";
+  if (!r.cohort.what.empty()) os << "cohort tables: " << r.cohort.what << "\n";
   return os.str();
 }
 
-std::string cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
-                          const std::vector<CaseOutcome>& cases, const Reporter& report) {
+CohortTables cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
+                           const std::vector<CaseOutcome>& cases, const Reporter& report) {
   const StageInfo& rep = stages().back();
   fs::path exe = stage_executable(bin_dir, rep);
-  if (exe.empty()) return "not made (" + rep.tool + " is not built)";
+  if (exe.empty()) return {"not made (" + rep.tool + " is not built)"};
   fs::path root = fs::absolute(out_root).lexically_normal();
-  fs::create_directories(root / "logs");
-  fs::path help_log = root / "logs" / "report-help.txt";
+  fs::create_directories(root / kLogsFolder);
+  fs::path help_log = root / kLogsFolder / "report-help.txt";
   ChildResult help = run_child({exe.string(), "--help"}, help_log);
   std::string text;
   {
@@ -106,24 +114,34 @@ std::string cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
   }
   fs::remove(help_log);
   if (!help.ok() || text.find("--cohort") == std::string::npos)
-    return "not made (" + rep.tool + " offers no --cohort mode)";
+    return {"not made (" + rep.tool + " offers no --cohort mode)"};
   int n = 0;
+  std::string unreadable;  // cases whose report manifest cannot be read: reported, left out
   for (const auto& c : cases) {
     if (c.case_dir.empty()) continue;
-    auto m = Manifest::read(c.case_dir / rep.name);
-    if (m && m->status == "ok") ++n;
+    try {
+      auto m = Manifest::read(c.case_dir / rep.name);
+      if (m && m->status == "ok") ++n;
+    } catch (const Error& e) {
+      report(c.case_id + ": cohort: " + e.what());
+      unreadable += (unreadable.empty() ? "" : ", ") + c.case_id;
+    }
   }
-  if (n == 0) return "not made (no case has a finished report)";
+  if (!unreadable.empty()) unreadable = "; report manifest unreadable: " + unreadable;
+  const bool complete = unreadable.empty();
+  if (n == 0) return {"not made (no case has a finished report" + unreadable + ")", complete};
   // valvesph-report --cohort OUT --out OUT/cohort: every case folder under OUT.
-  fs::path out = root / "cohort";
+  fs::path out = root / kCohortFolder;
   std::vector<std::string> argv{exe.string(), "--cohort", root.string(), "--out", out.string()};
-  const fs::path log = root / "logs" / "cohort.log";
+  const fs::path log = root / kLogsFolder / "cohort.log";
   ChildResult r = run_child(argv, log);
   if (!r.ok()) {
     report("cohort: FAILED: " + r.error);
-    return "FAILED: " + r.error + " (log: " + log.string() + ")";
+    return {"FAILED: " + r.error + " (log: " + log.string() + ")", false};
   }
-  return out.string() + "/ (" + std::to_string(n) + " of this cohort's cases have a report)";
+  return {out.string() + "/ (" + std::to_string(n) + " of this cohort's cases have a report" +
+              unreadable + ")",
+          complete};
 }
 
 }  // namespace vsph::pipe

@@ -5,6 +5,7 @@
 #include "valvesph/core/case.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/pipelines/batch.hpp"
+#include "valvesph/pipelines/out_layout.hpp"
 #include "valvesph/pipelines/run_case.hpp"
 #include "valvesph/pipelines/stages.hpp"
 #include "valvesph/pipelines/status.hpp"
@@ -30,6 +31,25 @@ void add_range(CLI::App* c, Range& r) {
   c->add_option("--from", r.from, "first stage to run (earlier ones must be done)");
   c->add_option("--to", r.to, "last stage to run");
   c->add_option("--only", r.only, "run just this stage");
+}
+
+// A whole-number option of at least `min`; `meaning` says what the smallest values mean.
+CLI::Validator at_least(long long min, const std::string& meaning) {
+  return CLI::Validator(
+      [=](std::string& v) -> std::string {
+        std::size_t used = 0;
+        long long n = 0;
+        try {
+          n = std::stoll(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != v.size()) return "'" + v + "' is not a whole number";
+        if (n < min)
+          return v + " is out of range (" + std::to_string(min) + " or more" + meaning + ")";
+        return {};
+      },
+      "INT>=" + std::to_string(min));
 }
 
 void say(const std::string& line) { std::cout << line << std::endl; }
@@ -82,7 +102,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "output folder")->required();
   add_range(run, range);
   run->add_flag("--force", force, "rerun the selected stages even if up to date");
-  run->add_option("--threads", threads, "threads per stage (0: all cores)");
+  run->add_option("--threads", threads, "threads per stage (0: all cores)")
+      ->check(at_least(0, "; 0: all cores"));
   run->add_flag("--quiet", quiet, "do not echo the stages' output (it is in OUT/<id>/logs/)");
 
   auto* status = app.add_subcommand("status", "per case and stage: done, stale, failed, missing");
@@ -91,14 +112,17 @@ int main(int argc, char** argv) {
   auto* demo = app.add_subcommand("demo", "run the built-in phantom cases end to end");
   demo->add_option("--out", out, "output folder (default: demo_out)");
   demo->add_flag("--force", force, "rerun every stage");
-  demo->add_option("--threads", threads, "threads per stage (0: all cores)");
+  demo->add_option("--threads", threads, "threads per stage (0: all cores)")
+      ->check(at_least(0, "; 0: all cores"));
 
   auto* batch = app.add_subcommand("batch", "run every case of a cohort CSV");
   batch->add_option("cohort", csv, "cohort CSV (header with a 'case' column)")->required();
   batch->add_option("--out", out, "output folder")->required();
-  batch->add_option("--jobs", jobs, "cases at once")->check(CLI::PositiveNumber);
-  batch->add_option("--threads", threads, "cores shared by the jobs (0: all)");
-  batch->add_option("--row", row, "run only this 1-based data row (Slurm array task)");
+  batch->add_option("--jobs", jobs, "cases at once")->check(at_least(1, ""));
+  batch->add_option("--threads", threads, "cores shared by the jobs (0: all)")
+      ->check(at_least(0, "; 0: all cores"));
+  batch->add_option("--row", row, "run only this 1-based data row (Slurm array task)")
+      ->check(at_least(0, "; 0: every row"));
   add_range(batch, range);
   batch->add_flag("--force", force, "rerun the selected stages even if up to date");
   batch->add_flag("--no-cohort", no_cohort, "skip the cohort tables at the end");
@@ -120,16 +144,16 @@ int main(int argc, char** argv) {
     ro.force = force;
     if (*run) {
       range.apply(ro);
-      vsph::load_case(case_file);  // a bad case file fails before anything is written
+      // A bad case file fails before anything is written.
+      vp::check_case_id(vsph::load_case(case_file).id, fs::absolute(case_file));
       vp::prepare_out_root(out);
       vp::require_stages(ro.bin_dir, ro.from, ro.to);
       ro.threads = threads;
       if (!quiet) ro.echo = echo;
       vp::CaseOutcome c = vp::run_case(case_file, out, ro, say);
-      if (c.failed()) {
-        std::cerr << "valvesph: error: " << c.case_id << ": " << c.error << "\n";
-        return 1;
-      }
+      for (const auto& e : c.errors())
+        std::cerr << "valvesph: error: " << c.case_id << ": " << e << "\n";
+      return c.failed() ? 1 : 0;
       return 0;
     }
     if (*status) {
@@ -165,7 +189,7 @@ int main(int argc, char** argv) {
       bo.cohort_tables = !no_cohort && row == 0;
       vp::BatchResult r = vp::run_batch(csv, out, bo, say);
       std::cout << vp::format_summary(r);
-      return r.failed > 0 ? 1 : 0;
+      return r.failed > 0 || !r.cohort.ok ? 1 : 0;
     }
     if (*cohort) {
       std::vector<vp::CaseOutcome> cases;
@@ -175,9 +199,9 @@ int main(int argc, char** argv) {
         if (!e.case_id.empty()) c.case_dir = fs::absolute(out).lexically_normal() / e.case_id;
         cases.push_back(c);
       }
-      std::string what = vp::cohort_tables(ro.bin_dir, out, cases, say);
-      std::cout << "cohort tables: " << what << "\n";
-      return what.starts_with("FAILED") ? 1 : 0;
+      vp::CohortTables t = vp::cohort_tables(ro.bin_dir, out, cases, say);
+      std::cout << "cohort tables: " << t.what << "\n";
+      return t.ok ? 0 : 1;
     }
   } catch (const std::exception& e) {
     std::cerr << "valvesph: error: " << e.what() << "\n";

@@ -1,7 +1,9 @@
 // The valvesph command line: exit codes, one-line errors, status and demo output.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include "pipeline_test_util.hpp"
+#include "valvesph/pipelines/case_lock.hpp"
 
 using namespace vsph::pipe::test;
 
@@ -18,6 +20,29 @@ struct Cli {
 };
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+// A child process that holds the case folder's lock until it is killed; returns its pid once it
+// holds the lock (or -1).
+pid_t hold_lock(const fs::path& case_dir) {
+  int fds[2];
+  if (::pipe(fds) != 0) return -1;
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    try {
+      vsph::pipe::CaseLock lock(case_dir);
+      (void)!::write(fds[1], "y", 1);
+      for (;;) ::pause();
+    } catch (...) {
+      ::_exit(1);
+    }
+  }
+  ::close(fds[1]);
+  char c = 0;
+  bool held = pid > 0 && ::read(fds[0], &c, 1) == 1;
+  ::close(fds[0]);
+  return held ? pid : -1;
+}
 
 }  // namespace
 
@@ -139,4 +164,120 @@ TEST(PipeCli, BatchSummaryAndExitCode) {
   r = cli("cohort " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out"));
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("(2 of this cohort's cases have a report)"), std::string::npos) << r.out;
+}
+
+TEST(PipeCli, ALockedCaseIsRefusedWithTheHoldersPidUntilItDies) {
+  Cli cli("cli_lock");
+  fs::path c = write_case(cli.dir, "p01");
+  fs::path out = cli.dir / "out";
+  std::ofstream(cli.dir / "c.csv") << "case\np01.json\n";
+  fs::create_directories(out / "p01");
+  const pid_t holder = hold_lock(out / "p01");
+  ASSERT_GT(holder, 0);
+  const std::string refusal = (out / "p01").string() +
+                              ": case folder in use by another valvesph run (pid " +
+                              std::to_string(holder) + "); wait for it to finish or stop it";
+  Shell r = cli("run " + q(c) + " --out " + q(out) + " --quiet");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("valvesph: error: p01: " + refusal + "\n"), std::string::npos) << r.out;
+  r = cli("batch " + q(cli.dir / "c.csv") + " --out " + q(out));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("  failed   p01: " + refusal + "\n"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out / "p01/segmentation"));
+  ::kill(holder, SIGKILL);
+  ::waitpid(holder, nullptr, 0);
+  r = cli("run " + q(c) + " --out " + q(out) + " --quiet");
+  EXPECT_EQ(r.rc, 0) << r.out;
+}
+
+TEST(PipeCli, AFailedRecordWriteIsShownAfterTheStagesError) {
+  Cli cli("cli_record");
+  fs::path c = write_case(cli.dir, "p01", {{"solver", {{"fail", true}, {"block_record", true}}}});
+  fs::path out = cli.dir / "out";
+  Shell r = cli("run " + q(c) + " --out " + q(out) + " --quiet");
+  EXPECT_EQ(r.rc, 1);
+  auto stage_error = r.out.find(
+      "valvesph: error: p01: solver: valvesph-solve: error: solver.fail: the case asks this stage "
+      "to fail\n");
+  ASSERT_NE(stage_error, std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("valvesph: error: p01: pipeline record not updated: " +
+                           (out / "p01/pipeline.json").string() + ": ",
+                       stage_error),
+            std::string::npos)
+      << r.out;
+  // Without a stage error the failed write is the error.
+  write_case(cli.dir, "p02", {{"report", {{"block_record", true}}}});
+  r = cli("run " + q(cli.dir / "p02.json") + " --out " + q(out) + " --quiet");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("valvesph: error: p02: pipeline record not updated: "), std::string::npos)
+      << r.out;
+}
+
+TEST(PipeCli, ACorruptManifestIsReportedForItsCaseAndTheSummaryPrinted) {
+  Cli cli("cli_corrupt");
+  write_case(cli.dir, "p01");
+  write_case(cli.dir, "p02");
+  fs::path out = cli.dir / "out";
+  std::ofstream(cli.dir / "c.csv") << "case\np01.json\np02.json\n";
+  const std::string batch = "batch " + q(cli.dir / "c.csv") + " --out " + q(out);
+  ASSERT_EQ(cli(batch).rc, 0);
+  // p02's report reruns (its manifest is unreadable) and fails, leaving the corrupt manifest.
+  std::ofstream(out / "p02/report/manifest.json") << "{";
+  write_case(cli.dir, "p02", {{"report", {{"fail", true}}}});
+  fs::remove_all(out / "cohort");
+  Shell r = cli(batch);
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("2 cases: 0 done, 1 skipped, 1 failed"), std::string::npos) << r.out;
+  const std::string tables = "cohort tables: " + (out / "cohort").string() +
+                             "/ (1 of this cohort's cases have a report; report manifest "
+                             "unreadable: p02)\n";
+  EXPECT_NE(r.out.find(tables), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("p02: cohort: " + (out / "p02/report/manifest.json").string()),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(read_text(out / "cohort/cohort_long.csv").find("p01,"), std::string::npos);
+  r = cli("cohort " + q(cli.dir / "c.csv") + " --out " + q(out));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find(tables), std::string::npos) << r.out;
+}
+
+TEST(PipeCli, OutOfRangeNumbersAndAFileForAFolderAreOneLineErrors) {
+  Cli cli("cli_ranges");
+  fs::path c = write_case(cli.dir, "p01");
+  std::ofstream(cli.dir / "c.csv") << "case\np01.json\n";
+  const std::string run = "run " + q(c) + " --out " + q(cli.dir / "out");
+  const std::string batch = "batch " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {run + " --threads -5", "--threads: -5 is out of range (0 or more; 0: all cores)"},
+      {run + " --threads two", "--threads: 'two' is not a whole number"},
+      {"demo --out " + q(cli.dir / "out") + " --threads -1",
+       "--threads: -1 is out of range (0 or more; 0: all cores)"},
+      {batch + " --jobs 0", "--jobs: 0 is out of range (1 or more)"},
+      {batch + " --threads -5", "--threads: -5 is out of range (0 or more; 0: all cores)"},
+      {batch + " --row -2", "--row: -2 is out of range (0 or more; 0: every row)"},
+  };
+  for (const auto& [args, error] : cases) {
+    Shell r = cli(args);
+    EXPECT_EQ(r.rc, 2) << args;
+    EXPECT_EQ(r.out, "valvesph: error: " + error + " (see --help)\n") << args;
+  }
+  EXPECT_FALSE(fs::exists(cli.dir / "out"));
+  Shell r = cli("status " + q(c));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.out, "valvesph: error: " + c.string() +
+                       ": not a folder (status takes the --out folder of run or batch)\n");
+  r = cli("status " + q(cli.dir / "none"));
+  EXPECT_EQ(r.out,
+            "valvesph: error: " + (cli.dir / "none").string() + ": output folder does not exist\n");
+}
+
+TEST(PipeCli, ACaseIdThatIsTheDriversOwnFolderIsOneLineAndWritesNothing) {
+  Cli cli("cli_reserved");
+  fs::path c = write_case(cli.dir, "cohort");
+  Shell r = cli("run " + q(c) + " --out " + q(cli.dir / "out"));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.out, "valvesph: error: " + c.string() +
+                       ": id: 'cohort' is reserved (OUT/cohort/ holds the cohort tables); choose "
+                       "another case id\n");
+  EXPECT_FALSE(fs::exists(cli.dir / "out"));
 }

@@ -18,14 +18,20 @@ struct BatchOptions {
   bool cohort_tables = true;
 };
 
+struct CohortTables {
+  std::string what;  // what happened to the cohort tables (one line)
+  bool ok = true;    // false when they failed or left a case out because of an error
+};
+
 struct BatchResult {
   std::vector<CaseOutcome> cases;
   int done = 0, skipped = 0, failed = 0;
-  std::string cohort;  // what happened to the cohort tables (one line)
+  CohortTables cohort;  // empty `what` when not attempted
 };
 
-/// Runs the cohort; stage failures are in the result, bad input (the CSV, a missing case file,
-/// duplicate ids, the output folder, a stage not built) throws before anything runs.
+/// Runs the cohort; stage failures and the cohort tables' fate are in the result, bad input (the
+/// CSV, a missing case file, duplicate or reserved ids, the output folder, a stage not built)
+/// throws before anything runs.
 BatchResult run_batch(const fs::path& csv, const fs::path& out_root, const BatchOptions& opt,
                       const Reporter& report);
 
@@ -33,8 +39,8 @@ BatchResult run_batch(const fs::path& csv, const fs::path& out_root, const Batch
 std::string format_summary(const BatchResult& r);
 
 /// Runs the report stage's cohort mode over the case folders that have a finished report,
-/// writing OUT/cohort/; returns one line saying what happened.
-std::string cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
-                          const std::vector<CaseOutcome>& cases, const Reporter& report);
+/// writing OUT/cohort/. A case whose report manifest is unreadable is reported and left out.
+CohortTables cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
+                           const std::vector<CaseOutcome>& cases, const Reporter& report);
 
 }  // namespace vsph::pipe
