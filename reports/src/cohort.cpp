@@ -27,16 +27,21 @@ std::vector<CohortCase> collect_cohort(const fs::path& dir, const fs::path& skip
     any = any || fs::exists(d / "report" / "manifest.json");
     if (!any) continue;
     CohortCase c{d.filename().string(), fs::absolute(d).lexically_normal(), {}, {}, {}};
-    auto mm = Manifest::read(d / "metrics");
-    if (!mm)
-      c.missing = "no metrics stage folder";
-    else if (mm->status != "ok")
-      c.missing = "the metrics stage did not finish";
-    else if (!fs::exists(d / "metrics" / "metrics.json"))
-      c.missing = "metrics folder has no metrics.json";
-    else {
-      c.metrics = read_metrics_file(d / "metrics" / "metrics.json");
-      c.case_id = c.metrics->case_id;
+    try {  // one case's unreadable files leave that case without metrics, not the cohort
+      auto mm = Manifest::read(d / "metrics");
+      if (!mm)
+        c.missing = "no metrics stage folder";
+      else if (mm->status != "ok")
+        c.missing = "the metrics stage did not finish";
+      else if (!fs::exists(d / "metrics" / "metrics.json"))
+        c.missing = "metrics folder has no metrics.json";
+      else {
+        c.metrics = read_metrics_file(d / "metrics" / "metrics.json");
+        c.case_id = c.metrics->case_id;
+      }
+    } catch (const Error& e) {
+      c.metrics.reset();
+      c.missing = e.what();
     }
     if (fs::exists(d / "report" / "report.html")) c.report = c.case_dir / "report" / "report.html";
     out.push_back(std::move(c));

@@ -278,3 +278,20 @@ TEST(ReportCohort, CsvTablesParseBackToTheSameValues) {
   EXPECT_NE(html.find("no metrics stage folder"), std::string::npos);
   remove_output(out);
 }
+
+TEST(ReportCohort, AnUnreadableManifestLeavesOnlyItsCaseWithoutMetrics) {
+  fs::path out = fresh_dir("cohort_corrupt");
+  make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv", false, false});
+  fs::create_directories(out / "p09_corrupt" / "metrics");
+  std::ofstream(out / "p09_corrupt" / "metrics" / "manifest.json") << "{";
+  int rc = run(kReport + " --cohort " + out.string() + " --out " + (out / "cohort").string(),
+               out / "log.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
+  auto wide = vsph::reports::parse_csv(read_text(out / "cohort" / "cohort_wide.csv"), "wide");
+  ASSERT_EQ(wide.size(), 2u);  // header + the readable case
+  std::string html = read_text(out / "cohort" / "cohort.html");
+  EXPECT_NE(html.find("data-case=\"p09_corrupt\""), std::string::npos);
+  EXPECT_NE(html.find((out / "p09_corrupt" / "metrics" / "manifest.json").string()),
+            std::string::npos);
+  remove_output(out);
+}
