@@ -11,12 +11,12 @@
 namespace vsph {
 
 json Manifest::to_json() const {
-  return json{{"stage", stage},          {"tool_version", tool_version},
+  return json{{"stage", stage},           {"tool_version", tool_version},
               {"git_commit", git_commit}, {"inputs", inputs},
-              {"config", config},        {"config_hash", config_hash},
-              {"start", start},          {"end", end},
-              {"wall_s", wall_s},        {"status", status},
-              {"error", error},          {"outputs", outputs},
+              {"config", config},         {"config_hash", config_hash},
+              {"start", start},           {"end", end},
+              {"wall_s", wall_s},         {"status", status},
+              {"error", error},           {"outputs", outputs},
               {"summary", summary}};
 }
 
@@ -54,12 +54,31 @@ void Manifest::write(const fs::path& dir) const {
 
 std::string config_hash(const json& config) { return sha256_string(config.dump()); }
 
-std::map<std::string, std::string> hash_inputs(const std::vector<fs::path>& files) {
+namespace {
+constexpr const char* kCasePrefix = "case:";
+}
+
+std::string input_key(const fs::path& file, const fs::path& stage_dir, const fs::path& case_file,
+                      bool from_stage) {
+  const fs::path a = fs::absolute(file).lexically_normal();
+  const fs::path base = from_stage ? fs::absolute(stage_dir).lexically_normal()
+                                   : fs::absolute(case_file).lexically_normal().parent_path();
+  const std::string rel = a.lexically_relative(base).generic_string();
+  return from_stage ? rel : kCasePrefix + rel;
+}
+
+fs::path input_path(const std::string& key, const fs::path& stage_dir, const fs::path& case_file) {
+  const std::string prefix = kCasePrefix;
+  if (key.rfind(prefix, 0) == 0)
+    return (fs::absolute(case_file).parent_path() / key.substr(prefix.size())).lexically_normal();
+  return (fs::absolute(stage_dir) / key).lexically_normal();
+}
+
+std::map<std::string, std::string> hash_inputs(const std::vector<InputFile>& files) {
   std::map<std::string, std::string> out;
-  for (const fs::path& f : files) {
-    fs::path a = fs::absolute(f).lexically_normal();
-    VSPH_CHECK(fs::is_regular_file(a), a.string() << ": input file does not exist");
-    out[a.string()] = sha256_file(a);
+  for (const InputFile& f : files) {
+    VSPH_CHECK(fs::is_regular_file(f.path), f.path.string() << ": input file does not exist");
+    out[f.key] = sha256_file(f.path);
   }
   return out;
 }
@@ -76,6 +95,21 @@ std::map<std::string, std::string> hash_outputs(const fs::path& dir) {
   return out;
 }
 
+std::string identity_mismatch(const Manifest& m, const std::string& tool_version,
+                              const json& config,
+                              const std::map<std::string, std::string>& inputs) {
+  if (m.tool_version != tool_version)
+    return "tool version changed (" + m.tool_version + " -> " + tool_version + ")";
+  if (m.config_hash != config_hash(config)) return "configuration changed";
+  if (m.inputs == inputs) return {};
+  for (const auto& [key, sha] : inputs) {
+    auto it = m.inputs.find(key);
+    if (it == m.inputs.end()) return "new input " + key;
+    if (it->second != sha) return "input changed: " + key;
+  }
+  return "inputs changed";
+}
+
 SkipDecision decide_skip(const fs::path& stage_dir, const std::string& tool_version,
                          const json& config, const std::map<std::string, std::string>& inputs) {
   std::optional<Manifest> m;
@@ -86,17 +120,8 @@ SkipDecision decide_skip(const fs::path& stage_dir, const std::string& tool_vers
   }
   if (!m) return {false, "no manifest"};
   if (m->status != "ok") return {false, "last run " + m->status};
-  if (m->tool_version != tool_version)
-    return {false, "tool version changed (" + m->tool_version + " -> " + tool_version + ")"};
-  if (m->config_hash != config_hash(config)) return {false, "configuration changed"};
-  if (m->inputs != inputs) {
-    for (const auto& [path, sha] : inputs) {
-      auto it = m->inputs.find(path);
-      if (it == m->inputs.end()) return {false, "new input " + path};
-      if (it->second != sha) return {false, "input changed: " + path};
-    }
-    return {false, "inputs changed"};
-  }
+  if (std::string why = identity_mismatch(*m, tool_version, config, inputs); !why.empty())
+    return {false, why};
   for (const auto& [rel, sha] : m->outputs) {
     fs::path p = stage_dir / rel;
     if (!fs::exists(p)) return {false, "output missing: " + rel};

@@ -9,19 +9,32 @@ namespace vsph {
 
 std::string region_name(int32_t tag) {
   switch (tag) {
-    case kRegionA1: return "A1";
-    case kRegionA2: return "A2";
-    case kRegionA3: return "A3";
-    case kRegionP1: return "P1";
-    case kRegionP2: return "P2";
-    case kRegionP3: return "P3";
-    case kRegionAscending: return "ascending";
-    case kRegionArch: return "arch";
-    case kRegionBranch1: return "branch1";
-    case kRegionBranch2: return "branch2";
-    case kRegionBranch3: return "branch3";
-    case kRegionDescending: return "descending";
-    default: return "none";
+    case kRegionA1:
+      return "A1";
+    case kRegionA2:
+      return "A2";
+    case kRegionA3:
+      return "A3";
+    case kRegionP1:
+      return "P1";
+    case kRegionP2:
+      return "P2";
+    case kRegionP3:
+      return "P3";
+    case kRegionAscending:
+      return "ascending";
+    case kRegionArch:
+      return "arch";
+    case kRegionBranch1:
+      return "branch1";
+    case kRegionBranch2:
+      return "branch2";
+    case kRegionBranch3:
+      return "branch3";
+    case kRegionDescending:
+      return "descending";
+    default:
+      return "none";
   }
 }
 
@@ -153,7 +166,8 @@ ParticleSet read_particle_set(hid_t file, const std::string& root,
   size_t pos = 0;
   while (!names.empty() && pos <= names.size()) {
     size_t next = names.find(',', pos);
-    std::string name = names.substr(pos, next == std::string::npos ? std::string::npos : next - pos);
+    std::string name =
+        names.substr(pos, next == std::string::npos ? std::string::npos : next - pos);
     h5::Handle g = h5::open_group(r, name);
     Body& b = set.add_body(name, h5::attr_string(g.id(), "kind"),
                            static_cast<size_t>(h5::attr_double(g.id(), "count")));
@@ -182,7 +196,12 @@ ParticleSet read_particle_set(hid_t file, const std::string& root,
 
 void write_particles_file(const fs::path& path, const ParticleSet& set) {
   h5::Handle f = h5::create_file(path);
-  write_particle_set(f.id(), "/", set);
+  try {
+    write_particle_set(f.id(), "/", set);
+  } catch (const Error& e) {
+    throw Error(path.string() + ": " + e.what());
+  }
+  h5::close_file(f, path);
 }
 
 ParticleSet read_particles_file(const fs::path& path) {

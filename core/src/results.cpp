@@ -32,6 +32,7 @@ std::vector<double> read_times(hid_t file) {
 
 ResultsWriter ResultsWriter::create(const fs::path& path) {
   ResultsWriter w;
+  w.path_ = path;
   w.file_ = h5::create_file(path);
   h5::create_group(w.file_.id(), "steps");
   return w;
@@ -39,6 +40,7 @@ ResultsWriter ResultsWriter::create(const fs::path& path) {
 
 ResultsWriter ResultsWriter::open(const fs::path& path) {
   ResultsWriter w;
+  w.path_ = path;
   w.file_ = h5::open_file(path, true);
   VSPH_CHECK(h5::exists(w.file_.id(), "steps"), path.string() << ": not a results file");
   w.times_ = read_times(w.file_.id());
@@ -49,11 +51,25 @@ size_t ResultsWriter::append(double time, const ParticleSet& snapshot) {
   VSPH_CHECK(times_.empty() || time > times_.back(),
              "results: output time " << time << " s is not after " << times_.back() << " s");
   size_t k = times_.size();
-  write_particle_set(file_.id(), step_group(k), snapshot);
-  h5::Handle g = h5::open_group(file_.id(), step_group(k));
-  h5::set_attr(g.id(), "time", time);
+  try {
+    write_particle_set(file_.id(), step_group(k), snapshot);
+    h5::Handle g = h5::open_group(file_.id(), step_group(k));
+    h5::set_attr(g.id(), "time", time);
+  } catch (const Error& e) {
+    throw Error(path_.string() + ": " + e.what());
+  }
   times_.push_back(time);
   return k;
+}
+
+void ResultsWriter::set_scalars(size_t k, const json& scalars) {
+  VSPH_CHECK(k < times_.size(), path_.string() << ": step " << k << " does not exist");
+  try {
+    h5::Handle g = h5::open_group(file_.id(), step_group(k));
+    h5::set_attr(g.id(), "scalars", scalars.dump());
+  } catch (const Error& e) {
+    throw Error(path_.string() + ": " + e.what());
+  }
 }
 
 void ResultsWriter::truncate_after(double t) {
@@ -65,9 +81,13 @@ void ResultsWriter::truncate_after(double t) {
 
 void ResultsWriter::flush() {
   if (!file_.valid()) return;
-  if (h5::exists(file_.id(), "time")) H5Ldelete(file_.id(), "time", H5P_DEFAULT);
-  h5::write(file_.id(), "time", times_, 0, "s");
-  H5Fflush(file_.id(), H5F_SCOPE_GLOBAL);
+  try {
+    if (h5::exists(file_.id(), "time")) H5Ldelete(file_.id(), "time", H5P_DEFAULT);
+    h5::write(file_.id(), "time", times_, 0, "s");
+  } catch (const Error& e) {
+    throw Error(path_.string() + ": " + e.what());
+  }
+  h5::flush_file(file_.id(), path_);
 }
 
 ResultsWriter::~ResultsWriter() {
@@ -77,14 +97,45 @@ ResultsWriter::~ResultsWriter() {
   }
 }
 
+void compact_results(const fs::path& path) {
+  AtomicPath out(path);
+  {
+    h5::Handle src = h5::open_file(path);
+    VSPH_CHECK(h5::exists(src.id(), "steps"), path.string() << ": not a results file");
+    h5::Handle dst = h5::create_file(out.tmp());
+    for (const std::string& name : h5::list(src.id()))
+      VSPH_CHECK(
+          H5Ocopy(src.id(), name.c_str(), dst.id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT) >= 0,
+          out.tmp().string() << ": cannot copy " << name << " (" << h5::last_error() << ")");
+    h5::close_file(dst, out.tmp());
+  }
+  out.commit();
+}
+
 ResultsReader::ResultsReader(const fs::path& path) : path_(path), file_(h5::open_file(path)) {
   VSPH_CHECK(h5::exists(file_.id(), "steps"), path.string() << ": not a results file (no /steps)");
   times_ = read_times(file_.id());
 }
 
+json ResultsReader::scalars(size_t k) const {
+  VSPH_CHECK(k < times_.size(),
+             path_.string() << ": step " << k << " does not exist (" << times_.size() << " steps)");
+  h5::Handle g = h5::open_group(file_.id(), step_group(k));
+  if (!h5::has_attr(g.id(), "scalars")) return json::object();
+  json j;
+  try {
+    j = json::parse(h5::attr_string(g.id(), "scalars"));
+  } catch (const json::exception&) {
+    VSPH_FAIL(path_.string() << ": " << step_group(k) << ": attribute scalars is not JSON");
+  }
+  VSPH_CHECK(j.is_object(), path_.string()
+                                << ": " << step_group(k) << ": attribute scalars is not an object");
+  return j;
+}
+
 ParticleSet ResultsReader::step(size_t k, const std::vector<std::string>& fields) const {
-  VSPH_CHECK(k < times_.size(), path_.string() << ": step " << k << " does not exist ("
-                                               << times_.size() << " steps)");
+  VSPH_CHECK(k < times_.size(),
+             path_.string() << ": step " << k << " does not exist (" << times_.size() << " steps)");
   try {
     return read_particle_set(file_.id(), step_group(k), fields);
   } catch (const Error& e) {
@@ -102,7 +153,8 @@ void write_grid(std::ostream& os, const std::string& h5, const std::string& grou
      << "\" NodesPerElement=\"1\"/>\n";
   os << indent << "  <Geometry GeometryType=\"XYZ\">\n";
   os << indent << "    <DataItem Dimensions=\"" << b.count
-     << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base << "position</DataItem>\n";
+     << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base
+     << "position</DataItem>\n";
   os << indent << "  </Geometry>\n";
   for (const Field& f : b.fields) {
     if (f.name == "position") continue;

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
+#include <new>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -22,6 +23,28 @@ const Config& StageContext::section(const std::string& name) const {
   return it->second;
 }
 
+void StageContext::mark_checkpoint_dir(const fs::path& dir) const {
+  write_file_atomic(dir / "identity.json", identity.to_json().dump(2) + "\n");
+}
+
+std::string StageContext::resume_mismatch(const fs::path& manifest_file) const {
+  if (!fs::is_regular_file(manifest_file)) return manifest_file.filename().string() + " is missing";
+  Manifest then;
+  try {
+    then = Manifest::from_json(read_json_file(manifest_file.string()), manifest_file.string());
+  } catch (const Error& e) {
+    return std::string("unreadable (") + e.what() + ")";
+  }
+  json was = then.config, is = identity.config;
+  for (const std::string& key : resume_ignores) {
+    const json::json_pointer p(key);
+    if (was.contains(p)) was[p] = nullptr;
+    if (is.contains(p)) is[p] = nullptr;
+  }
+  then.config_hash = config_hash(was);
+  return identity_mismatch(then, identity.tool_version, is, identity.inputs);
+}
+
 json resolved_config(const Case& c, const std::map<std::string, Config>& sections) {
   json j{{"id", c.id}, {"scenario", c.scenario}};
   for (const auto& [name, cfg] : sections) j[name] = cfg.values();
@@ -36,13 +59,60 @@ std::string help_text(const StageSpec& spec) {
   return s;
 }
 
-std::vector<fs::path> previous_outputs(const fs::path& dir) {
+// The outputs of an earlier stage this one reads, keyed relative to this stage's folder. Its
+// log is not one: a rerun that changed no result changes only the log's timestamps.
+std::vector<InputFile> previous_outputs(const fs::path& dir, const fs::path& stage_dir) {
   auto m = Manifest::read(dir);
   VSPH_CHECK(m, dir.string() << ": no manifest.json (run the stage that writes it first)");
   VSPH_CHECK(m->status == "ok", dir.string() << ": stage " << m->stage << " did not finish");
-  std::vector<fs::path> files;
-  for (const auto& [rel, sha] : m->outputs) files.push_back(dir / rel);
+  std::vector<InputFile> files;
+  for (const auto& [rel, sha] : m->outputs) {
+    if (rel == "log.txt") continue;
+    files.push_back({input_key(dir / rel, stage_dir, {}, true), dir / rel});
+  }
   return files;
+}
+
+// A stage replaces its --out folder: refuse one that is not this stage's (another stage's
+// output, or a folder of the user's that holds no manifest at all).
+void check_out_folder(const fs::path& dir, const std::string& stage) {
+  std::error_code ec;
+  if (!fs::is_directory(dir) || fs::is_empty(dir, ec)) return;
+  VSPH_CHECK(fs::is_regular_file(dir / "manifest.json"),
+             dir.string() << ": --out is not empty and holds no manifest.json of a valvesph stage; "
+                             "refusing to replace it (give a new or empty folder)");
+  std::optional<Manifest> m;
+  try {
+    m = Manifest::read(dir);
+  } catch (const Error&) {
+    return;  // a damaged manifest of a stage folder: the stage rewrites it
+  }
+  VSPH_CHECK(m->stage == stage, dir.string() << ": --out holds the output of stage " << m->stage
+                                             << " (manifest.json), not " << stage
+                                             << "; refusing to replace it");
+}
+
+// The scratch folder (checkpoints) a run may continue: none without --resume or with --force;
+// one made with another tool version, configuration or inputs is discarded with a warning.
+void prepare_scratch(const StageContext& ctx, bool force) {
+  std::error_code ec;
+  if (!fs::exists(ctx.scratch)) return;
+  std::string why;
+  if (force && ctx.resume) {
+    why = "--force";
+  } else if (!ctx.resume) {
+    why = "no --resume";
+  } else {
+    why = ctx.resume_mismatch(ctx.scratch / "identity.json");
+    if (!why.empty()) why = "it was made with another run: " + why;
+  }
+  if (why.empty()) return;
+  if (ctx.resume)
+    log::warn() << ctx.scratch.string() << ": checkpoint discarded (" << why
+                << "); the run starts from the beginning";
+  fs::remove_all(ctx.scratch, ec);
+  VSPH_CHECK(!ec, ctx.scratch.string()
+                      << ": cannot remove the old checkpoint (" << ec.message() << ")");
 }
 
 int run(const StageSpec& spec, const std::string& case_file, const std::vector<std::string>& ins,
@@ -55,29 +125,31 @@ int run(const StageSpec& spec, const std::string& case_file, const std::vector<s
     std::cout << spec.tool << ": " << c.file.string() << ": configuration is valid\n";
     return 0;
   }
-  VSPH_CHECK(static_cast<int>(ins.size()) >= spec.min_in &&
-                 static_cast<int>(ins.size()) <= spec.max_in,
-             "--in: " << spec.tool << " takes " << spec.min_in
-                      << (spec.min_in == spec.max_in ? "" : " to " + std::to_string(spec.max_in))
-                      << " input folders, got " << ins.size());
+  VSPH_CHECK(
+      static_cast<int>(ins.size()) >= spec.min_in && static_cast<int>(ins.size()) <= spec.max_in,
+      "--in: " << spec.tool << " takes " << spec.min_in
+               << (spec.min_in == spec.max_in ? "" : " to " + std::to_string(spec.max_in))
+               << " input folders, got " << ins.size());
+  fs::path final_out = fs::absolute(out).lexically_normal();
+  VSPH_CHECK(!fs::exists(final_out) || fs::is_directory(final_out),
+             final_out.string() << ": --out exists and is not a folder");
+  check_out_folder(final_out, spec.stage);
   std::vector<fs::path> in_dirs;
-  std::vector<fs::path> input_files;
+  std::vector<InputFile> input_files;
   for (const auto& d : ins) {
     fs::path p = fs::absolute(d).lexically_normal();
     VSPH_CHECK(fs::is_directory(p), p.string() << ": --in folder does not exist");
     in_dirs.push_back(p);
-    for (auto& f : previous_outputs(p)) input_files.push_back(f);
+    for (auto& f : previous_outputs(p, final_out)) input_files.push_back(f);
   }
   if (spec.case_inputs)
-    for (auto& f : spec.case_inputs(c, sections)) input_files.push_back(f);
+    for (auto& f : spec.case_inputs(c, sections))
+      input_files.push_back({input_key(f, final_out, c.file, false), f});
   for (const auto& f : input_files)
-    VSPH_CHECK(fs::is_regular_file(f), f.string() << ": input file does not exist");
+    VSPH_CHECK(fs::is_regular_file(f.path), f.path.string() << ": input file does not exist");
 
   json config = resolved_config(c, sections);
   auto inputs = hash_inputs(input_files);
-  fs::path final_out = fs::absolute(out).lexically_normal();
-  VSPH_CHECK(!fs::exists(final_out) || fs::is_directory(final_out),
-             final_out.string() << ": --out exists and is not a folder");
   if (!force) {
     SkipDecision d = decide_skip(final_out, tool_version(), config, inputs);
     if (d.skip) {
@@ -108,6 +180,10 @@ int run(const StageSpec& spec, const std::string& case_file, const std::vector<s
   scratch += ".scratch";  // created by a stage that needs it (checkpoints)
   log::set_file(staging.dir() / "log.txt");
   StageContext ctx{c, sections, in_dirs, staging.dir(), final_out, scratch, used_threads, resume};
+  ctx.identity = m;
+  ctx.identity.status = "checkpoint";
+  ctx.resume_ignores = spec.resume_ignores;
+  prepare_scratch(ctx, force);
   spec.run(ctx);
   log::set_file({});
 
@@ -138,7 +214,7 @@ int run_stage(int argc, char** argv, const StageSpec& spec) {
   if (spec.max_in > 0) app.add_option("--in", ins, "earlier stage folder(s)");
   app.add_option("--out", out, "this stage's output folder");
   app.add_flag("--force", force, "run even if the manifest says up to date");
-  app.add_option("--threads", threads, "OpenMP threads (0: all cores)");
+  app.add_option("--threads", threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 4096));
   app.add_option("--log-level", level, "error, warn, info or debug");
   app.add_flag("--check", check_only, "validate the case file and exit");
   if (spec.supports_resume)
@@ -154,6 +230,12 @@ int run_stage(int argc, char** argv, const StageSpec& spec) {
     log::set_level(log::parse_level(level));
     if (!check_only) VSPH_CHECK(!out.empty(), "--out is required");
     return run(spec, case_file, ins, out, force, threads, resume, check_only);
+  } catch (const std::bad_alloc&) {
+    log::set_file({});
+    std::cerr << spec.tool
+              << ": error: out of memory: the machine could not hold this run "
+                 "(use a coarser resolution, fewer threads or a larger machine)\n";
+    return 1;
   } catch (const std::exception& e) {
     log::set_file({});
     std::cerr << spec.tool << ": error: " << e.what() << "\n";

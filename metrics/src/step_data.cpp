@@ -9,17 +9,9 @@ ResultsData::ResultsData(const std::filesystem::path& file) : file_(file), reade
   VSPH_CHECK(reader_.steps() > 0, file.string() << ": no output steps");
   h5::Handle f = h5::open_file(file);
   for (size_t k = 0; k < reader_.steps(); ++k) {
-    h5::Handle g = h5::open_group(f.id(), step_group(k));
-    json s = json::object();
-    if (h5::has_attr(g.id(), "scalars")) {
-      try {
-        s = json::parse(h5::attr_string(g.id(), "scalars"));
-      } catch (const json::exception&) {
-        VSPH_FAIL(file.string() << ": " << step_group(k) << ": attribute scalars is not JSON");
-      }
-    }
-    scalars_.push_back(s);
+    scalars_.push_back(reader_.scalars(k));
     if (k == 0) {
+      h5::Handle g = h5::open_group(f.id(), step_group(k));
       if (h5::has_attr(g.id(), "attributes"))
         attributes_ = json::parse(h5::attr_string(g.id(), "attributes"));
       for (const std::string& body : h5::list(g.id())) {

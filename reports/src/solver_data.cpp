@@ -22,20 +22,8 @@ double max_principal_stress(const double* s) {
 std::vector<json> step_scalars(const fs::path& results_h5, std::vector<double>* times) {
   ResultsReader r(results_h5);
   if (times) *times = r.times();
-  h5::Handle f = h5::open_file(results_h5);
   std::vector<json> out;
-  for (size_t k = 0; k < r.steps(); ++k) {
-    h5::Handle g = h5::open_group(f.id(), step_group(k));
-    json j = json::object();
-    if (h5::has_attr(g.id(), "scalars")) {
-      try {
-        j = json::parse(h5::attr_string(g.id(), "scalars"));
-      } catch (const json::exception& e) {
-        VSPH_FAIL(results_h5.string() << ": " << step_group(k) << ": scalars: invalid JSON");
-      }
-    }
-    out.push_back(j.is_object() ? j : json::object());
-  }
+  for (size_t k = 0; k < r.steps(); ++k) out.push_back(r.scalars(k));
   return out;
 }
 

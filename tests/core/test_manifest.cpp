@@ -40,7 +40,7 @@ TEST(Manifest, RoundTripAndSkipRule) {
   write(stage / "landmarks.json", "{}");
 
   json config = {{"segmentation", {{"smoothing", 10}}}};
-  auto inputs = hash_inputs({in});
+  auto inputs = hash_inputs({{input_key(in, stage, d / "case.json", false), in}});
   EXPECT_FALSE(decide_skip(stage, tool_version(), config, inputs).skip);  // no manifest yet
 
   Manifest m;
@@ -63,9 +63,9 @@ TEST(Manifest, RoundTripAndSkipRule) {
   EXPECT_EQ(decide_skip(stage, tool_version(), config2, inputs).reason, "configuration changed");
   EXPECT_FALSE(decide_skip(stage, "9.9.9", config, inputs).skip);
   write(in, "another label map");
-  auto inputs2 = hash_inputs({in});
+  auto inputs2 = hash_inputs({{input_key(in, stage, d / "case.json", false), in}});
   EXPECT_EQ(decide_skip(stage, tool_version(), config, inputs2).reason,
-            "input changed: " + fs::absolute(in).lexically_normal().string());
+            "input changed: case:input.nii");
   write(stage / "landmarks.json", "{\"edited\": 1}");
   EXPECT_EQ(decide_skip(stage, tool_version(), config, inputs).reason,
             "output modified: landmarks.json");

@@ -85,3 +85,48 @@ TEST(Results, TimeSeriesAndXdmf) {
   EXPECT_NE(x.find("NumberOfElements=\"3\""), std::string::npos);
   fs::remove_all(dir);
 }
+
+// A resumed run drops the steps after its checkpoint; compacting the finished file keeps every
+// step and its scalars, and leaves it the size of an uninterrupted run's. (Within one process
+// HDF5 reuses the freed space; the growth the compaction removes comes from runs killed with
+// the file open, measured in the solver's kill/resume runs.)
+TEST(Results, CompactionReclaimsDroppedSteps) {
+  fs::path dir = fs::temp_directory_path() / ("vsph_compact_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  ParticleSet big = sample();
+  Body& f = big.body("fluid");
+  f.count = 20000;
+  f.at("position").real.resize(3 * f.count);
+  f.at("volume").real.assign(f.count, 1e-10);
+  unsigned lcg = 1;  // data that does not compress away
+  for (double& x : f.at("position").real) x = (lcg = lcg * 1664525u + 1013904223u) * 1e-12;
+  auto write = [&](const fs::path& p, bool with_resumes) {
+    ResultsWriter::create(p);
+    for (int k = 0; k < 4; ++k) {
+      if (with_resumes && k == 3) {
+        for (int kill = 0; kill < 5; ++kill) {  // killed 5 times after writing step 3
+          ResultsWriter w = ResultsWriter::open(p);
+          w.set_scalars(w.append(0.03, big), {{"step", 99}});
+          w.truncate_after(0.025);                              // the resume drops it
+          w.set_scalars(w.append(0.025, big), {{"step", 98}});  // a step the resume wrote
+          w.truncate_after(0.021);
+        }
+      }
+      ResultsWriter w = ResultsWriter::open(p);
+      w.set_scalars(w.append(0.01 * k, big), {{"step", k}});
+      w.flush();
+    }
+  };
+  write(dir / "straight.h5", false);
+  write(dir / "resumed.h5", true);
+  compact_results(dir / "resumed.h5");
+  const double straight = double(fs::file_size(dir / "straight.h5")),
+               compacted = double(fs::file_size(dir / "resumed.h5"));
+  EXPECT_LT(compacted, 1.02 * straight) << "dropped steps not reclaimed";
+  ResultsReader r(dir / "resumed.h5");
+  ASSERT_EQ(r.steps(), 4u);
+  EXPECT_DOUBLE_EQ(r.times()[3], 0.03);
+  EXPECT_EQ(r.scalars(3)["step"], 3);
+  EXPECT_EQ(r.step(2).body("fluid").at("position").real, f.at("position").real);
+  fs::remove_all(dir);
+}

@@ -147,7 +147,7 @@ TEST(OpenBoundaryStage, InletCsvIsAnInputOfTheSkipRule) {
   auto csv_hash = [&] {
     const json man = json::parse(std::ifstream(root / "out/manifest.json"));
     for (const auto& [path, sha] : man["inputs"].items())
-      if (fs::path(path).filename() == "wave.csv") return sha.get<std::string>();
+      if (path == "case:wave.csv") return sha.get<std::string>();
     return std::string();
   };
   ASSERT_EQ(run_solve(kase, in, root / "out", false), 0);

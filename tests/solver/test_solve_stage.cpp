@@ -48,7 +48,8 @@ fs::path write_case(const fs::path& root, const std::string& name, double end,
                     const std::string& extra = "") {
   fs::path c = root / (name + ".json");
   std::ofstream(c) << R"({"id": "tank", "scenario": "aortic_fsi", "solver": {
-    "time": {"end_time": )" << end << R"(, "output_interval": 10, "checkpoint_interval": 0.02},
+    "time": {"end_time": )"
+                   << end << R"(, "output_interval": 10, "checkpoint_interval": 0.02},
     "fluid": {"density": 1000, "viscosity": 1, "max_speed": 1.0, "gravity": [0, 0, -9.81],
               "turbulence": "none", "density_diffusion": "fourtakas2019")"
                    << extra << R"(}}})";
@@ -56,19 +57,86 @@ fs::path write_case(const fs::path& root, const std::string& name, double end,
 }
 
 int solve(const std::string& args) {
-  std::string cmd = std::string(VALVESPH_BIN_DIR) + "/valvesph-solve --threads 1 --log-level "
-                    "error " + args + " > /dev/null 2>&1";
+  std::string cmd = std::string(VALVESPH_BIN_DIR) +
+                    "/valvesph-solve --threads 1 --log-level "
+                    "error " +
+                    args + " > /dev/null 2>&1";
   return std::system(cmd.c_str()) == 0 ? 0 : 1;
 }
 
+// The last steps of two results files hold the same numbers.
+void expect_same_last_step(const fs::path& a_file, const fs::path& b_file) {
+  vsph::ResultsReader a(a_file), b(b_file);
+  ASSERT_EQ(a.steps(), b.steps());
+  const auto x = a.step(a.steps() - 1), y = b.step(b.steps() - 1);
+  for (const char* body : {"fluid", "wall"})
+    for (const auto& f : x.body(body).fields) {
+      EXPECT_EQ(f.real, y.body(body).at(f.name).real) << body << "." << f.name;
+      EXPECT_EQ(f.ints, y.body(body).at(f.name).ints) << body << "." << f.name;
+    }
+}
+
+// What a run killed after its checkpoint at the end of `finished` leaves in OUT.scratch: that
+// checkpoint, the results so far and the run's identity (its manifest, status "checkpoint").
+void leave_killed_run(const fs::path& finished, const fs::path& out) {
+  fs::path s = out;
+  s += ".scratch";
+  fs::create_directories(s);
+  fs::copy_file(finished / "checkpoint.h5", s / "checkpoint.h5");
+  fs::copy_file(finished / "results.h5", s / "results.h5");
+  vsph::Manifest m = *vsph::Manifest::read(finished);
+  m.status = "checkpoint";
+  std::ofstream(s / "identity.json") << m.to_json().dump(2);
+}
+
 }  // namespace
+
+TEST(SolveStage, AResumeAfterTheCaseChangedOrWithABrokenCheckpointStartsAnew) {
+  fs::path root = work() / "stale";
+  fs::path in = particles(root);
+  const std::string in_arg = " --in " + in.string() + " --out ";
+  const std::string visc = R"(, "viscosity": 2)";
+  ASSERT_EQ(solve("--case " + write_case(root, "half", 0.02).string() + in_arg +
+                  (root / "half").string()),
+            0);
+  ASSERT_EQ(solve("--case " + write_case(root, "full", 0.04).string() + in_arg +
+                  (root / "full").string()),
+            0);
+  ASSERT_EQ(solve("--case " + write_case(root, "visc", 0.04, visc).string() + in_arg +
+                  (root / "visc").string()),
+            0);
+  // Killed at 0.02 s, then the viscosity edited: the checkpoint is not continued (it was
+  // before: the mixed run was recorded under the new configuration).
+  leave_killed_run(root / "half", root / "edited");
+  ASSERT_EQ(solve("--case " + write_case(root, "edited", 0.04, visc).string() + in_arg +
+                  (root / "edited").string() + " --resume"),
+            0);
+  expect_same_last_step(root / "visc" / "results.h5", root / "edited" / "results.h5");
+  // The same case resumes (a longer end time continues a shorter run).
+  leave_killed_run(root / "half", root / "same");
+  ASSERT_EQ(solve("--case " + write_case(root, "same", 0.04).string() + in_arg +
+                  (root / "same").string() + " --resume"),
+            0);
+  expect_same_last_step(root / "full" / "results.h5", root / "same" / "results.h5");
+  // A checkpoint cut short (a full disk): discarded with a warning, the run starts anew.
+  leave_killed_run(root / "half", root / "cut");
+  const fs::path ck = root / "cut.scratch" / "checkpoint.h5";
+  fs::resize_file(ck, fs::file_size(ck) / 2);
+  ASSERT_EQ(solve("--case " + write_case(root, "cut", 0.04).string() + in_arg +
+                  (root / "cut").string() + " --resume"),
+            0);
+  expect_same_last_step(root / "full" / "results.h5", root / "cut" / "results.h5");
+  EXPECT_FALSE(fs::exists(root / "cut.scratch"));
+  fs::remove_all(root);
+}
 
 TEST(SolveStage, RunsResumesIdenticallyAndRejectsBadInput) {
   fs::path root = work();
   fs::path in = particles(root);
   // Uninterrupted run to 0.04 s.
   ASSERT_EQ(solve("--case " + write_case(root, "full", 0.04).string() + " --in " + in.string() +
-                  " --out " + (root / "full").string()), 0);
+                  " --out " + (root / "full").string()),
+            0);
   for (const char* f : {"results.h5", "results.xdmf", "checkpoint.h5", "manifest.json"})
     EXPECT_TRUE(fs::exists(root / "full" / f)) << f;
   vsph::ResultsReader a(root / "full" / "results.h5");
@@ -80,9 +148,11 @@ TEST(SolveStage, RunsResumesIdenticallyAndRejectsBadInput) {
   // The same run in two parts: to 0.02 s, then resumed to 0.04 s.
   fs::path part = root / "part";
   ASSERT_EQ(solve("--case " + write_case(root, "half", 0.02).string() + " --in " + in.string() +
-                  " --out " + part.string()), 0);
+                  " --out " + part.string()),
+            0);
   ASSERT_EQ(solve("--case " + write_case(root, "full2", 0.04).string() + " --in " + in.string() +
-                  " --out " + part.string() + " --resume"), 0);
+                  " --out " + part.string() + " --resume"),
+            0);
   vsph::ResultsReader b(part / "results.h5");
   ASSERT_EQ(b.steps(), a.steps());
   for (size_t k = 0; k < a.steps(); ++k) EXPECT_EQ(a.times()[k], b.times()[k]);
@@ -95,11 +165,15 @@ TEST(SolveStage, RunsResumesIdenticallyAndRejectsBadInput) {
     }
   // Bad input: unknown key, unknown term, missing --in; no output folder is left.
   EXPECT_NE(solve("--case " + write_case(root, "bad1", 0.01, R"(, "colour": 1)").string() +
-                  " --in " + in.string() + " --out " + (root / "bad1").string()), 0);
-  EXPECT_NE(solve("--case " + write_case(root, "bad2", 0.01, R"(, "density_diffusion": "x")").string() +
-                  " --in " + in.string() + " --out " + (root / "bad2").string()), 0);
+                  " --in " + in.string() + " --out " + (root / "bad1").string()),
+            0);
+  EXPECT_NE(
+      solve("--case " + write_case(root, "bad2", 0.01, R"(, "density_diffusion": "x")").string() +
+            " --in " + in.string() + " --out " + (root / "bad2").string()),
+      0);
   EXPECT_NE(solve("--case " + write_case(root, "bad3", 0.01).string() + " --out " +
-                  (root / "bad3").string()), 0);
+                  (root / "bad3").string()),
+            0);
   EXPECT_FALSE(fs::exists(root / "bad1"));
   EXPECT_FALSE(fs::exists(root / "bad3"));
   fs::remove_all(root);

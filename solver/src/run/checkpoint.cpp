@@ -2,7 +2,6 @@
 
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
-#include "valvesph/core/h5.hpp"
 
 namespace vsph::solver {
 
@@ -13,13 +12,10 @@ void write_checkpoint(const std::filesystem::path& path, const System& s) {
     reg.push_back({{"name", f.name}, {"bodies", f.bodies}, {"output", f.output}});
   json models = json::object();
   for (const auto& m : s.models) models[m->name()] = m->state();
-  set.attributes["checkpoint"] = {{"time", s.time}, {"step", s.step}, {"dt", s.dt},
-                                  {"next_id", s.next_id}, {"fields", reg}, {"models", models}};
+  set.attributes["checkpoint"] = {{"time", s.time},       {"step", s.step}, {"dt", s.dt},
+                                  {"next_id", s.next_id}, {"fields", reg},  {"models", models}};
   AtomicPath out(path);
-  {
-    h5::Handle f = h5::create_file(out.tmp());
-    write_particle_set(f.id(), "/", set);
-  }
+  write_particles_file(out.tmp(), set);
   out.commit();
 }
 

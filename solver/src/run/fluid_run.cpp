@@ -4,7 +4,6 @@
 #include <cstdio>
 
 #include "valvesph/core/check.hpp"
-#include "valvesph/core/h5.hpp"
 #include "valvesph/core/log.hpp"
 #include "valvesph/core/results.hpp"
 #include "valvesph/core/units.hpp"
@@ -66,12 +65,6 @@ Domain bounding_domain(const ParticleStore& st, double margin) {
     }
   for (int a = 0; a < 3; ++a) d.lo[a] -= margin, d.hi[a] += margin;
   return d;
-}
-
-void write_scalars(const fs::path& results, size_t k, const json& scalars) {
-  h5::Handle f = h5::open_file(results, true);
-  h5::Handle g = h5::open_group(f.id(), step_group(k));
-  h5::set_attr(g.id(), "scalars", scalars.dump());
 }
 
 json wall_leak_summary(const fluid::WallLeakCheck& leak, const System& s, double wall_s) {
@@ -159,8 +152,8 @@ void run_fluid(StageContext& ctx) {
     fluid::WallCollisionParams cp;
     cp.limit = fcfg.number("wall_collision_limit");
     // Buffers too: their columns move along the opening normal, into an oblique branch wall.
-    collision = static_cast<fluid::WallCollision*>(
-        &s.add(std::make_unique<fluid::WallCollision>(cp)));
+    collision =
+        static_cast<fluid::WallCollision*>(&s.add(std::make_unique<fluid::WallCollision>(cp)));
   }
   // After the fluid model: checks the state its end_step left (every N steps, and below before
   // every output and checkpoint, so no leaked state is written).
@@ -199,26 +192,36 @@ void run_fluid(StageContext& ctx) {
   }
 
   fs::create_directories(ctx.scratch);
+  ctx.mark_checkpoint_dir(ctx.scratch);
   const fs::path ckpt = ctx.scratch / "checkpoint.h5", results = ctx.scratch / "results.h5";
   const double end = tcfg.si("end_time"), dt_out = tcfg.si("output_interval"),
                dt_ck = tcfg.si("checkpoint_interval");
   size_t n_out = 0;
   if (ctx.resume && !fs::exists(ckpt) && fs::exists(ctx.final_out / "checkpoint.h5") &&
       fs::exists(ctx.final_out / "results.h5")) {
-    // A finished run continued to a later end time: start from its final checkpoint.
-    fs::copy_file(ctx.final_out / "checkpoint.h5", ckpt, fs::copy_options::overwrite_existing);
-    fs::copy_file(ctx.final_out / "results.h5", results, fs::copy_options::overwrite_existing);
+    // A finished run continued to a later end time: start from its final checkpoint, if that
+    // run was made with the same configuration (but its end time) and inputs.
+    const std::string why = ctx.resume_mismatch(ctx.final_out / "manifest.json");
+    if (why.empty()) {
+      fs::copy_file(ctx.final_out / "checkpoint.h5", ckpt, fs::copy_options::overwrite_existing);
+      fs::copy_file(ctx.final_out / "results.h5", results, fs::copy_options::overwrite_existing);
+    } else {
+      log::info() << "--resume: the finished run in " << ctx.final_out.string()
+                  << " is not continued (" << why << ")";
+    }
   }
   // A run that failed before its first checkpoint left nothing to resume from: start again.
   const bool resume = ctx.resume && fs::exists(ckpt);
   if (ctx.resume && !resume)
     log::info() << "--resume: no checkpoint in " << ctx.scratch.string() << ", starting at t = 0";
   if (resume) {
-    read_checkpoint(ckpt, s);
-    VSPH_CHECK(fs::is_regular_file(results), results.string() << ": no results to resume");
-    ResultsWriter w = ResultsWriter::open(results);
-    w.truncate_after(s.time + 1e-12);
-    n_out = w.times().size();
+    load_checkpoint_or_discard(ckpt, [&] {
+      read_checkpoint(ckpt, s);
+      VSPH_CHECK(fs::is_regular_file(results), results.string() << ": no results to resume");
+      ResultsWriter w = ResultsWriter::open(results);
+      w.truncate_after(s.time + 1e-12);
+      n_out = w.times().size();
+    });
     log::info() << "resuming from the checkpoint at t = " << s.time << " s (step " << s.step << ")";
   } else {
     ResultsWriter::create(results);
@@ -238,14 +241,13 @@ void run_fluid(StageContext& ctx) {
       for (Body& b : set.bodies)
         if (b.has("pressure"))
           for (double& p : b.at("pressure").real) p += to_physical;
-    size_t k = w.append(s.time, set);
-    w.flush();
     json scalars{{"step", s.step}, {"dt", s.dt}, {"max_speed", fm->stats().vmax}};
     if (ob) scalars.update(ob->scalars(s));
     if (leak && leak->active()) scalars["leaked_particles"] = leak->last().leaked;
     if (collision && collision->active())
       scalars["wall_collisions"] = collision->totals().last_step_count;
-    write_scalars(results, k, scalars);
+    w.set_scalars(w.append(s.time, set), scalars);
+    w.flush();
     ++n_out;
   };
   if (n_out == 0) {
@@ -285,8 +287,8 @@ void run_fluid(StageContext& ctx) {
     }
   } catch (const BlowUp& e) {
     if (fs::exists(ckpt))
-      VSPH_FAIL("blow-up: " << e.what() << " (last checkpoint kept in " << ckpt.string()
-                            << ", rerun with --resume after changing the case)");
+      VSPH_FAIL("blow-up: " << e.what() << " (the last checkpoint is kept in " << ckpt.string()
+                            << "; a run with a changed case starts from the beginning)");
     VSPH_FAIL("blow-up: " << e.what() << " (before the first checkpoint: none kept)");
   }
   progress.finish();
@@ -302,6 +304,7 @@ void run_fluid(StageContext& ctx) {
                 << leak->totals().first_leak_step << ", t = " << leak->totals().first_leak_time
                 << " s); " << leak->last().leaked << " at the last check";
   // Outputs: results (moved from scratch), XDMF, final checkpoint.
+  compact_results(results);
   fs::rename(results, ctx.out / "results.h5");
   fs::copy_file(ckpt, ctx.out / "checkpoint.h5", fs::copy_options::overwrite_existing);
   {
@@ -338,9 +341,8 @@ void run_fluid(StageContext& ctx) {
                                      {"max_depth_dp", t.max_depth / s.spacing}};
   }
   if (shifting)
-    ctx.summary["particle_shifting"] = {
-        {"coefficient", shifting->params().coefficient},
-        {"max_shift_dp", shifting->totals().max_shift / s.spacing}};
+    ctx.summary["particle_shifting"] = {{"coefficient", shifting->params().coefficient},
+                                        {"max_shift_dp", shifting->totals().max_shift / s.spacing}};
   if (fm->mdbc_mask()) {
     // mDBC walls at the last evaluation: first-order fits, Shepard fallbacks, no fluid near.
     const fluid::MdbcStats& m = fm->mdbc_stats();

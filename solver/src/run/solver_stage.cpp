@@ -1,4 +1,6 @@
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/log.hpp"
+#include "valvesph/solver/run/checkpoint.hpp"
 #include "valvesph/solver/run/scenario.hpp"
 
 namespace vsph::solver {
@@ -7,14 +9,17 @@ namespace {
 
 std::shared_ptr<Schema> engine_schema() {
   auto s = Schema::make("SPH engine");
-  s->number("h_factor", "1", 1.4, 1.0, 2.5, "smoothing length h / particle spacing (aortic FSI paper: 1.4)");
-  s->string("precision", "double", "pair arithmetic: double, or float (faster; positions stay double)",
+  s->number("h_factor", "1", 1.4, 1.0, 2.5,
+            "smoothing length h / particle spacing (aortic FSI paper: 1.4)");
+  s->string("precision", "double",
+            "pair arithmetic: double, or float (faster; positions stay double)",
             {"double", "float"});
-  s->string("time_integration", "symplectic",
-            "aortic_fsi scheme: symplectic (two force evaluations a step), or verlet (DualSPHysics's "
-            "default, one evaluation; unstable where viscosity or density diffusion limits the "
-            "step, e.g. slow low-Reynolds channels)",
-            {"symplectic", "verlet"});
+  s->string(
+      "time_integration", "symplectic",
+      "aortic_fsi scheme: symplectic (two force evaluations a step), or verlet (DualSPHysics's "
+      "default, one evaluation; unstable where viscosity or density diffusion limits the "
+      "step, e.g. slow low-Reynolds channels)",
+      {"symplectic", "verlet"});
   s->number("cfl", "1", 0.2, 0.01, 0.5, "safety factor on the acoustic and force step limits");
   s->number("dt_max", "ms", 0.1, 1e-6, 10.0, "largest time step");
   s->number("domain_margin", "mm", 5.0, 0.0, 1000.0, "box margin around the particles");
@@ -24,7 +29,8 @@ std::shared_ptr<Schema> engine_schema() {
 std::shared_ptr<Schema> time_schema() {
   auto s = Schema::make("simulated time, output and checkpoints");
   s->number("end_time", "s", 0.8, 0.0, 100.0, "simulated time (one cardiac cycle: 0.8 s)");
-  s->number("output_interval", "ms", 10.0, 0.01, 1e5, "results.h5 snapshot every ... (WSS included)");
+  s->number("output_interval", "ms", 10.0, 0.01, 1e5,
+            "results.h5 snapshot every ... (WSS included)");
   s->number("checkpoint_interval", "s", 0.05, 1e-5, 100.0, "simulated time between checkpoints");
   return s;
 }
@@ -50,6 +56,9 @@ StageSpec solver_stage(const std::vector<Scenario>& table) {
   spec.sections = {{"solver", solver_schema(table)}};
   spec.min_in = spec.max_in = 1;
   spec.supports_resume = true;
+  // A longer run continues a shorter one's checkpoint: the end of the run is not part of it.
+  spec.resume_ignores = {"/solver/time/end_time", "/solver/structure/cycles",
+                         "/solver/structure/duration"};
   // Waveform CSVs the case names are inputs too: editing one must rerun the solver.
   spec.case_inputs = [](const Case& c, const std::map<std::string, Config>& sec) {
     std::vector<fs::path> files;
@@ -69,11 +78,19 @@ StageSpec solver_stage(const std::vector<Scenario>& table) {
                                << ": scenario " << sc.name
                                << ": not available yet in valvesph-solve (leaflet mechanics is "
                                   "not built in this version)");
-        sc.run(ctx);
+        try {
+          sc.run(ctx);
+        } catch (const UnusableCheckpoint& e) {
+          log::warn() << "checkpoint discarded (" << e.what()
+                      << "); the run starts from the beginning";
+          fs::remove_all(ctx.scratch);
+          ctx.resume = false;
+          sc.run(ctx);
+        }
         return;
       }
-    VSPH_FAIL(ctx.kase.file.string() << ": scenario " << ctx.kase.scenario
-                                     << " has no solver in valvesph-solve");
+    VSPH_FAIL(ctx.kase.file.string()
+              << ": scenario " << ctx.kase.scenario << " has no solver in valvesph-solve");
   };
   return spec;
 }

@@ -5,10 +5,10 @@
 
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
-#include "valvesph/core/h5.hpp"
 #include "valvesph/core/log.hpp"
 #include "valvesph/core/results.hpp"
 #include "valvesph/solver/parallel.hpp"
+#include "valvesph/solver/run/checkpoint.hpp"
 #include "valvesph/structure/tlsph_deformation.hpp"
 
 namespace vsph::structure {
@@ -142,12 +142,6 @@ void write_checkpoint(const fs::path& path, const MitralModel& model, const json
   out.commit();
 }
 
-void write_step_scalars(const fs::path& results, size_t k, const json& scalars) {
-  h5::Handle f = h5::open_file(results, true);
-  h5::Handle g = h5::open_group(f.id(), step_group(k));
-  h5::set_attr(g.id(), "scalars", scalars.dump());
-}
-
 }  // namespace
 
 void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
@@ -185,22 +179,29 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   double dt_min = 1e30, dt_max = 0.0, next = 0.0, next_ck = 0.0;
   auto output = [&](const fs::path& file) {
     ResultsWriter w = ResultsWriter::open(file);
-    const size_t k = w.append(model.time(), model.snapshot());
+    w.set_scalars(w.append(model.time(), model.snapshot()), model.scalars());
     w.flush();
-    write_step_scalars(file, k, model.scalars());
   };
   auto state = [&] {
     return json{{"steps", steps},      {"dt_min", dt_min},           {"dt_max", dt_max},
                 {"next_output", next}, {"next_checkpoint", next_ck}, {"t_end", t_end}};
   };
   if (ctx.resume && fs::is_regular_file(ckpt) && fs::is_regular_file(results)) {
-    const ParticleSet cp = read_particles_file(ckpt);
-    model.restore(cp, ckpt.string());
-    VSPH_CHECK(cp.attributes.contains("run"), ckpt.string() << ": checkpoint lacks its run state");
-    st = cp.attributes["run"];
-    ResultsWriter w = ResultsWriter::open(results);
-    w.truncate_after(model.time() + 1e-12);
-    w.flush();
+    solver::load_checkpoint_or_discard(ckpt, [&] {
+      const ParticleSet cp = read_particles_file(ckpt);
+      model.restore(cp, ckpt.string());
+      VSPH_CHECK(cp.attributes.contains("run"), ckpt.string()
+                                                    << ": checkpoint lacks its run state");
+      st = cp.attributes["run"];
+      steps = st.at("steps");
+      dt_min = st.at("dt_min");
+      dt_max = st.at("dt_max");
+      next = st.at("next_output");
+      next_ck = st.at("next_checkpoint");
+      ResultsWriter w = ResultsWriter::open(results);
+      w.truncate_after(model.time() + 1e-12);
+      w.flush();
+    });
     log::info() << "resuming from the checkpoint at t = " << model.time() << " s (step "
                 << st["steps"] << ")";
   } else {
@@ -211,6 +212,7 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
     fresh += ".new";
     fs::remove_all(fresh);
     fs::create_directories(fresh);
+    ctx.mark_checkpoint_dir(fresh);
     ResultsWriter::create(fresh / "results.h5");
     if (!preload) output(fresh / "results.h5");
     write_checkpoint(fresh / "checkpoint.h5", model, st);
@@ -230,7 +232,14 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   while (model.time() < t_end - 1e-12) {
     // a preload ends exactly at the cycle start, where the results begin
     const int remodels = model.remodels();
-    const double dt = model.advance(model.time() < t_start ? t_start - model.time() : 1e30);
+    double dt = 0.0;
+    try {
+      dt = model.advance(model.time() < t_start ? t_start - model.time() : 1e30);
+    } catch (const Error& e) {
+      VSPH_FAIL("blow-up at step " << steps + 1 << ", t = " << model.time() << " s: " << e.what()
+                                   << " (the last checkpoint is kept in " << ckpt.string()
+                                   << "; a run with a changed case starts from the beginning)");
+    }
     ++steps;
     if (model.remodels() != remodels) {
       const auto& r = model.remodel_thickness_ratio();
@@ -252,6 +261,7 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   }
   progress.finish();
 
+  compact_results(results);
   fs::rename(results, ctx.out / "results.h5");
   fs::copy_file(ckpt, ctx.out / "checkpoint.h5", fs::copy_options::overwrite_existing);
   {

@@ -28,6 +28,12 @@ class Handle {
   Handle& operator=(const Handle&) = delete;
   hid_t id() const { return id_; }
   bool valid() const { return id_ >= 0; }
+  /// Gives up ownership: the caller closes the identifier.
+  hid_t release() {
+    const hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
 
  private:
   void reset();
@@ -35,6 +41,15 @@ class Handle {
 };
 
 Handle create_file(const std::filesystem::path& path);  // truncates
+/// Writes what HDF5 still buffers for a file and closes it; throws naming the file and the
+/// system's reason ("No space left on device") when the disk refuses the data. Every file
+/// written must end here: a close in a destructor cannot report a failed write.
+void close_file(Handle& file, const std::filesystem::path& path);
+/// Flushes an open file the same way (the file stays open).
+void flush_file(hid_t file, const std::filesystem::path& path);
+/// The reason of the most recent HDF5 failure in this thread: the system's error text where
+/// a read or write failed (errno), else HDF5's own description.
+std::string last_error();
 Handle open_file(const std::filesystem::path& path, bool writable = false);
 Handle create_group(hid_t parent, const std::string& name);
 Handle open_group(hid_t parent, const std::string& name);

@@ -17,10 +17,10 @@ struct Manifest {
   std::string stage;
   std::string tool_version;
   std::string git_commit;
-  std::map<std::string, std::string> inputs;   // absolute path -> SHA-256
-  json config;                                 // resolved config sections the stage used
+  std::map<std::string, std::string> inputs;  // input key (input_key) -> SHA-256
+  json config;                                // resolved config sections the stage used
   std::string config_hash;
-  std::string start, end;                      // ISO 8601, UTC
+  std::string start, end;  // ISO 8601, UTC
   double wall_s = 0.0;
   std::string status;                          // "ok" or "failed"
   std::string error;                           // the one-line error when failed
@@ -38,8 +38,22 @@ struct Manifest {
 /// Hash of a resolved configuration (canonical JSON dump: keys sorted).
 std::string config_hash(const json& config);
 
-/// SHA-256 of each input file, keyed by absolute path.
-std::map<std::string, std::string> hash_inputs(const std::vector<fs::path>& files);
+/// The key a stage records an input under, the same wherever the folders are moved or copied:
+/// an earlier stage's output relative to this stage's folder ("../particles/particles.h5"),
+/// a file the case names as "case:" and its path relative to the case file's folder.
+std::string input_key(const fs::path& file, const fs::path& stage_dir, const fs::path& case_file,
+                      bool from_stage);
+/// The file an input key names (the inverse of input_key).
+fs::path input_path(const std::string& key, const fs::path& stage_dir, const fs::path& case_file);
+
+/// One input of a stage: its key and where it is now.
+struct InputFile {
+  std::string key;
+  fs::path path;
+};
+
+/// SHA-256 of each input file, by key.
+std::map<std::string, std::string> hash_inputs(const std::vector<InputFile>& files);
 
 /// SHA-256 of every regular file under `dir` (except manifest.json), relative paths as keys.
 std::map<std::string, std::string> hash_outputs(const fs::path& dir);
@@ -48,6 +62,11 @@ struct SkipDecision {
   bool skip = false;
   std::string reason;  // why it must run (or "up to date")
 };
+
+/// Why `m` was made with another tool version, configuration or inputs than these; empty if it
+/// was not (the skip rule's test, also applied to the identity of a checkpoint).
+std::string identity_mismatch(const Manifest& m, const std::string& tool_version,
+                              const json& config, const std::map<std::string, std::string>& inputs);
 
 /// The skip rule: the stage folder's manifest says ok, with the same tool version, config hash
 /// and input hashes, and its outputs are present and unchanged.

@@ -21,19 +21,27 @@ class ResultsWriter {
   static ResultsWriter open(const fs::path& path);
   /// Adds one output step; returns its index.
   size_t append(double time, const ParticleSet& snapshot);
+  /// Sets the step's scalars (a JSON object: step, dt, flows, ...; read by scalars()).
+  void set_scalars(size_t k, const json& scalars);
   /// Drops steps with time > t (resume after a checkpoint at t).
   void truncate_after(double t);
   const std::vector<double>& times() const { return times_; }
-  /// Writes /time and flushes; also called by the destructor.
+  /// Writes /time and flushes (throws naming the file if the disk refuses it); the destructor
+  /// flushes too but cannot report a failure: call flush() after the last append.
   void flush();
   ~ResultsWriter();
   ResultsWriter(ResultsWriter&&) = default;
 
  private:
   ResultsWriter() = default;
+  fs::path path_;
   h5::Handle file_;
   std::vector<double> times_;
 };
+
+/// Rewrites a results file with only what it holds now: the space of the steps a resume
+/// dropped, and of the rewritten /time, is given back (the file is replaced atomically).
+void compact_results(const fs::path& path);
 
 /// Reads a results file step by step.
 class ResultsReader {
@@ -43,6 +51,9 @@ class ResultsReader {
   size_t steps() const { return times_.size(); }
   /// Reads step k (only the named fields if `fields` is not empty).
   ParticleSet step(size_t k, const std::vector<std::string>& fields = {}) const;
+  /// The scalars set for step k (an empty object if none); throws naming the file if they
+  /// are not a JSON object.
+  json scalars(size_t k) const;
 
  private:
   fs::path path_;

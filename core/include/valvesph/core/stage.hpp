@@ -12,6 +12,7 @@
 
 #include "valvesph/core/case.hpp"
 #include "valvesph/core/config.hpp"
+#include "valvesph/core/manifest.hpp"
 
 namespace vsph {
 
@@ -21,14 +22,23 @@ struct StageContext {
   const Case& kase;
   std::map<std::string, Config> sections;  // resolved, per owned case section
   std::vector<fs::path> in_dirs;           // earlier stages' folders, as given with --in
-  fs::path out;        // the staging folder: write every output here
-  fs::path final_out;  // where the outputs will be once the stage succeeds
-  fs::path scratch;    // kept across failed runs (checkpoints); removed on success
+  fs::path out;                            // the staging folder: write every output here
+  fs::path final_out;                      // where the outputs will be once the stage succeeds
+  fs::path scratch;  // kept across failed runs (checkpoints); removed on success
   int threads = 1;
   bool resume = false;
   json summary = json::object();  // the stage's figures, copied into the manifest
+  /// What this run is made from (tool version, resolved config, input hashes), as a manifest
+  /// with status "checkpoint"; resume_ignores: config keys a checkpoint may differ in.
+  Manifest identity;
+  std::vector<std::string> resume_ignores;
 
   const Config& section(const std::string& name) const;
+  /// Writes DIR/identity.json: the checkpoints in DIR were made by this run.
+  void mark_checkpoint_dir(const fs::path& dir) const;
+  /// Why the checkpoint described by `manifest_file` (a scratch identity.json or a finished
+  /// stage's manifest.json) cannot be continued by this run; empty if it can.
+  std::string resume_mismatch(const fs::path& manifest_file) const;
 };
 
 struct StageSpec {
@@ -39,6 +49,9 @@ struct StageSpec {
   std::vector<std::pair<std::string, std::shared_ptr<Schema>>> sections;
   int min_in = 0, max_in = 0;  // how many --in folders
   bool supports_resume = false;
+  /// JSON pointers of config keys a run may change and still continue a checkpoint
+  /// ("/solver/time/end_time": a longer run continues a shorter one).
+  std::vector<std::string> resume_ignores;
   /// Input files named by the case (label maps, surfaces), hashed for the skip rule.
   std::function<std::vector<fs::path>(const Case&, const std::map<std::string, Config>&)>
       case_inputs;

@@ -3,9 +3,30 @@
 #pragma once
 #include <filesystem>
 
+#include "valvesph/core/check.hpp"
 #include "valvesph/solver/system.hpp"
 
 namespace vsph::solver {
+
+/// A checkpoint (or the results beside it) that cannot be continued: the stage discards the
+/// scratch folder with a warning and runs from the beginning.
+class UnusableCheckpoint : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Runs `load` (reading a checkpoint and the results to continue); any failure in it becomes
+/// UnusableCheckpoint naming `file`.
+template <class F>
+void load_checkpoint_or_discard(const std::filesystem::path& file, F&& load) {
+  try {
+    load();
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw UnusableCheckpoint(file.string() + ": " + e.what());
+  }
+}
 
 void write_checkpoint(const std::filesystem::path& path, const System& s);
 /// Restores store, clock and model states into `s` (models already added, fields set up).
