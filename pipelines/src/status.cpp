@@ -1,6 +1,5 @@
 #include "valvesph/pipelines/status.hpp"
 
-#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -15,28 +14,6 @@ namespace vsph::pipe {
 
 namespace {
 
-// Where a stage's recorded input is now, so that a moved output folder stays done: a key
-// relative to the stage folder, or "case:" and a path relative to the case file's folder; an
-// absolute key (older manifests) naming an earlier stage's output is looked up first in this
-// case's folder of that stage.
-fs::path input_now(const std::string& key, const StageInfo& s, const fs::path& case_dir,
-                   const fs::path& case_file) {
-  const std::string case_prefix = "case:";
-  if (key.starts_with(case_prefix))
-    return (case_file.parent_path() / key.substr(case_prefix.size())).lexically_normal();
-  fs::path p(key);
-  if (p.is_relative()) return (case_dir / s.name / p).lexically_normal();
-  std::vector<fs::path> parts(p.begin(), p.end());
-  for (std::size_t i = parts.size(); i-- > 0;) {
-    if (std::find(s.inputs.begin(), s.inputs.end(), parts[i].string()) == s.inputs.end()) continue;
-    fs::path here = case_dir;
-    for (std::size_t j = i; j < parts.size(); ++j) here /= parts[j];
-    if (fs::exists(here)) return here;
-    break;
-  }
-  return p;
-}
-
 // Why a finished stage no longer matches what it would run with now; empty if it matches.
 // The stage's own skip rule is the authority; this repeats its checks from the driver's side
 // (the configuration by comparing the case sections the stage recorded in its manifest).
@@ -46,7 +23,7 @@ std::string stale_reason(const Manifest& m, const StageInfo& s, const fs::path& 
   if (m.tool_version != tool_version())
     return "built by " + m.tool_version + ", tools are now " + tool_version();
   for (const auto& [key, sha] : m.inputs) {
-    const fs::path path = input_now(key, s, case_dir, case_file);
+    const fs::path path = input_path(key, case_dir / s.name, case_file);
     if (!fs::is_regular_file(path)) return "input missing: " + path.string();
     if (sha256_file(path) != sha) return "input changed: " + path.string();
   }

@@ -101,8 +101,15 @@ TEST(PipelineRealStages, PhantomEndToEndAndReruns) {
       edit_json(c, [&](json& j) { j["metrics"][key] = v == 0 ? 0.5 : v * 1.1; });
       r = sh(run_cmd(c, out, n));
       ASSERT_EQ(r.rc, 0) << r.out;
+      // The report reruns only if the metrics' results changed (inputs are hashed by content).
+      auto results = [](const std::string& manifest) {
+        json outs = json::parse(manifest)["outputs"];
+        outs.erase("log.txt");
+        return outs;
+      };
       std::vector<std::string> expect{"metrics"};
-      if (n == 5) expect.push_back("report");
+      if (n == 5 && results(m0["metrics"]) != results(manifests(cd)["metrics"]))
+        expect.push_back("report");
       EXPECT_EQ(ran(cd, n), expect) << "changed metrics." << key;
       EXPECT_EQ(changed(m0, manifests(cd)), expect);
     }
@@ -193,9 +200,8 @@ TEST(PipelineRealStages, RealDataCase) {
   fs::path copy = d / "mitral_008.json";
   fs::copy_file(c, copy);
   edit_json(copy, [&](json& j) {
-    j["inputs"]["label_map"] = (c.parent_path() / j["inputs"]["label_map"].get<std::string>())
-                                   .lexically_normal()
-                                   .string();
+    j["inputs"]["label_map"] =
+        (c.parent_path() / j["inputs"]["label_map"].get<std::string>()).lexically_normal().string();
   });
   shorten_solve(copy, 0.004);
   c = copy;

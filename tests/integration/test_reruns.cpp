@@ -46,10 +46,9 @@ TEST(PipelineReruns, OnlyWhatDependsOnAChangeReruns) {
   fs::remove_all(d);
 }
 
-// Disabled until the stage manifests key their inputs by content rather than absolute path
-// (core, the lead's part of issue 32): today every stage after segmentation sees a "new input"
-// under the moved folder and reruns. The driver's part (status) is PipeStatus.AMovedOutputFolder*.
-TEST(PipelineReruns, DISABLED_AMovedOutputFolderRerunsNothing) {
+// Stage manifests key their inputs relative to the stage folder (core input_key), so a moved
+// output folder is still up to date for the stages and for status.
+TEST(PipelineReruns, AMovedOutputFolderRerunsNothing) {
   fs::path d = fresh_dir("it_moved");
   fs::path bin = fake_bin(d);
   fs::path c = write_case(d, "p01");

@@ -89,11 +89,14 @@ void solve(StageContext& ctx) {
     ctx.summary["resumed_from_step"] = k;
   }
   fs::create_directories(ctx.scratch);
+  ctx.mark_checkpoint_dir(ctx.scratch);
   for (; k < steps;) {
     std::this_thread::sleep_for(std::chrono::milliseconds(step_ms));
     state = sha256_string(state + std::to_string(k));
     ++k;
     write_file_atomic(ckpt, std::to_string(k) + " " + state + "\n");
+    // a kill right after this checkpoint, at a step the test chooses
+    VSPH_CHECK(k != cfg.integer("die_after_step"), "solver: killed after step " << k);
   }
   std::ofstream(ctx.out / "results.txt") << state << "\n";
 }
@@ -119,8 +122,11 @@ StageSpec spec_for(const std::string& tool, const json& case_raw) {
     s.stage = "solver";
     schema->integer("steps", 5, 1, 100000, "time steps");
     schema->integer("step_ms", 0, 0, 10000, "wall time per step");
+    schema->integer("die_after_step", 0, 0, 100000,
+                    "fail right after this checkpoint, as a kill would (0: never)");
     s.min_in = s.max_in = 1;
     s.supports_resume = true;
+    s.resume_ignores = {"/solver/die_after_step"};  // the kill is not part of the run
   } else if (tool == "valvesph-metrics") {
     s.stage = "metrics";
     schema->number("threshold_kPa", "kPa", 50, 0, 1000, "contact threshold");

@@ -145,11 +145,13 @@ TEST(PipeRunCase, ResumesTheSolverFromItsScratchCheckpoint) {
   RunOptions o = f.opts();
   o.to = stage_index("particles");
   ASSERT_FALSE(f.run(c, o).failed());
-  // A checkpoint as a killed solver leaves it, plus its dead staging folder.
-  fs::create_directories(f.out / "p01/solver.scratch");
-  std::ofstream(f.out / "p01/solver.scratch/checkpoint.txt") << "3 abc\n";
-  fs::create_directories(f.out / "p01/solver.partial-999999999-0");
+  // A solver killed after its step-3 checkpoint, and a dead staging folder.
   o.from = o.to = stage_index("solver");
+  fs::path killed = write_case(f.dir, "p01", {{"solver", {{"steps", 4}, {"die_after_step", 3}}}});
+  ASSERT_TRUE(f.run(killed, o).failed());
+  ASSERT_TRUE(fs::exists(f.out / "p01/solver.scratch/checkpoint.txt"));
+  fs::create_directories(f.out / "p01/solver.partial-999999999-0");
+  c = write_case(f.dir, "p01", {{"solver", {{"steps", 4}}}});
   CaseOutcome r = f.run(c, o);
   ASSERT_FALSE(r.failed()) << r.error;
   auto m = Manifest::read(f.out / "p01/solver");

@@ -287,7 +287,7 @@ TEST(ReportCohort, AnUnreadableManifestLeavesOnlyItsCaseWithoutMetrics) {
   int rc = run(kReport + " --cohort " + out.string() + " --out " + (out / "cohort").string(),
                out / "log.txt");
   ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
-  auto wide = vsph::reports::parse_csv(read_text(out / "cohort" / "cohort_wide.csv"), "wide");
+  auto wide = vsph::parse_csv(read_text(out / "cohort" / "cohort_wide.csv"), "wide");
   ASSERT_EQ(wide.size(), 2u);  // header + the readable case
   std::string html = read_text(out / "cohort" / "cohort.html");
   EXPECT_NE(html.find("data-case=\"p09_corrupt\""), std::string::npos);

@@ -167,3 +167,23 @@ TEST(MitralSyntheticRun, ResumedRunIsBitIdentical) {
   EXPECT_THROW(run_case("resume", section, "other", false, 0.01, true), vsph::Error);
   fs::remove_all(dir);
 }
+
+TEST(MitralSyntheticRun, ABlowUpNamesTheStepAndTime) {
+  // A leaflet 1000 x too soft for 300 mmHg, without artificial viscosity, at the largest CFL:
+  // a particle inverts within a few milliseconds. The error says where in the run.
+  const json section = {{"start_fraction", 0.3},    {"duration", 0.05},
+                        {"youngs_modulus", 0.001},  {"peak_pressure", 300.0},
+                        {"cfl", 1.0},               {"viscosity_alpha", 0.0},
+                        {"pressure_ramp", 0.0},     {"output_interval", 0.05}};
+  std::string message;
+  try {
+    run_case("blowup", section);
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  ASSERT_FALSE(message.empty()) << "the run did not blow up";
+  EXPECT_NE(message.find("blow-up at step "), std::string::npos) << message;
+  EXPECT_NE(message.find(", t = "), std::string::npos) << message;
+  EXPECT_NE(message.find("inverted"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
