@@ -2,7 +2,6 @@
 // + results.xdmf + checkpoint.h5 with WSS on the walls, --resume continuing a finished run gives
 // bit-identical results to the uninterrupted run, bad input gives one-line errors.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -141,8 +140,8 @@ TEST(SolveStage, AFailedWriteNamesTheFileAndTheNextRunWorks) {
   fs::path in = particles(root);
   const std::string args = " --case " + write_case(root, "full", 0.04).string() + " --in " +
                            in.string() + " --out " + (root / "out").string();
-  const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 48; " +
-                          std::string(VALVESPH_BIN_DIR) + "/valvesph-solve --threads 1" + args + "\" 2> " +
+  const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 48; " + std::string(VALVESPH_BIN_DIR) +
+                          "/valvesph-solve --threads 1 --log-level error" + args + "\" 2> " +
                           (root / "err.txt").string();
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
@@ -151,7 +150,7 @@ TEST(SolveStage, AFailedWriteNamesTheFileAndTheNextRunWorks) {
   const std::string err((std::istreambuf_iterator<char>(e)), {});
   EXPECT_NE(err.find(".h5"), std::string::npos) << err;
   EXPECT_NE(err.find("File too large"), std::string::npos) << err;
-  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;  // the error alone
   EXPECT_FALSE(fs::exists(root / "out"));
   ASSERT_EQ(solve(args + " --resume"), 0);
   EXPECT_EQ(vsph::ResultsReader(root / "out" / "results.h5").steps(), 5u);

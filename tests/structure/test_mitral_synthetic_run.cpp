@@ -45,8 +45,8 @@ RunOut run_case(const std::string& name, const json& section, const std::string&
   kase.scenario = "mitral_structural";
   kase.file = dir / "case.json";
   const Config cfg = schema()->load(section, "solver.structure");
-  StageContext ctx{kase,      {}, {dir / "particles"}, dir / out, dir / out,
-                   dir / (out + ".scratch"), 1, resume};
+  StageContext ctx{kase, {},    {dir / "particles"}, dir / out, dir / out, dir / (out + ".scratch"),
+                   1,    resume};
   run(ctx, cfg, ck);
   return {dir, ctx.summary};
 }
@@ -171,10 +171,14 @@ TEST(MitralSyntheticRun, ResumedRunIsBitIdentical) {
 TEST(MitralSyntheticRun, ABlowUpNamesTheStepAndTime) {
   // A leaflet 1000 x too soft for 300 mmHg, without artificial viscosity, at the largest CFL:
   // a particle inverts within a few milliseconds. The error says where in the run.
-  const json section = {{"start_fraction", 0.3},    {"duration", 0.05},
-                        {"youngs_modulus", 0.001},  {"peak_pressure", 300.0},
-                        {"cfl", 1.0},               {"viscosity_alpha", 0.0},
-                        {"pressure_ramp", 0.0},     {"output_interval", 0.05}};
+  const json section = {{"start_fraction", 0.3},
+                        {"duration", 0.05},
+                        {"youngs_modulus", 0.001},
+                        {"peak_pressure", 300.0},
+                        {"cfl", 1.0},
+                        {"viscosity_alpha", 0.0},
+                        {"pressure_ramp", 0.0},
+                        {"output_interval", 0.05}};
   std::string message;
   try {
     run_case("blowup", section);
