@@ -5,7 +5,6 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
-#include <new>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -252,15 +251,9 @@ int run_stage(int argc, char** argv, const StageSpec& spec) {
     log::set_level(log::parse_level(level));
     if (!check_only) VSPH_CHECK(!out.empty(), "--out is required");
     return run(spec, case_file, ins, out, force, threads, resume, check_only);
-  } catch (const std::bad_alloc&) {
-    log::set_file({});
-    std::cerr << spec.tool
-              << ": error: out of memory: the machine could not hold this run "
-                 "(use a coarser resolution, fewer threads or a larger machine)\n";
-    return 1;
   } catch (const std::exception& e) {
     log::set_file({});
-    std::cerr << spec.tool << ": error: " << e.what() << "\n";
+    std::cerr << spec.tool << ": error: " << error_text(e) << "\n";
     return 1;
   }
 }

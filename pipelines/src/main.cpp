@@ -204,7 +204,7 @@ int main(int argc, char** argv) {
       return t.ok ? 0 : 1;
     }
   } catch (const std::exception& e) {
-    std::cerr << "valvesph: error: " << e.what() << "\n";
+    std::cerr << "valvesph: error: " << vsph::error_text(e) << "\n";
     return 1;
   }
   return 0;

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "valvesph/core/check.hpp"
 #include "valvesph/reports/cohort.hpp"
 
 namespace vsph::reports {
@@ -28,7 +29,7 @@ int cohort_main(int argc, char** argv) {
               << "\n";
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "valvesph-report: error: " << e.what() << "\n";
+    std::cerr << "valvesph-report: error: " << vsph::error_text(e) << "\n";
     return 1;
   }
 }

@@ -177,3 +177,8 @@ TEST(StageScratch, InputKeysAreTheSameWhereverTheFoldersAre) {
   EXPECT_EQ(input_path("case:data/p01.nii.gz", b, "/cases/p01.json"),
             fs::path("/cases/data/p01.nii.gz"));
 }
+
+TEST(StageScratch, AFailedAllocationIsASentence) {
+  EXPECT_EQ(error_text(std::bad_alloc()).rfind("out of memory: ", 0), 0u);
+  EXPECT_EQ(error_text(Error("case.json: id: required string")), "case.json: id: required string");
+}

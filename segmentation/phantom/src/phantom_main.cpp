@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     std::cout << "valvesph-phantom: wrote " << path.string() << "\n";
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "valvesph-phantom: error: " << e.what() << "\n";
+    std::cerr << "valvesph-phantom: error: " << vsph::error_text(e) << "\n";
     return 1;
   }
 }
