@@ -116,6 +116,21 @@ void prepare_scratch(const StageContext& ctx, bool force) {
                       << ": cannot remove the old checkpoint (" << ec.message() << ")");
 }
 
+// Descriptors a stage inherits (the driver's case lock) stay with the stage but are not passed
+// on to the programs it starts (xvfb-run, a browser): those may outlive it and hold the case.
+void keep_inherited_descriptors() {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc/self/fd", ec)) {
+    int fd = -1;
+    try {
+      fd = std::stoi(e.path().filename().string());
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (fd > 2) ::fcntl(fd, F_SETFD, ::fcntl(fd, F_GETFD) | FD_CLOEXEC);
+  }
+}
+
 int run(const StageSpec& spec, const std::string& case_file, const std::vector<std::string>& ins,
         const std::string& out, bool force, int threads, bool resume, bool check_only) {
   auto t0 = std::chrono::steady_clock::now();
@@ -200,25 +215,6 @@ int run(const StageSpec& spec, const std::string& case_file, const std::vector<s
   fs::remove_all(scratch, ec);
   std::cout << spec.tool << ": done in " << m.wall_s << " s -> " << final_out.string() << "\n";
   return 0;
-}
-
-}  // namespace
-
-namespace {
-
-// Descriptors a stage inherits (the driver's case lock) stay with the stage but are not passed
-// on to the programs it starts (xvfb-run, a browser): those may outlive it and hold the case.
-void keep_inherited_descriptors() {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator("/proc/self/fd", ec)) {
-    int fd = -1;
-    try {
-      fd = std::stoi(e.path().filename().string());
-    } catch (const std::exception&) {
-      continue;
-    }
-    if (fd > 2) ::fcntl(fd, F_SETFD, ::fcntl(fd, F_GETFD) | FD_CLOEXEC);
-  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/memory.hpp"
 #include "valvesph/particle_gen/lumen.hpp"
 
 namespace vsph::pgen {
@@ -67,22 +68,16 @@ MemoryEstimate estimate_memory(const SegmentationInputs& in, const Config& parti
   return e;
 }
 
-std::optional<double> available_memory() {
-  std::ifstream in("/proc/meminfo");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("MemAvailable:", 0) == 0) return std::stod(line.substr(13)) * 1024;  // kB
-  return std::nullopt;
-}
-
 void check_memory(const MemoryEstimate& e, const Config& particles) {
   const bool declared = particles.has("max_memory_gb");
-  const std::optional<double> limit =
-      declared ? std::optional<double>(particles.si("max_memory_gb")) : available_memory();
-  if (!limit || e.bytes() <= *limit) return;
+  const uint64_t free = available_memory_bytes();
+  if (!declared && free == UINT64_MAX) return;  // the machine says nothing
+  const double limit = declared ? particles.si("max_memory_gb") : double(free);
+  if (e.bytes() <= limit) return;
   VSPH_FAIL("particles.spacing_mm: " << particles.number("spacing_mm") << " mm needs "
                                      << e.describe() << ", more than "
-                                     << (declared ? "particles.max_memory_gb = " + gb(*limit)
-                                                  : "the " + gb(*limit) + " available")
+                                     << (declared ? "particles.max_memory_gb = " + gb(limit)
+                                                  : "the " + gb(limit) + " available")
                                      << ": use a larger particles.spacing_mm");
 }
 

@@ -1,6 +1,4 @@
 // check_image_header: spacing, geometry, memory and voxel-data length against the header.
-#include <sys/resource.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <Eigen/LU>
@@ -85,28 +83,6 @@ uint64_t stream_bytes(const VoxelData& d, uint64_t enough, const std::string& f)
 
 uint64_t read_memory_bytes(const ImageHeader& h) {
   return h.values() * (static_cast<uint64_t>(h.value_bytes) + 8ull * h.components);
-}
-
-uint64_t available_memory_bytes() {
-  uint64_t avail = UINT64_MAX;
-  std::ifstream mem("/proc/meminfo");
-  for (std::string key; mem >> key;) {
-    uint64_t kb = 0;
-    if (key == "MemAvailable:" && mem >> kb) avail = kb * 1024;
-    mem.ignore(INT_MAX, '\n');
-  }
-  uint64_t limit = 0, used = 0;
-  std::ifstream max("/sys/fs/cgroup/memory.max"), cur("/sys/fs/cgroup/memory.current");
-  if (max >> limit && cur >> used && limit > used) avail = std::min(avail, limit - used);
-  // An address-space limit (ulimit -v), less what the process maps already.
-  rlimit as{};
-  std::ifstream statm("/proc/self/statm");
-  uint64_t pages = 0;
-  if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY && statm >> pages) {
-    const uint64_t mapped = pages * static_cast<uint64_t>(::sysconf(_SC_PAGESIZE));
-    avail = std::min<uint64_t>(avail, as.rlim_cur > mapped ? as.rlim_cur - mapped : 0);
-  }
-  return avail;
 }
 
 void check_image_header(const ImageHeader& h, const fs::path& path, uint64_t available_bytes) {

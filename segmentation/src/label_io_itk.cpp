@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/memory.hpp"
 #include "valvesph/segmentation/image_header.hpp"
 #include "valvesph/segmentation/label_grid.hpp"
 

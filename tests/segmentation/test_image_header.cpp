@@ -11,6 +11,7 @@
 #include "seg_test_util.hpp"
 #include "tiny_images.hpp"
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/memory.hpp"
 #include "valvesph/segmentation/image_header.hpp"
 #include "valvesph/segmentation/label_grid.hpp"
 
@@ -225,5 +226,5 @@ TEST(ImageHeader, MemoryBeyondReachIsRefused) {
   n.dims = {32767, 32767, 32767};
   tiny::write(d / "huge.nii.gz", tiny::gzip(tiny::nifti(n, "")));
   expect_refused(d / "huge.nii.gz", "32767 x 32767 x 32767 values), more than the");
-  EXPECT_GT(vsph::seg::available_memory_bytes(), 0u);
+  EXPECT_GT(vsph::available_memory_bytes(), 0u);
 }

@@ -182,6 +182,13 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
     w.set_scalars(w.append(model.time(), model.snapshot()), model.scalars());
     w.flush();
   };
+  auto take_state = [&](const json& j) {
+    steps = j.at("steps");
+    dt_min = j.at("dt_min");
+    dt_max = j.at("dt_max");
+    next = j.at("next_output");
+    next_ck = j.at("next_checkpoint");
+  };
   auto state = [&] {
     return json{{"steps", steps},      {"dt_min", dt_min},           {"dt_max", dt_max},
                 {"next_output", next}, {"next_checkpoint", next_ck}, {"t_end", t_end}};
@@ -193,11 +200,7 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
       VSPH_CHECK(cp.attributes.contains("run"), ckpt.string()
                                                     << ": checkpoint lacks its run state");
       st = cp.attributes["run"];
-      steps = st.at("steps");
-      dt_min = st.at("dt_min");
-      dt_max = st.at("dt_max");
-      next = st.at("next_output");
-      next_ck = st.at("next_checkpoint");
+      take_state(st);
       ResultsWriter w = ResultsWriter::open(results);
       w.truncate_after(model.time() + 1e-12);
       w.flush();
@@ -218,12 +221,8 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
     write_checkpoint(fresh / "checkpoint.h5", model, st);
     fs::remove_all(ctx.scratch);
     fs::rename(fresh, ctx.scratch);
+    take_state(st);
   }
-  steps = st["steps"];
-  dt_min = st["dt_min"];
-  dt_max = st["dt_max"];
-  next = st["next_output"];
-  next_ck = st["next_checkpoint"];
 
   const size_t steps0 = steps;
   const auto wall0 = std::chrono::steady_clock::now();

@@ -1,7 +1,6 @@
 // The particles and memory a particles run will need, estimated from the areas and volumes of
 // its inputs before anything is allocated, and the refusal when they exceed the memory at hand.
 #pragma once
-#include <optional>
 #include <string>
 
 #include "valvesph/core/config.hpp"
@@ -22,9 +21,6 @@ struct MemoryEstimate {
 /// The estimate for `particles` (the case section) on these inputs and scenario.
 MemoryEstimate estimate_memory(const SegmentationInputs& in, const Config& particles,
                                const std::string& scenario);
-
-/// MemAvailable of /proc/meminfo in bytes (nullopt where it cannot be read).
-std::optional<double> available_memory();
 
 /// Throws a one-line error naming particles.spacing_mm when the estimate exceeds
 /// particles.max_memory_gb, or the available memory where that is not set.

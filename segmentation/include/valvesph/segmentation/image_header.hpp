@@ -52,10 +52,6 @@ ImageHeader read_image_header(const std::filesystem::path& path);
 /// grid's int32 copy.
 uint64_t read_memory_bytes(const ImageHeader& h);
 
-/// Memory free for this process: MemAvailable of /proc/meminfo, less where a cgroup limit or
-/// an address-space limit (ulimit -v) leaves less; UINT64_MAX when none is known.
-uint64_t available_memory_bytes();
-
 /// Checks what ITK would not: spacing finite and positive, geometry finite and non-singular,
 /// the memory a read needs within `available_bytes`, and voxel data (decompressed) as long
 /// as the header says and not cut short. Throws vsph::Error naming `path` and the value.
