@@ -38,7 +38,14 @@ case "${1:-}" in
     ;;
   test)
     setup
-    ctest --test-dir "$build" --output-on-failure -LE bench -j "$jobs"
+    # A test that did not run fails the command unless its skip is declared expected.
+    rm -f "$build/ctest_junit.xml"
+    status=0
+    ctest --test-dir "$build" --output-on-failure -LE bench -j "$jobs" \
+      --output-junit ctest_junit.xml || status=$?
+    bash "$root/scripts/check_skips.sh" "$build/ctest_junit.xml" "$root/tests/expected_skips.txt" ||
+      { [ "$status" -ne 0 ] || status=1; }
+    exit "$status"
     ;;
   *)
     echo "usage: ./valvesph.sh demo | test | build" >&2

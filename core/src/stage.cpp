@@ -12,6 +12,7 @@
 
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/interrupt.hpp"
 #include "valvesph/core/log.hpp"
 #include "valvesph/core/manifest.hpp"
 #include "valvesph/core/version.hpp"
@@ -247,6 +248,10 @@ int run_stage(int argc, char** argv, const StageSpec& spec) {
     log::set_level(log::parse_level(level));
     if (!check_only) VSPH_CHECK(!out.empty(), "--out is required");
     return run(spec, case_file, ins, out, force, threads, resume, check_only);
+  } catch (const Interrupted& e) {
+    log::set_file({});
+    std::cerr << spec.tool << ": " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     log::set_file({});
     std::cerr << spec.tool << ": error: " << error_text(e) << "\n";

@@ -6,6 +6,6 @@ add_dependencies(test_pipeline_integration valvesph_fake_stage valvesph)
 target_include_directories(test_pipeline_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../pipelines)
 
 valvesph_add_test(NAME test_pipeline_real LABEL integration
-  SOURCES test_real_stages.cpp LIBS valvesph_pipelines TIMEOUT 900)
+  SOURCES test_real_stages.cpp test_solver_stop_resume.cpp LIBS valvesph_pipelines TIMEOUT 900)
 add_dependencies(test_pipeline_real valvesph)
 target_include_directories(test_pipeline_real PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../pipelines)

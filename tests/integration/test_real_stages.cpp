@@ -1,13 +1,12 @@
 // The pipeline on the real stage executables of this build (VALVESPH_BIN_DIR): the phantom end
-// to end, what a parameter change reruns, kill -9 during the solver, a real-data case. Each
-// test runs the stages that are built and says which are not; it skips when none is.
+// to end, what a parameter change reruns, a real-data case (the solver stopped and resumed:
+// test_solver_stop_resume.cpp). Each test runs the stages that are built and says which are
+// not; it skips when none is.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 
+#include "../shared_data.hpp"
 #include "integration_util.hpp"
 
 using namespace vsph;
@@ -131,68 +130,9 @@ TEST(PipelineRealStages, PhantomEndToEndAndReruns) {
   fs::remove_all(d);
 }
 
-TEST(PipelineRealStages, AKilledSolverResumesAndMatches) {
-  const std::size_t n = built_stages();
-  if (n < 3) GTEST_SKIP() << "valvesph-solve (or a stage before it) is not built in " << kBin;
-  if (sh("h5diff --version").rc != 0) GTEST_SKIP() << "h5diff (hdf5-tools) is not installed";
-  fs::path d = fresh_dir("real_kill");
-  fs::path ex = copy_examples(d);
-  fs::path c = ex / "mitral_phantom/case.json";
-  shorten_solve(c, 0.02);
-  // Uninterrupted reference first (it also tells how long the solver takes).
-  auto t0 = std::chrono::steady_clock::now();
-  Shell r = sh(q(driver()) + " run " + q(c) + " --out " + q(d / "whole") +
-               " --to solver --threads 1 --quiet");
-  ASSERT_EQ(r.rc, 0) << r.out;
-  // Keep CI bounded: a long phantom solve is checked on demand only.
-  const double solve_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (solve_s > 90 && !std::getenv("VALVESPH_LONG_TESTS")) {
-    fs::remove_all(d);
-    GTEST_SKIP() << "the phantom solve took " << solve_s
-                 << " s; set VALVESPH_LONG_TESTS=1 to kill and resume it";
-  }
-  const fs::path out = d / "killed", scratch = out / "mitral_phantom/solver.scratch";
-  pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    ::execl(driver().c_str(), driver().c_str(), "run", c.c_str(), "--out", out.c_str(), "--to",
-            "solver", "--threads", "1", "--quiet", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
-  // Kill once the solver has written a checkpoint into its scratch folder.
-  bool seen = false;
-  for (int i = 0; i < 6000 && !seen; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    std::error_code ec;
-    seen = fs::is_directory(scratch) && !fs::is_empty(scratch, ec);
-    int st;
-    if (::waitpid(pid, &st, WNOHANG) == pid) break;
-  }
-  if (!seen) {
-    ::kill(-pid, SIGKILL);
-    ::waitpid(pid, nullptr, 0);
-    GTEST_SKIP() << "the solver finished without leaving a checkpoint in " << scratch
-                 << " (too short a run to kill it mid-way)";
-  }
-  ::kill(-pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  r = sh(q(driver()) + " run " + q(c) + " --out " + q(out) + " --to solver --threads 1");
-  ASSERT_EQ(r.rc, 0) << r.out;
-  EXPECT_NE(r.out.find("resuming from the checkpoint"), std::string::npos) << r.out;
-  // Same results as the uninterrupted run: h5diff compares every dataset value.
-  r = sh("h5diff " + q(d / "whole/mitral_phantom/solver/results.h5") + " " +
-         q(out / "mitral_phantom/solver/results.h5"));
-  EXPECT_EQ(r.rc, 0) << r.out.substr(0, 2000);
-  fs::remove_all(d);
-}
-
 TEST(PipelineRealStages, RealDataCase) {
   fs::path c = fs::path(VALVESPH_SOURCE_DIR) / "examples/mitral_008/case.json";
-  if (!fs::exists(fs::path(VALVESPH_SHARED_DIR) / "data/mitral/mv_3dtee_008_gt.nii.gz"))
-    GTEST_SKIP() << VALVESPH_SHARED_DIR << "/data is absent: no real-data case to run";
+  VALVESPH_NEED_SHARED(fs::path(VALVESPH_SHARED_DIR) / "data/mitral/mv_3dtee_008_gt.nii.gz");
   const std::size_t n = built_stages();
   if (n == 0) GTEST_SKIP() << "valvesph-segment is not built in " << kBin;
   fs::path d = fresh_dir("real_data");

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 
+#include "../shared_data.hpp"
 #include "synth.hpp"
 #include "valvesph/core/manifest.hpp"
 #include "valvesph/core/particles.hpp"
@@ -186,8 +187,7 @@ TEST(ParticlesStage, SewingCuffClosesTheGapBetweenHousingAndWall) {
 
 TEST(ParticlesStage, SharedNativeAorticLeafletsInATube) {
   const fs::path av = fs::path(VALVESPH_SHARED_DIR) / "data" / "aortic_valve";
-  if (!fs::exists(av / "simplified_av_leaflet_1_0_5mm.stl"))
-    GTEST_SKIP() << "shared data not found at " << av << " (needs ../shared/data)";
+  VALVESPH_NEED_SHARED(av / "simplified_av_leaflet_1_0_5mm.stl");
   const fs::path root = temp_dir("stage_native");
   const fs::path seg = root / "seg";
   write_segmentation(seg, {tube(13e-3, 20e-3, 96, 20)}, tube_landmarks(13e-3, 20e-3));
@@ -272,8 +272,7 @@ json example_inputs(const std::string& name) {
 
 TEST(ParticlesChain, SharedEchoMitralAndArch) {
   const fs::path d = fs::path(VALVESPH_SHARED_DIR) / "data";
-  if (!fs::exists(d / "mitral" / "mv_3dtee_008_gt.nii.gz"))
-    GTEST_SKIP() << "shared data not found at " << d << " (needs ../shared/data)";
+  VALVESPH_NEED_SHARED(d / "mitral" / "mv_3dtee_008_gt.nii.gz");
   chain("mitral_008", example_inputs("mitral_008"), "mitral_structural", {{"spacing_mm", 0.8}});
   chain("aortic_arch", example_inputs("aortic_arch"), "aortic_fsi",
         {{"spacing_mm", 1.2}, {"aorta", {{"fluid_relaxation_iterations", 10}}}});

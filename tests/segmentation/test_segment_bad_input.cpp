@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "../shared_data.hpp"
 #include "seg_test_util.hpp"
 #include "tiny_images.hpp"
 #include "valvesph/phantom/phantoms.hpp"
@@ -154,7 +155,7 @@ TEST(SegmentBadInput, OpenSurfaceThatShouldBeClosed) {
 
 TEST(SegmentBadInput, ImplausibleSizeForDeclaredUnit) {
   fs::path stl = shared("aorta/aortic_arch_5outlets_cm.stl");
-  if (!fs::exists(stl)) GTEST_SKIP() << "shared data absent";
+  VALVESPH_NEED_SHARED(stl);
   for (const char* unit : {"mm", "m"}) {
     std::string e = expect_failure(aorta_case({{"surface", stl.string()}, {"unit", unit}}),
                                    std::string("unit_") + unit, "implausible");

@@ -1,6 +1,7 @@
 // valvesph-solve end to end on a tiny water tank (scenario aortic_fsi with gravity): results.h5
-// + results.xdmf + checkpoint.h5 with WSS on the walls, --resume continuing a finished run gives
-// bit-identical results to the uninterrupted run, bad input gives one-line errors.
+// + results.xdmf + checkpoint.h5 with WSS on the walls, --resume continuing a finished run, or
+// a run stopped by SIGTERM or SIGKILL, gives bit-identical results to the uninterrupted run,
+// bad input gives one-line errors.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -9,8 +10,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../signal_run.hpp"
 #include "particles_stage_dir.hpp"
 #include "valvesph/core/manifest.hpp"
+#include "valvesph/core/particles.hpp"
 #include "valvesph/core/results.hpp"
 
 namespace fs = std::filesystem;
@@ -205,3 +208,41 @@ TEST(SolveStage, RunsResumesIdenticallyAndRejectsBadInput) {
   EXPECT_FALSE(fs::exists(root / "bad3"));
   fs::remove_all(root);
 }
+
+// Stopped mid-run (SIGTERM: the solver saves a checkpoint at the step it is in, says so and
+// exits 128 + 15; SIGKILL: its last periodic checkpoint), then run again with --resume to an
+// end time set from the checkpoint the stop left: the results equal an uninterrupted run to
+// that end time. Deterministic: the stopped run's end time (100 s) is never reached, the stop
+// comes once the first periodic checkpoint exists.
+void stop_and_resume(int sig) {
+  fs::path root = work() / ("stop" + std::to_string(sig));
+  fs::path in = particles(root);
+  const fs::path out = root / "stopped", log = root / "stopped.log";
+  const fs::path ckpt = root / "stopped.scratch" / "checkpoint.h5";
+  const int rc = vsph::testing::run_and_signal_when(
+      {std::string(VALVESPH_BIN_DIR) + "/valvesph-solve", "--threads", "1", "--case",
+       write_case(root, "long", 100.0).string(), "--in", in.string(), "--out", out.string()},
+      log, [&] { return fs::is_regular_file(ckpt); }, sig);
+  std::ifstream l(log);
+  const std::string said((std::istreambuf_iterator<char>(l)), {});
+  ASSERT_EQ(rc, 128 + sig) << said;
+  if (sig == SIGTERM) EXPECT_NE(said.find("interrupted by SIGTERM at t = "), std::string::npos);
+  ASSERT_TRUE(fs::is_regular_file(ckpt)) << said;
+  const double t = vsph::read_particles_file(ckpt).attributes.at("checkpoint").at("time");
+  const double end = t + 0.03;
+  ASSERT_EQ(solve("--case " + write_case(root, "end", end).string() + " --in " + in.string() +
+                  " --out " + out.string() + " --resume"),
+            0);
+  ASSERT_EQ(solve("--case " + write_case(root, "whole", end).string() + " --in " + in.string() +
+                  " --out " + (root / "whole").string()),
+            0);
+  vsph::ResultsReader a(root / "whole" / "results.h5"), b(out / "results.h5");
+  ASSERT_GE(a.steps(), 3u);
+  EXPECT_EQ(a.times(), b.times());
+  expect_same_last_step(root / "whole" / "results.h5", out / "results.h5");
+  fs::remove_all(root);
+}
+
+TEST(SolveStage, StoppedBySigtermResumesToTheSameResults) { stop_and_resume(SIGTERM); }
+
+TEST(SolveStage, KilledResumesToTheSameResults) { stop_and_resume(SIGKILL); }

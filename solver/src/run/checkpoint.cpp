@@ -1,9 +1,19 @@
 #include "valvesph/solver/run/checkpoint.hpp"
 
+#include <sstream>
+
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
 
 namespace vsph::solver {
+
+void throw_interrupted(int sig, double t, long step, const std::filesystem::path& checkpoint) {
+  std::ostringstream os;
+  os << "interrupted by " << signal_name(sig) << " at t = " << t << " s (step " << step
+     << "): the checkpoint is kept in " << checkpoint.string()
+     << "; run the stage again with --resume (the driver does) to continue";
+  throw Interrupted(sig, os.str());
+}
 
 void write_checkpoint(const std::filesystem::path& path, const System& s) {
   ParticleSet set = s.store.to_set({}, true);

@@ -264,6 +264,7 @@ void run_fluid(StageContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   const long step0 = s.step;
   double vmax_run = 0.0;  // largest fluid speed of the steps this invocation ran
+  const StopRequest stop;
   try {
     while (s.time < end - 1e-12) {
       integ.step(s);
@@ -275,10 +276,11 @@ void run_fluid(StageContext& ctx) {
         output();
         next_out = n_out * dt_out;
       }
-      if (ck_due) {
+      if (ck_due || stop.signal()) {
         write_checkpoint(ckpt, s);
         next_ck = (std::floor(s.time / dt_ck + 1e-9) + 1) * dt_ck;
       }
+      if (stop.signal()) throw_interrupted(stop.signal(), s.time, s.step, ckpt);
       double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       char extra[128];
       std::snprintf(extra, sizeof extra, "step %ld, dt %.3g s, %.1f steps/s", s.step, s.dt,

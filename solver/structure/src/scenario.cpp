@@ -228,6 +228,7 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   const auto wall0 = std::chrono::steady_clock::now();
   Progress progress("solver.structure", t_end - t_first, "s");
   progress.resume_at(model.time() - t_first);
+  const StopRequest stop;
   while (model.time() < t_end - 1e-12) {
     // a preload ends exactly at the cycle start, where the results begin
     const int remodels = model.remodels();
@@ -253,10 +254,11 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
       next += every;
     }
     progress.update(model.time() - t_first);  // drawn at most every 10 s
-    if (model.time() >= next_ck - 1e-12 || last) {
+    if (model.time() >= next_ck - 1e-12 || last || stop.signal()) {
       while (next_ck <= model.time() + 1e-12) next_ck += checkpoint_interval;
       write_checkpoint(ckpt, model, state());
     }
+    if (stop.signal()) solver::throw_interrupted(stop.signal(), model.time(), long(steps), ckpt);
   }
   progress.finish();
 

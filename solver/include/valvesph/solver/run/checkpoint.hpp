@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/interrupt.hpp"
 #include "valvesph/solver/system.hpp"
 
 namespace vsph::solver {
@@ -27,6 +28,10 @@ void load_checkpoint_or_discard(const std::filesystem::path& file, F&& load) {
     throw UnusableCheckpoint(file.string() + ": " + e.what());
   }
 }
+
+/// Throws Interrupted for a run stopped by `sig` at time t (step n) after saving `checkpoint`.
+[[noreturn]] void throw_interrupted(int sig, double t, long step,
+                                    const std::filesystem::path& checkpoint);
 
 void write_checkpoint(const std::filesystem::path& path, const System& s);
 /// Restores store, clock and model states into `s` (models already added, fields set up).
