@@ -5,6 +5,7 @@
 // waveform CSV hashed as an input of the skip rule.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -89,6 +90,32 @@ json scalars(const fs::path& results, size_t k) {
   return json::parse(vsph::h5::attr_string(g.id(), "scalars"));
 }
 
+// The outlet's reported pressure against the RCR ODE (C dpc/dt = Q - pc / Rd, p = pc + Rp Q;
+// windkessel_rcr.hpp) integrated by hand over the reported outflow, linear between outputs,
+// at the schema defaults for one outlet (R = 1.2e8 Pa s/m^3, Rp / R = 0.09, C = 1e-8 m^3/Pa,
+// pc(0) = 80 mmHg). With the flow's sign flipped p would sit 2 Rp Q lower: 84 and 236 Pa at 3
+// and 4 ms. Tolerance 10 Pa: the reported pressure is the buffer particles' mean through the
+// equation of state after the step, not the imposed value, and the flow between outputs is
+// interpolated (<= Q dt_out / C = 1 Pa); measured |error| <= 2.9 Pa on 2026-12-22.
+void expect_windkessel_response(const fs::path& results, const std::vector<double>& t) {
+  const double Rp = 0.09 * 1.2e8, Rd = 0.91 * 1.2e8, C = 1e-8;
+  double pc = 80 * 133.322, q_prev = 0.0;
+  for (size_t k = 1; k < t.size(); ++k) {
+    const json sc = scalars(results, k);
+    const double q = sc["flow_out"].get<double>();
+    EXPECT_GT(q, 0.0) << "output " << k;  // out of the lumen: the outlet's normal points out
+    const int n = 100;
+    for (int i = 0; i < n; ++i) {  // exact step of the ODE with Q at each sub-interval's middle
+      const double Q = q_prev + (q - q_prev) * (i + 0.5) / n;
+      pc = Q * Rd + (pc - Q * Rd) * std::exp(-(t[k] - t[k - 1]) / n / (Rd * C));
+    }
+    q_prev = q;
+    EXPECT_NEAR(sc["pressure_out"].get<double>(), pc + Rp * q, 10.0)
+        << "output " << k << ", t = " << t[k] << " s, flow_out " << q << " m^3/s";
+  }
+  EXPECT_GT(q_prev, 0.5 * 0.2 * 36 * kDp * kDp);  // the inflow has reached the outlet by 4 ms
+}
+
 }  // namespace
 
 TEST(OpenBoundaryStage, ScalarsBuffersSummaryAndIdenticalResume) {
@@ -103,7 +130,7 @@ TEST(OpenBoundaryStage, ScalarsBuffersSummaryAndIdenticalResume) {
     EXPECT_TRUE(last.contains(k)) << k;
   // Imposed inflow 0.2 m/s over 36 dp^2.
   EXPECT_NEAR(last["flow_in"].get<double>(), 0.2 * 36 * kDp * kDp, 1e-9 * 0.2 * 36 * kDp * kDp);
-  EXPECT_GT(last["pressure_out"].get<double>(), 70 * 133.3);  // Windkessel from 80 mmHg
+  expect_windkessel_response(root / "full/results.h5", a.times());
   const vsph::ParticleSet s4 = a.step(4);
   ASSERT_TRUE(s4.has("inlet_buffer"));
   EXPECT_TRUE(s4.body("inlet_buffer").has("opening_id"));
