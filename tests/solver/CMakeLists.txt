@@ -28,3 +28,4 @@ valvesph_add_test(NAME solver_wall_mdbc_stage_tests LABEL integration
   SOURCES test_wall_mdbc_stage.cpp LIBS valvesph_core TIMEOUT 200)
 add_dependencies(solver_wall_mdbc_stage_tests valvesph-solve)
 valvesph_add_test(NAME solver_validation_windkessel LABEL validation SOURCES test_windkessel_analytic.cpp LIBS valvesph_solver)
+valvesph_add_test(NAME solver_validation_sps LABEL validation SOURCES test_sps_analytic.cpp LIBS valvesph_solver)

@@ -4,7 +4,9 @@
 // / Molteni diffusion, fixed walls' continuity), on a jittered block of fluid over a wall with
 // random velocities and densities. Tolerances: 1e-10 of the largest value in double (only the
 // summation order differs), 1e-4 in float (pair arithmetic in float, single-precision epsilon 6e-8
-// times ~170 pairs of both signs).
+// times ~170 pairs of both signs). The direct sum takes the model's own sps_tau and pressure
+// fields: the velocity gradient, the SPS stress and the EOS behind them are checked against
+// closed forms in test_sps_analytic.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
