@@ -22,3 +22,4 @@ valvesph_add_test(NAME test_label_formats LABEL integration SOURCES test_label_f
                   LIBS valvesph_segmentation ZLIB::ZLIB TIMEOUT 120)
 valvesph_add_test(NAME test_mitral_surfaces LABEL integration SOURCES test_mitral_surfaces.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
+valvesph_add_test(NAME test_segment_phantom_geometry LABEL validation SOURCES test_segment_phantom_geometry.cpp LIBS valvesph_segmentation TIMEOUT 120)

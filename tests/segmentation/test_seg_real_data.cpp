@@ -1,6 +1,7 @@
 // Checks against the shared real data (skipped with a message when ../shared is absent).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -44,12 +45,18 @@ TEST(SegRealData, MraAortaLabelSurfaceMatchesVmtk) {
 }
 
 // The papillary-tip rule checked on the second patient (annulus ring + real tip points). The
-// commissures and axis come from the ring alone; which commissure is anterolateral is not
-// knowable from a bare ring, so the better of the two pairings is scored. Bound: 15 mm, about
-// half the annulus-tip distance; the rule is a population average (see papillary.cpp). This
-// patient's tips (23.5 and 24.4 mm below the plane, azimuth +-121 degrees from anterior) are
-// 23.8 / 24.9 mm from the 4-hour points, as Sakai's cleft distances, but 32 / 34 mm from the
-// 2-hour points (Sakai's trigone distance 23.5 +- 4 mm): the rule scores 14.1 and 12.5 mm.
+// commissures and axis come from the ring alone; the ring's two long-axis ends and the two
+// clusters of real tip points come unlabelled, so the pairing is fixed by anatomy's handedness:
+// in a right-handed patient frame (LPS, RAS; the phantom: axis -z to the ventricle, posterior
+// +y, anterolateral commissure at +x) the anterolateral side is where
+// ((x - centre) x posterior) . axis < 0. The real tips must fall on opposite sides, and the rule
+// is scored per named muscle, not on the better of the two pairings (that picked the same pairing
+// here: it only hid that the assignment was not checked). Physical bound 15 mm, about half the
+// annulus-tip distance (the rule is a population average, papillary.cpp). This patient's tips
+// (23.5 and 24.4 mm below the plane, azimuth +-121 degrees from anterior) are 23.8 / 24.9 mm from
+// the 4-hour points, as Sakai's cleft distances, but 32 / 34 mm from the 2-hour points (Sakai's
+// trigone distance 23.5 +- 4 mm). Tracked bounds: measured 14.1 and 12.5 mm on 2026-12-22, plus
+// 0.5 mm, so a worse rule or a swapped pairing (measured: see the printout) fails.
 TEST(SegRealData, PapillaryRuleOnSecondPatient) {
   NEED(shared("mitral/mitral_normal_1_annulus_mm.csv"));
   auto ring = read_points_csv(shared("mitral/mitral_normal_1_annulus_mm.csv"));
@@ -58,15 +65,24 @@ TEST(SegRealData, PapillaryRuleOnSecondPatient) {
   // The axis found from the saddle must point to the ventricle, where the real tips are.
   EXPECT_GT(L.axis_frame.height(real[0]), 10.0);
   EXPECT_GT(L.axis_frame.height(real[1]), 10.0);
-  auto est = estimate_papillary_tips(L.axis_frame, ring, L.commissure_a, L.commissure_b,
-                                     L.posterior_dir, PapillaryRule{});
-  double d00 = (est[0] - real[0]).norm(), d11 = (est[1] - real[1]).norm();
-  double d01 = (est[0] - real[1]).norm(), d10 = (est[1] - real[0]).norm();
-  double e0 = d00, e1 = d11;
-  if (d01 + d10 < d00 + d11) e0 = d01, e1 = d10;
-  std::cout << "papillary rule, second patient: tip errors " << e0 << " mm and " << e1
-            << " mm; real tips " << L.axis_frame.height(real[0]) << " and "
-            << L.axis_frame.height(real[1]) << " mm below the annulus plane\n";
-  EXPECT_LT(e0, 15.0);
-  EXPECT_LT(e1, 15.0);
+  auto side = [&](const Vector3d& x) {
+    return (x - L.axis_frame.centre).cross(L.posterior_dir).dot(L.axis_frame.normal);
+  };
+  Vector3d al = L.commissure_a, pm = L.commissure_b;
+  if (side(al) > 0) std::swap(al, pm);
+  ASSERT_LT(side(al), 0.0);
+  ASSERT_GT(side(pm), 0.0);
+  ASSERT_LT(side(real[0]) * side(real[1]), 0.0) << "both real tips on one side of the axis";
+  const Vector3d real_al = side(real[0]) < 0 ? real[0] : real[1];
+  const Vector3d real_pm = side(real[0]) < 0 ? real[1] : real[0];
+  auto est = estimate_papillary_tips(L.axis_frame, ring, al, pm, L.posterior_dir, PapillaryRule{});
+  const double e_al = (est[0] - real_al).norm(), e_pm = (est[1] - real_pm).norm();
+  std::cout << "papillary rule, second patient: anterolateral tip error " << e_al
+            << " mm, posteromedial " << e_pm
+            << " mm (swapped pairing: " << (est[0] - real_pm).norm() << " and "
+            << (est[1] - real_al).norm() << " mm); real tips " << L.axis_frame.height(real_al)
+            << " and " << L.axis_frame.height(real_pm) << " mm below the annulus plane\n";
+  EXPECT_LT(std::max(e_al, e_pm), 15.0);  // physical bound
+  EXPECT_LT(e_al, 14.6);                  // tracked bounds
+  EXPECT_LT(e_pm, 13.0);
 }
