@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "synthetic_results.hpp"
@@ -13,6 +14,7 @@
 #include "valvesph/core/units.hpp"
 #include "valvesph/metrics/metrics_stage.hpp"
 #include "valvesph/reports/metrics_data.hpp"
+#include "valvesph/reports/reference_ranges.hpp"
 
 using vsph::json;
 namespace fs = std::filesystem;
@@ -211,12 +213,19 @@ TEST(MetricsStage, AorticSyntheticCycle) {
   // Gorlin: Q_mean [mL/s] / (44.3 sqrt(dp_mean [mmHg])), with the lattice jet's Q.
   const double q_mean = 20.0 * 12.25 / (M_PI * 4.0) * mean_f;
   EXPECT_NEAR(s.value("eoa_gorlin"), q_mean / (44.3 * std::sqrt(dp_peak * mean_f)), 0.005);
-  // WSS: ascending 2 f(t) (TAWSS 0.375 Pa, OSI 0); arch 4 (f - 1/2): int |.| = 4 * 0.325,
-  // |int .| = 4 * 0.25 -> TAWSS 1.625 Pa, OSI (1 - 0.25 / 0.325) / 2; equal areas.
-  const double osi_arch = 0.5 * (1 - 0.25 / 0.325);
+  // WSS by hand over the cycle T = 0.8 s of the triangle f (0 -> 1 at 0.1 s -> 0 at 0.3 s):
+  // int f = 0.15 s; f >= 1/2 on [0.05, 0.2] s, a triangle of base 0.15 and height 1/2 above
+  // 1/2: int (f - 1/2)+ = 0.0375 s, int (f - 1/2) = 0.15 - 0.4 = -0.25 s, so
+  // int |f - 1/2| = 0.25 + 2 x 0.0375 = 0.325 s. Ascending 2 f: TAWSS = 2 x 0.15 / 0.8 =
+  // 0.375 Pa, OSI 0, ECAP 0. Arch 4 (f - 1/2): TAWSS = 4 x 0.325 / 0.8 = 1.625 Pa,
+  // OSI = (1 - 0.25 / 0.325) / 2 = 3/26, ECAP = OSI / TAWSS (Di Achille et al. 2014) =
+  // (3/26) / 1.625 = 0.0710 1/Pa. Equal areas: the means are halves of the sums (a ratio of
+  // the means, 0.0577 / 1.0, would fail).
+  const double osi_arch = 3.0 / 26.0, ecap_arch = osi_arch / 1.625;
   EXPECT_NEAR(s.value("tawss_mean"), 0.5 * (0.375 + 1.625), 1e-9);
   EXPECT_NEAR(s.value("osi_mean"), 0.5 * osi_arch, 1e-9);
-  EXPECT_NEAR(s.value("ecap_mean"), 0.5 * osi_arch / 1.625, 1e-9);
+  EXPECT_NEAR(s.value("ecap_mean"), 0.5 * (0.0 + ecap_arch), 1e-9);
+  EXPECT_NEAR(ecap_arch, 0.0710059, 1e-7);  // the closed form's value, for the reader
   EXPECT_NEAR(s.value("pswss_max"), 2.0, 1e-9);
   EXPECT_NEAR(s.value("area_fraction_low_tawss_ascending"), 100.0, 1e-9);
   EXPECT_NEAR(s.value("area_fraction_low_tawss_arch"), 0.0, 1e-9);
@@ -395,4 +404,49 @@ TEST(MetricsStage, OutputAndFixturesFollowTheContract) {
     EXPECT_TRUE(names.count(n)) << n;
     s.get(n);
   }
+}
+
+// The report's inputs against this stage's real output: the report fixtures
+// (tests/reports/fixtures) may hold only names and units that a run of this stage writes (the
+// synthetic aortic cycle with two outlets, the synthetic mitral cycle), and every guideline range
+// the report grades with must grade at least one metric that this stage writes. A range or a
+// fixture keyed on a name the stage never writes (once `mean_pressure_drop`,
+// `effective_orifice_area`) fails here.
+TEST(MetricsStage, ReportFixturesAndRangesUseNamesThisStageWrites) {
+  fs::path two = synth::fresh_dir("names_aortic_solver");
+  synth::Aortic a;
+  a.second_outlet_radius = 0.5 * a.R;
+  synth::write_aortic(two, a);
+  fs::path mit = synth::fresh_dir("names_mitral_solver");
+  synth::write_mitral(mit, synth::Mitral{});
+  std::map<std::string, std::map<std::string, std::string>> written;  // scenario: name -> unit
+  for (const Sheet& s :
+       {run_case("names_aortic", aortic_case(), two),
+        run_case("names_mitral", R"({"id": "synth_mitral", "scenario": "mitral_structural",
+    "metrics": {"closed_area_fraction": 0.15}})",
+                 mit)})
+    for (const json& m : s.j["metrics"])
+      written[s.j["scenario"]][m["name"]] = m["unit"].get<std::string>();
+  fs::path fx = fs::path(VALVESPH_SOURCE_DIR) / "tests/reports/fixtures";
+  for (const char* f : {"metrics_aortic.json", "metrics_mitral_missing.json"}) {
+    const json j = vsph::read_json_file((fx / f).string());
+    const auto& names = written[j["scenario"].get<std::string>()];
+    for (const json& m : j["metrics"]) {
+      auto it = names.find(m["name"]);
+      ASSERT_NE(it, names.end()) << f << ": " << m["name"] << " is not written by the stage";
+      EXPECT_EQ(it->second, m["unit"]) << f << ": " << m["name"];
+    }
+  }
+  for (const char* mr : {"primary", "secondary"})
+    for (const vsph::reports::ReferenceRange& r : vsph::reports::reference_ranges(mr)) {
+      bool graded = false;
+      for (const auto& [name, unit] : written[r.scenario]) {
+        vsph::reports::Metric m;
+        m.name = name, m.unit = unit, m.value = 1.0, m.status = "ok";
+        const auto g = vsph::reports::grade_metric(m, r.scenario, mr);
+        graded = graded || (g && g->range->quantity == r.quantity);
+      }
+      EXPECT_TRUE(graded) << r.quantity << " (" << r.name_regex
+                          << ") grades no metric this stage writes";
+    }
 }

@@ -58,11 +58,10 @@ TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
     EXPECT_EQ(it->second, vsph::reports::html_escape(m["unit"].get<std::string>()));
   }
   // Guideline flags: mean gradient 9.27 mmHg and OSI 0.34 are outside normal; EOA 3.43 is not.
-  EXPECT_NE(html.find("class=\"metric flag\" data-metric=\"mean_pressure_drop\""),
+  EXPECT_NE(html.find("class=\"metric flag\" data-metric=\"pressure_drop_mean\""),
             std::string::npos);
   EXPECT_NE(html.find("class=\"metric flag\" data-metric=\"osi_mean\""), std::string::npos);
-  EXPECT_NE(html.find("class=\"metric\" data-metric=\"effective_orifice_area\""),
-            std::string::npos);
+  EXPECT_NE(html.find("class=\"metric\" data-metric=\"eoa_continuity\""), std::string::npos);
   // Self-contained: no external references.
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);

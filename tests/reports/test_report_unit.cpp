@@ -20,11 +20,14 @@ namespace fs = std::filesystem;
 TEST(ReportMetrics, ReadsFixture) {
   auto mf = read_metrics_file(vsph::test::fixtures_dir() / "metrics_aortic.json");
   EXPECT_EQ(mf.case_id, "p01_native");
-  ASSERT_NE(mf.find("outlet_flow_split"), nullptr);
-  EXPECT_TRUE(mf.find("outlet_flow_split")->value.is_array());
-  EXPECT_EQ(mf.find("regurgitant_fraction")->status, "not_computed");
-  EXPECT_FALSE(mf.find("regurgitant_fraction")->reason.empty());
-  ASSERT_TRUE(mf.find("effective_orifice_area")->time_s);
+  EXPECT_EQ(mf.find("geometric_orifice_area")->status, "not_computed");
+  EXPECT_FALSE(mf.find("geometric_orifice_area")->reason.empty());
+  ASSERT_TRUE(mf.find("eoa_continuity")->time_s);
+  ASSERT_TRUE(mf.find("tawss_mean")->window_s);
+  auto mm = read_metrics_file(vsph::test::fixtures_dir() / "metrics_mitral_missing.json");
+  ASSERT_NE(mm.find("max_principal_stress_max_location"), nullptr);
+  EXPECT_TRUE(mm.find("max_principal_stress_max_location")->value.is_array());
+  EXPECT_EQ(mm.find("max_principal_stress_max_location")->region, "P3");
 }
 
 TEST(ReportMetrics, RejectsBadEntriesNamingThem) {
@@ -83,45 +86,47 @@ Metric scalar(const std::string& name, double v, const std::string& unit) {
 }
 
 TEST(ReportGrades, AorticAreaGradientAndJet) {
-  auto g = grade_metric(scalar("effective_orifice_area", 3.43, "cm^2"), "aortic_fsi", "primary");
+  auto g = grade_metric(scalar("eoa_continuity", 3.43, "cm^2"), "aortic_fsi", "primary");
   ASSERT_TRUE(g);
   EXPECT_FALSE(g->flagged);
-  g = grade_metric(scalar("eoa", 80, "mm^2"), "aortic_fsi", "primary");  // 0.8 cm^2
+  g = grade_metric(scalar("eoa_gorlin", 80, "mm^2"), "aortic_fsi", "primary");  // 0.8 cm^2
   ASSERT_TRUE(g);
   EXPECT_TRUE(g->flagged);
   EXPECT_NE(g->band.find("severe"), std::string::npos);
-  g = grade_metric(scalar("mean_pressure_drop", 45, "mmHg"), "aortic_fsi", "primary");
+  g = grade_metric(scalar("pressure_drop_mean", 45, "mmHg"), "aortic_fsi", "primary");
   ASSERT_TRUE(g && g->flagged);
   EXPECT_NE(g->band.find("severe"), std::string::npos);
-  g = grade_metric(scalar("mean_pressure_drop", 4, "mmHg"), "aortic_fsi", "primary");
+  g = grade_metric(scalar("pressure_drop_mean", 4, "mmHg"), "aortic_fsi", "primary");
   ASSERT_TRUE(g);
   EXPECT_FALSE(g->flagged);
   g = grade_metric(scalar("peak_jet_velocity", 4.2, "m/s"), "aortic_fsi", "primary");
   ASSERT_TRUE(g && g->flagged);
   // A peak gradient has no guideline range here; a mitral metric is not graded as aortic.
-  EXPECT_FALSE(grade_metric(scalar("peak_pressure_drop", 30, "mmHg"), "aortic_fsi", "primary"));
-  EXPECT_FALSE(grade_metric(scalar("eoa", 3, "cm^2"), "mitral_structural", "primary"));
+  EXPECT_FALSE(grade_metric(scalar("pressure_drop_peak", 30, "mmHg"), "aortic_fsi", "primary"));
+  EXPECT_FALSE(grade_metric(scalar("eoa_continuity", 3, "cm^2"), "mitral_structural", "primary"));
   // A unit of another dimension is never compared.
-  EXPECT_FALSE(grade_metric(scalar("eoa", 3, "mmHg"), "aortic_fsi", "primary"));
+  EXPECT_FALSE(grade_metric(scalar("eoa_continuity", 3, "mmHg"), "aortic_fsi", "primary"));
 }
 
 TEST(ReportGrades, MitralEroaDependsOnEtiology) {
-  auto m = scalar("eroa", 0.35, "cm^2");
+  auto m = scalar("regurgitant_orifice_area", 35, "mm^2");  // 0.35 cm^2
   auto p = grade_metric(m, "mitral_structural", "primary");
   auto s = grade_metric(m, "mitral_structural", "secondary");
   ASSERT_TRUE(p && s);
   EXPECT_NE(p->band.find("moderate"), std::string::npos);
   EXPECT_NE(s->band.find("severe"), std::string::npos);
-  EXPECT_FALSE(grade_metric(scalar("eroa", 0.1, "cm^2"), "mitral_structural", "primary")->flagged);
+  EXPECT_FALSE(
+      grade_metric(scalar("regurgitant_orifice_area", 10, "mm^2"), "mitral_structural", "primary")
+          ->flagged);
 }
 
 TEST(ReportGrades, WallShearRanges) {
   EXPECT_TRUE(grade_metric(scalar("tawss_mean", 0.3, "Pa"), "aortic_fsi", "primary")->flagged);
   EXPECT_FALSE(grade_metric(scalar("tawss_mean", 1.0, "Pa"), "aortic_fsi", "primary")->flagged);
-  EXPECT_FALSE(grade_metric(scalar("tawss_max", 9.0, "Pa"), "aortic_fsi", "primary"));
+  EXPECT_FALSE(grade_metric(scalar("pswss_max", 9.0, "Pa"), "aortic_fsi", "primary"));
   EXPECT_TRUE(grade_metric(scalar("osi_mean", 0.34, "1"), "aortic_fsi", "primary")->flagged);
   EXPECT_FALSE(grade_metric(scalar("osi_mean", 0.2, "1"), "aortic_fsi", "primary")->flagged);
-  EXPECT_TRUE(grade_metric(scalar("ecap", 2.0, "1/Pa"), "aortic_fsi", "primary")->flagged);
+  EXPECT_TRUE(grade_metric(scalar("ecap_mean", 2.0, "1/Pa"), "aortic_fsi", "primary")->flagged);
   Metric nc = scalar("tawss_mean", 0, "Pa");
   nc.status = "not_computed", nc.value = nullptr;
   EXPECT_FALSE(grade_metric(nc, "aortic_fsi", "primary"));
