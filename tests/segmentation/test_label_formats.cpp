@@ -29,6 +29,16 @@ size_t at(int i, int j, int k) { return i + kNx * (j + static_cast<size_t>(kNy) 
 bool in_cylinder(int i, int j) {
   return std::hypot((i - 11.5) * kSpacing.x(), (j - 11.5) * kSpacing.y()) <= kRadius;
 }
+
+// The label map's lumen volume counted here, independently of the stage: lumen voxels x voxel
+// volume.
+double voxel_volume() {
+  size_t n = 0;
+  for (int j = 0; j < kNy; ++j)
+    for (int i = 0; i < kNx; ++i) n += in_cylinder(i, j);
+  return static_cast<double>(n) * kNz * kSpacing.prod();
+}
+
 // Layer 0 of the segmentation: the lumen (5) and a block of thrombus (7) off it; layer 1: a
 // calcification (1) overlapping the lumen's side.
 std::vector<uint8_t> layer(int which, uint8_t lumen_value) {
@@ -125,7 +135,8 @@ TEST(LabelFormats, SegNrrdLayersAndSegmentsAreRead) {
   EXPECT_TRUE(r.segments.empty());
 }
 
-// The stage on each format: the same openings (at the cylinder's ends) and lumen volume.
+// The stage on each format: the same openings (at the cylinder's ends) and lumen volume, that
+// volume against the label map's own voxel count.
 TEST(LabelFormats, AllFormatsGiveTheSameLumen) {
   fs::path d = tmp_dir("formats");
   write_mha(d / "a.mha");
@@ -152,6 +163,12 @@ TEST(LabelFormats, AllFormatsGiveTheSameLumen) {
       EXPECT_LT(z_end, 1e-9) << name;
     }
     const double vol = M["lumen_volume"]["value"];
+    std::printf("%s: lumen_volume %.1f mm3, voxel count %.1f mm3 (%+.2f %%)\n", name, vol,
+                voxel_volume(), 100 * (vol / voxel_volume() - 1));
+    // Against the voxel count of the label map (independent of the stage): 2 %, as for the
+    // aorta phantom (test_segment_stage.cpp), the smoothed surface moving a fraction of a voxel
+    // inwards on the curved wall; measured -0.54 % on 2026-12-22.
+    EXPECT_NEAR(vol / voxel_volume(), 1.0, 0.02) << name;
     if (ref.is_null()) {
       ref = M;
       // The smoothed voxel surface against the cylinder: within one voxel layer (0.9 mm).

@@ -1,6 +1,7 @@
 // The example cases on the shared real data, run through valvesph-segment.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -19,6 +20,48 @@ namespace {
 Vector3d v3(const json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 double value(const json& m, const std::string& k) { return m.at(k).at("value").get<double>(); }
 
+// The annulus measured from the label map alone (label 1 voxels), not by the stage: principal
+// axes of the voxel centres (the normal the least-variance one), the mean voxel position in
+// 2-degree azimuth bins about their centroid as a closed polygon.
+struct Ring {
+  double long_axis = 0, short_axis = 0, area = 0, perimeter = 0, height = 0;
+};
+Ring annulus_ring(const vsph::seg::LabelGrid& g) {
+  std::vector<Vector3d> p;
+  for (size_t q = 0; q < g.count(); ++q)
+    if (g.labels[q] == 1) p.push_back(g.world(q));
+  Vector3d c = Vector3d::Zero();
+  for (const auto& x : p) c += x;
+  c /= static_cast<double>(p.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& x : p) cov += (x - c) * (x - c).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  const Vector3d n = es.eigenvectors().col(0), e1 = es.eigenvectors().col(2), e2 = n.cross(e1);
+  const int nb = 180;
+  std::vector<Vector3d> sum(nb, Vector3d::Zero());
+  std::vector<int> cnt(nb, 0);
+  for (const auto& x : p) {
+    const double a = std::atan2((x - c).dot(e2), (x - c).dot(e1));
+    const int b = std::min(nb - 1, static_cast<int>((a + M_PI) / (2 * M_PI) * nb));
+    sum[b] += x - c, ++cnt[b];
+  }
+  std::vector<Vector3d> poly;
+  for (int b = 0; b < nb; ++b)
+    if (cnt[b]) poly.push_back(sum[b] / cnt[b]);
+  Ring r;
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300, h0 = 1e300, h1 = -1e300;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vector3d &a = poly[i], &b = poly[(i + 1) % poly.size()];
+    r.area += 0.5 * (a.dot(e1) * b.dot(e2) - b.dot(e1) * a.dot(e2));
+    r.perimeter += (b - a).norm();
+    u0 = std::min(u0, a.dot(e1)), u1 = std::max(u1, a.dot(e1));
+    v0 = std::min(v0, a.dot(e2)), v1 = std::max(v1, a.dot(e2));
+    h0 = std::min(h0, a.dot(n)), h1 = std::max(h1, a.dot(n));
+  }
+  r.area = std::abs(r.area), r.long_axis = u1 - u0, r.short_axis = v1 - v0, r.height = h1 - h0;
+  return r;
+}
+
 // The example case with its shared-data path made absolute (tests may run from anywhere).
 json example(const std::string& name, const std::string& key, const std::string& rel) {
   json c = read_json(fs::path(VALVESPH_SOURCE_DIR) / "examples" / name / "case.json");
@@ -27,9 +70,11 @@ json example(const std::string& name, const std::string& key, const std::string&
 }
 }  // namespace
 
-// 3D-TEE valve 008, segmented closed: plausible values (issue: annulus diameters 20-60 mm,
-// annular height 3-15 mm, leaflet areas 3-20 cm^2), mid-surfaces inside their labels, two
-// commissures, six scallops with area.
+// 3D-TEE valve 008, segmented closed: the annulus measurements against the same annulus
+// measured here from the label map alone (below), plausible values (annulus diameters 20-60 mm,
+// annular height 3-15 mm, leaflet areas 3-20 cm^2: wide sanity ranges only; 008's annulus,
+// AP 45 mm by CW 49 mm and 18 cm^2, is larger than a normal adult's, so a normal range would
+// not hold), mid-surfaces inside their labels, two commissures, six scallops with area.
 TEST(SegmentRealCases, Mitral008PlausibleMeasurements) {
   if (!fs::exists(shared("mitral/mv_3dtee_008_gt.nii.gz"))) GTEST_SKIP() << "shared data absent";
   fs::path d = tmp_dir("m008");
@@ -57,6 +102,23 @@ TEST(SegmentRealCases, Mitral008PlausibleMeasurements) {
   EXPECT_GT((al - pm).norm(), 20.0);
   // Mid-surface nodes inside their own label (annulus nodes excepted: they sit on label 1).
   auto g = vsph::seg::read_label_map(shared("mitral/mv_3dtee_008_gt.nii.gz"));
+  const Ring ring = annulus_ring(g);
+  std::cout << "  008 independent ring (voxel " << g.spacing.transpose() << " mm): long axis "
+            << ring.long_axis << " mm, short axis " << ring.short_axis << " mm, area 2d "
+            << ring.area << " mm2, perimeter " << ring.perimeter << " mm, height " << ring.height
+            << " mm\n";
+  // Against the independent ring (voxel v = 0.5 mm): the projected areas are the same quantity,
+  // within perimeter x v / 2 (2.2 %; measured 0.01 %); the heights each end within v: 2 v
+  // (measured 0.17 mm). Tracked bounds where the definitions differ: the stage's circumference
+  // follows its smoothed curve, the bin polygon of the 3-5 voxel thick ring zigzags (measured
+  // -1.3 %, bound 2 %); AP and CW are chords (horn to facing point, commissure to commissure),
+  // the ring's principal extents are not (measured -3.5 % and -1.9 %, bound 5 %). 2026-12-22.
+  const double v = g.spacing.maxCoeff();
+  EXPECT_NEAR(value(M, "annulus_area_2d"), ring.area, ring.perimeter * v / 2);
+  EXPECT_NEAR(value(M, "annular_height"), ring.height, 2 * v);
+  EXPECT_NEAR(value(M, "annulus_circumference") / ring.perimeter, 1.0, 0.02);
+  EXPECT_NEAR(value(M, "annulus_ap_diameter") / ring.short_axis, 1.0, 0.05);
+  EXPECT_NEAR(value(M, "annulus_commissural_width") / ring.long_axis, 1.0, 0.05);
   for (auto [file, label] :
        {std::pair{"anterior_leaflet.vtp", 2}, std::pair{"posterior_leaflet.vtp", 3}}) {
     vsph::seg::TriMesh m = vsph::seg::read_surface(d / "out" / "structures" / file);
@@ -101,7 +163,17 @@ TEST(SegmentRealCases, AorticArchOpeningsAndVolume) {
   std::cout << "  arch volume: divergence theorem " << v << " mm3, voxel count " << vv << " mm3\n";
   EXPECT_NEAR(v / vv, 1.0, 0.01);
   json M = read_json(d / "out" / "measurements.json");
-  EXPECT_NEAR(value(M, "lumen_volume"), v, 1e-6 * v);
+  // lumen_volume against the input STL read here (cm -> mm), not the stage's own surface: the
+  // input is closed and the stage keeps it, so float round-off (1e-6); and against the voxel
+  // count of the input at 0.25 mm (1 %, as above). Measured equal to 7 digits on 2026-12-22.
+  vsph::seg::TriMesh input = vsph::seg::read_surface(shared("aorta/aortic_arch_5outlets_cm.stl"));
+  for (auto& p : input.points) p *= 10.0;
+  ASSERT_TRUE(vsph::seg::is_closed(input));
+  const double v_in = vsph::seg::signed_volume(input);
+  std::cout << "  arch input STL volume " << v_in << " mm3; lumen_volume "
+            << value(M, "lumen_volume") << " mm3\n";
+  EXPECT_NEAR(value(M, "lumen_volume"), v_in, 1e-6 * v_in);
+  EXPECT_NEAR(value(M, "lumen_volume") / vsph::seg::voxelised_volume(input, 0.25), 1.0, 0.01);
 
   // Regions: the arch runs from the ascending aorta (+y) to the descending aorta (-y), so the
   // branches in proximal-to-distal order have decreasing y at their outlets; every triangle is
