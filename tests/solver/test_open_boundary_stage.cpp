@@ -1,5 +1,6 @@
 // valvesph-solve with open boundaries on a tiny square duct (inlet and outlet buffers, walls):
-// the step scalars flow_<opening> / pressure_<opening> the metrics stage reads, buffer bodies in
+// the step scalars flow_<opening> / pressure_<opening> the metrics stage reads (the Windkessel
+// outlet's pressure against the RCR ODE over the reported outflow), buffer bodies in
 // the results, the per-opening summary, a resumed run bit-identical to the uninterrupted one
 // (particles created and deleted on the way), a bad per-outlet name rejected, and the inlet
 // waveform CSV hashed as an input of the skip rule.
