@@ -9,3 +9,10 @@ valvesph_add_test(NAME test_pipeline_real LABEL integration
   SOURCES test_real_stages.cpp test_solver_stop_resume.cpp LIBS valvesph_pipelines TIMEOUT 900)
 add_dependencies(test_pipeline_real valvesph)
 target_include_directories(test_pipeline_real PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../pipelines)
+
+# The shipped mitral phantom through a whole cycle against the paper, the guideline and its own
+# repeatability (label validation).
+valvesph_add_test(NAME test_mitral_phantom_cycle LABEL validation
+  SOURCES test_mitral_phantom_cycle.cpp LIBS valvesph_pipelines TIMEOUT 900)
+add_dependencies(test_mitral_phantom_cycle valvesph)
+target_include_directories(test_mitral_phantom_cycle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../pipelines)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "../shared_data.hpp"
 #include "valvesph/segmentation/aorta.hpp"
 #include "valvesph/segmentation/papillary.hpp"
 #include "valvesph/segmentation/vtk_io.hpp"
@@ -16,8 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path shared(const std::string& rel) { return fs::path(VALVESPH_SHARED_DIR) / "data" / rel; }
-#define NEED(path) \
-  if (!fs::exists(path)) GTEST_SKIP() << "shared data absent: " << (path).string()
+#define NEED(file) VALVESPH_NEED_SHARED(file)
 double mean(const std::vector<double>& v) {
   return std::accumulate(v.begin(), v.end(), 0.0) / v.size();
 }

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "../shared_data.hpp"
 #include "seg_test_util.hpp"
 #include "valvesph/core/particles.hpp"
 #include "valvesph/segmentation/label_grid.hpp"
@@ -76,7 +77,7 @@ json example(const std::string& name, const std::string& key, const std::string&
 // AP 45 mm by CW 49 mm and 18 cm^2, is larger than a normal adult's, so a normal range would
 // not hold), mid-surfaces inside their labels, two commissures, six scallops with area.
 TEST(SegmentRealCases, Mitral008PlausibleMeasurements) {
-  if (!fs::exists(shared("mitral/mv_3dtee_008_gt.nii.gz"))) GTEST_SKIP() << "shared data absent";
+  VALVESPH_NEED_SHARED(shared("mitral/mv_3dtee_008_gt.nii.gz"));
   fs::path d = tmp_dir("m008");
   auto r = run_segment(example("mitral_008", "label_map", "mitral/mv_3dtee_008_gt.nii.gz"), d);
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -142,8 +143,7 @@ TEST(SegmentRealCases, Mitral008PlausibleMeasurements) {
 // enclosed volume equal to a ray-parity voxel count of the same surface at 0.25 mm (error of
 // the count ~ area * h / 10 here, well under 1 %; tolerance 1 %).
 TEST(SegmentRealCases, AorticArchOpeningsAndVolume) {
-  if (!fs::exists(shared("aorta/aortic_arch_5outlets_cm.stl")))
-    GTEST_SKIP() << "shared data absent";
+  VALVESPH_NEED_SHARED(shared("aorta/aortic_arch_5outlets_cm.stl"));
   fs::path d = tmp_dir("arch");
   auto r = run_segment(example("aortic_arch", "surface", "aorta/aortic_arch_5outlets_cm.stl"), d);
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -208,8 +208,7 @@ TEST(SegmentRealCases, AorticArchOpeningsAndVolume) {
 // section-derived one (a cross-section 2 mm inside) its centre lies within 2 mm (the probe
 // depth) and its area 0.75-1.05 times (the arch's branch ends narrow: measured 0.79-0.98).
 TEST(SegmentRealCases, AorticArchOpeningsFromItsCaps) {
-  if (!fs::exists(shared("aorta/aortic_arch_5outlets_cm.stl")))
-    GTEST_SKIP() << "shared data absent";
+  VALVESPH_NEED_SHARED(shared("aorta/aortic_arch_5outlets_cm.stl"));
   fs::path d = tmp_dir("arch_caps");
   json kase = example("aortic_arch", "surface", "aorta/aortic_arch_5outlets_cm.stl");
   auto r = run_segment(kase, d);

@@ -46,9 +46,8 @@ TEST(SegmentStage, MitralPhantomMeasuredEqualsRequested) {
               2 * vox);  // the leaflet starts off the annulus tube
   EXPECT_NEAR(value(M, "posterior_leaflet_length"), 15.0, 2 * vox);
   EXPECT_NEAR(value(M, "anterior_leaflet_segmented_thickness"), 2.0, vox);
-  for (const char* k : {"annulus_circumference", "annulus_area_3d", "annulus_area_2d",
-                        "sphericity_index", "anterior_leaflet_area", "posterior_leaflet_area"})
-    EXPECT_GT(value(M, k), 0) << k;
+  // Circumference, areas, sphericity, leaflet areas and the mid-surfaces' distance to the
+  // phantom's own surfaces: test_segment_phantom_geometry.cpp.
   EXPECT_GE(value(M, "annulus_area_3d"), value(M, "annulus_area_2d"));
 
   json L = read_json(d / "out" / "landmarks.json");
@@ -64,21 +63,12 @@ TEST(SegmentStage, MitralPhantomMeasuredEqualsRequested) {
   EXPECT_GT(L["annulus"].size(), 24u);
   EXPECT_GT(L["free_edges"]["anterior"].size(), 10u);
 
-  // Mid-surfaces: open, inside their labels, all six scallops present.
-  auto ph = vsph::phantom::make_mitral(vsph::phantom::mitral_schema()->load(params, "p"));
-  for (auto [file, label] :
-       {std::pair{"anterior_leaflet.vtp", 2}, std::pair{"posterior_leaflet.vtp", 3}}) {
-    vsph::seg::TriMesh m = vsph::seg::read_surface(d / "out" / "structures" / file);
-    EXPECT_GT(vsph::seg::edge_stats(m).boundary, 0u) << file;
-    size_t in = 0;
-    for (const auto& p : m.points) {
-      Vector3d c = (p - ph.volume.origin_mm) / ph.volume.spacing_mm;
-      int i = std::lround(c.x()), j = std::lround(c.y()), k = std::lround(c.z());
-      in += ph.volume.labels[ph.volume.index(i, j, k)] == label ||
-            ph.volume.labels[ph.volume.index(i, j, k)] == 1;
-    }
-    EXPECT_GT(double(in) / m.points.size(), 0.9) << file;
-  }
+  // Mid-surfaces: open, all six scallops present.
+  for (const char* file : {"anterior_leaflet.vtp", "posterior_leaflet.vtp"})
+    EXPECT_GT(
+        vsph::seg::edge_stats(vsph::seg::read_surface(d / "out" / "structures" / file)).boundary,
+        0u)
+        << file;
   EXPECT_TRUE(fs::exists(d / "out" / "structures" / "annulus.vtp"));
   for (const char* s : {"A1", "A2", "A3", "P1", "P2", "P3"})
     EXPECT_GT(value(M, std::string("scallop_") + s + "_area"), 20.0) << s;
