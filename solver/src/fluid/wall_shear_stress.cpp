@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/solver/boundary/ghost_extrapolation.hpp"
 #include "valvesph/solver/fluid/viscosity_laminar_lo_shao2002.hpp"
 #include "valvesph/solver/parallel.hpp"
 
@@ -15,12 +16,50 @@ double dot(const double* a, double dx, double dy, double dz) {
   return a[0] * dx + a[1] * dy + a[2] * dz;
 }
 
-/// Pass 1: for each particle of `walls`, its unit normal towards the fluid and whether it is
-/// a surface particle (the layer facing the fluid) with enough fluid neighbours.
-void wall_surface(const System& s, BodyMask walls, BodyMask fluid, const WallShearParams& p,
-                  std::vector<double>& nrm, std::vector<char>& surface) {
+/// The lumen surface's area behind wall particle i over the area at its centre, the surface
+/// lying t back along the outward normal n: an offset surface's area element scales as
+/// det(I - t grad n) = (1 - t k1)(1 - t k2) (parallel surfaces, do Carmo 1976, Differential
+/// Geometry of Curves and Surfaces, sec. 3-5), grad n from a first-order consistent fit of n
+/// over the wall particles. 1 where the fit fails or the result is implausible.
+double surface_area_ratio(const System& s, BodyMask walls, const double* normal, size_t i,
+                          double t) {
   const ParticleStore& st = s.store;
   const double* x = st.real("position");
+  double value[3], g[9];  // g[3 c + a] = d n_c / d x_a
+  const boundary::FitResult fit =
+      boundary::fit_linear(s.grid, s.kernel, x, st.real("mass"), st.real("density"), walls,
+                           x + 3 * i, normal, 3, value, g);
+  if (fit.order < 1) return 1.0;
+  // A = I - t P G P, P = I - n n^T: the normal direction keeps eigenvalue 1.
+  const double* n = normal + 3 * i;
+  double P[9], PG[9], A[9];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) P[3 * a + b] = (a == b) - n[a] * n[b];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      PG[3 * a + b] = 0;
+      for (int c = 0; c < 3; ++c) PG[3 * a + b] += P[3 * a + c] * g[3 * c + b];
+    }
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      double pgp = 0;
+      for (int c = 0; c < 3; ++c) pgp += PG[3 * a + c] * P[3 * c + b];
+      A[3 * a + b] = (a == b) - t * pgp;
+    }
+  const double det = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) +
+                     A[2] * (A[3] * A[7] - A[4] * A[6]);
+  return det > 0.25 && det < 4.0 ? det : 1.0;
+}
+
+/// Pass 1: for each particle of `walls`, its unit normal towards the fluid, whether it is a
+/// surface particle (the layer facing the fluid) with enough fluid neighbours, and (with
+/// normal and volume fields) the area ratio of the lumen surface behind it.
+void wall_surface(const System& s, BodyMask walls, BodyMask fluid, const WallShearParams& p,
+                  std::vector<double>& nrm, std::vector<char>& surface,
+                  std::vector<double>& ratio) {
+  const ParticleStore& st = s.store;
+  const double* x = st.real("position");
+  const bool curved = st.has("normal") && st.has("volume");
   const double* normal = st.has("normal") ? st.real("normal") : nullptr;
   const int32_t* layer = st.has("layer") ? st.ints("layer") : nullptr;
   const double dp = s.spacing;
@@ -56,6 +95,8 @@ void wall_surface(const System& s, BodyMask walls, BodyMask fluid, const WallShe
                                   });
       const double lay = layer ? layer[i] : std::max(0.0, std::round(dmin / dp - 1.0));
       surface[i] = lay < 0.5;
+      if (surface[i] && curved)
+        ratio[i] = surface_area_ratio(s, walls, normal, i, (lay + 0.5) * dp);
     });
   }
 }
@@ -79,7 +120,8 @@ void wall_shear_stress(const System& s, BodyMask walls, BodyMask fluid, const Wa
   const size_t n = st.size();
   std::vector<double> nrm(3 * n, 0.0);
   std::vector<char> surface(n, 0);
-  wall_surface(s, walls, fluid, p, nrm, surface);
+  std::vector<double> ratio(n, 1.0);
+  wall_surface(s, walls, fluid, p, nrm, surface, ratio);
 
   // Pass 2, per fluid particle j: the laminar friction force the wall particles exert on it,
   // exactly the wall terms of the fluid model's Lo & Shao (2002) viscosity with its no-slip
@@ -133,7 +175,9 @@ void wall_shear_stress(const System& s, BodyMask walls, BodyMask fluid, const Wa
               tw += w;
             }
           });
-      const double area = volume ? volume[i] / dp : dp * dp;
+      // volume / dp is the shell's area at the particle's centre; the stress is per area of the
+      // lumen surface behind it.
+      const double area = volume ? volume[i] / dp * ratio[i] : dp * dp;
       double tr[3];
       for (int q = 0; q < 3; ++q) tr[q] = F[q] / area + (tw > 0.0 ? T[q] / tw : 0.0);
       const double trn = dot(ni, tr[0], tr[1], tr[2]);

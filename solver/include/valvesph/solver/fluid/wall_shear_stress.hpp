@@ -24,7 +24,9 @@ struct WallShearParams {
 /// evaluation (mass, density, viscous_velocity, laplacian_norm); uses "normal", "layer" and
 /// "volume" when present and "sps_tau" when present. Only the wall layer facing the fluid
 /// (layer 0, or without a layer field the particles within 1.5 dp of the fluid) gets a value;
-/// the others get 0. A facing particle's area is volume / dp, or dp^2 without a volume field.
+/// the others get 0. A facing particle's area is that of the lumen surface behind it: volume /
+/// dp (the shell's area at its centre) times the offset-surface ratio det(I - t grad n),
+/// t = (layer + 1/2) dp, with normal and volume fields; dp^2 without a volume field.
 void wall_shear_stress(const System& s, BodyMask walls, BodyMask fluid, const WallShearParams& p,
                        double* wss);
 
