@@ -11,3 +11,5 @@ valvesph_add_test(NAME solver_validation_channel_mass_balance LABEL validation
   SOURCES test_channel_mass_balance.cpp LIBS valvesph_solver TIMEOUT 200)
 valvesph_add_test(NAME solver_validation_mdbc LABEL validation
   SOURCES test_mdbc.cpp LIBS valvesph_solver TIMEOUT 200)
+valvesph_add_test(NAME solver_validation_wss_pipe LABEL validation
+  SOURCES test_wss_pipe.cpp LIBS valvesph_solver TIMEOUT 200)

@@ -80,4 +80,63 @@ inline void start_hydrostatic(System& s, const fluid::TaitEos& eos, double g, do
     rho[i] = eos.density(eos.rho0 * g * (surface_z - x[3 * i + 2]));
 }
 
+/// A straight pipe (r_in = 0) or annulus r_in < r < r_out along z, periodic over 9 dp: fluid
+/// (body 0) on the cell-centred lattice of the cross-section, as the particles stage fills a
+/// lumen; walls (body 1) of three layers of rings laid as the stage lays them (docs/contracts.md:
+/// layer k at (k + 1/2) dp outside the lumen surface, normal out of the lumen, volume the
+/// layer's shell per particle, mass rho0 volume). No gravity; h = 1.4 dp.
+inline void add_annular_pipe(System& s, double r_in, double r_out, double dp, double rho0) {
+  init_store(s);
+  const double depth = 9 * dp, two_pi = 2 * 3.14159265358979323846;
+  const double half = r_out + 3 * dp;
+  add_lattice(s, 0, {-half, -half, 0}, {half, half, depth}, dp, [&](const double* p) {
+    const double r = std::hypot(p[0], p[1]);
+    return r < r_out && r > r_in;
+  });
+  std::vector<double> wl, nl, vol;
+  std::vector<int32_t> layer;
+  // Outer wall: rings outside r_out, normal +r; inner wall: inside r_in, normal -r (to the axis).
+  for (int side : {1, -1}) {
+    if (side < 0 && r_in <= 0.0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const double rk = (side > 0 ? r_out : r_in) + side * (k + 0.5) * dp;
+      if (rk <= 0.0) continue;
+      const long n = std::max(1L, std::lround(two_pi * rk / dp));
+      for (long kz = 0; kz < 9; ++kz)
+        for (long j = 0; j < n; ++j) {
+          const double a = two_pi * (j + 0.5 * (kz % 2)) / n;
+          wl.insert(wl.end(), {rk * std::cos(a), rk * std::sin(a), (kz + 0.5) * dp});
+          nl.insert(nl.end(), {side * std::cos(a), side * std::sin(a), 0.0});
+          vol.push_back(two_pi * rk * dp * dp / n);
+          layer.push_back(k);
+        }
+    }
+  }
+  ParticleStore& st = s.store;
+  st.add_real("normal", 3, "1", {"wall"});
+  st.add_int("layer", 1, "1", {"wall"});
+  st.add_real("volume", 1, "m^3", {"wall"});
+  st.add_real("mass", 1, "kg");
+  const size_t w0 = st.append(1, vol.size());
+  std::copy(wl.begin(), wl.end(), st.real("position") + 3 * w0);
+  std::copy(nl.begin(), nl.end(), st.real("normal") + 3 * w0);
+  std::copy(layer.begin(), layer.end(), st.ints("layer") + w0);
+  std::copy(vol.begin(), vol.end(), st.real("volume") + w0);
+  for (size_t i = 0; i < vol.size(); ++i) st.real("mass")[w0 + i] = rho0 * vol[i];
+  Domain d;
+  d.lo = {-half, -half, 0};
+  d.hi = {half, half, depth};
+  d.periodic = {false, false, true};
+  s.spacing = dp;
+  s.configure(d, 1.4 * dp);
+}
+
+/// Sets component `axis` of the fluid's (body "fluid") velocity to u(position).
+inline void set_fluid_velocity(System& s, int axis, const std::function<double(const double*)>& u) {
+  double* v = s.store.real("velocity");
+  const double* x = s.store.real("position");
+  const BodyRange& f = s.store.body("fluid");
+  for (size_t i = f.begin; i < f.end; ++i) v[3 * i + axis] = u(x + 3 * i);
+}
+
 }  // namespace vsph::solver::testcase

@@ -2,15 +2,21 @@
 // and z (a thin 3-D slab), started from rest. Reference: the start-up series of Morris, Fox &
 // Zhu 1997 (J. Comput. Phys. 136) eq. 21. Tolerances from issue 5: steady profile L2 2 %, wall
 // shear stress tau_w = rho F L / 2 within 2 %; the start-up profiles within 3 % (L2), a tolerance
-// of ours for the transient at this coarse resolution (20 particles across). A second test
-// checks that the wall shear hands the walls exactly the friction the fluid model applies.
+// of ours for the transient at this coarse resolution (20 particles across). What the steady
+// WSS check proves: near steady state the friction the walls take equals the driving force, so
+// the mean WSS is rho F L / 2 whatever the operator's accuracy (a momentum balance: it fails if
+// the operator loses or invents friction, or divides by the wrong area, not if the local stress
+// is wrong; the local checks on curved walls are in test_wss_pipe.cpp). The second test applies
+// the operator to the exact profile: the friction it hands the walls is the fluid's wall
+// friction to round-off (momentum conservation), and that friction against the analytic
+// rho F L / 2 is the accuracy of the discrete wall friction itself (tracked bound, see there).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 
 #include "sph_case.hpp"
-#include "valvesph/solver/fluid/wall_shear_stress.hpp"
+#include "wss_case.hpp"
 
 using namespace vsph::solver;
 
@@ -34,11 +40,7 @@ struct WssSummary {
 };
 
 WssSummary wall_shear_summary(const System& s, double mu, double rho0, double tau_ref) {
-  std::vector<double> wss(3 * s.store.size());
-  fluid::WallShearParams wp;
-  wp.viscosity = mu;
-  wp.density = rho0;
-  wall_shear_stress(s, body_bit(1), body_bit(0), wp, wss.data());
+  const std::vector<double> wss = testcase::wall_shear(s, mu, rho0);
   WssSummary r;
   const BodyRange& wr = s.store.body("wall");
   for (size_t i = wr.begin; i < wr.end; ++i) {
@@ -132,12 +134,10 @@ TEST(Poiseuille, WallShearTakesTheFluidsWallFriction) {
   s.add(std::make_unique<fluid::FluidModel>(p));
   Symplectic integ;
   integ.setup(s);
-  double* v = s.store.real("velocity");
-  const double* x = s.store.real("position");
-  const BodyRange& f = s.store.body("fluid");
-  for (size_t i = f.begin; i < f.end; ++i)
-    v[3 * i] = F / (2 * nu) * x[3 * i + 1] * (L - x[3 * i + 1]);
+  testcase::set_fluid_velocity(s, 0,
+                               [&](const double* x) { return F / (2 * nu) * x[1] * (L - x[1]); });
   integ.evaluate(s);
+  const BodyRange& f = s.store.body("fluid");
   const double* acc = s.store.real("acceleration");
   const double* m = s.store.real("mass");
   double friction = 0;
@@ -151,4 +151,12 @@ TEST(Poiseuille, WallShearTakesTheFluidsWallFriction) {
       -friction / area);
   EXPECT_EQ(r.count, 2 * 81);
   EXPECT_LT(r.worst, 1e-9);  // momentum conservation: round-off only
+  // The discrete wall friction of the exact profile against the analytic wall shear. Physical
+  // target issue 5's 2 %, not met: tracked bound, measured -4.90 % on 2026-12-22. Cause, in
+  // the fluid model: the no-slip ghost velocities (Adami 2012, the fluid's Shepard average at
+  // the wall particle) of wall layers 1 and 2 are 30 % and 0 % of the mirrored profile's; at
+  // steady state the profile slips until the friction balances F.
+  const double accuracy = r.mean / (rho0 * F * L / 2) - 1;
+  std::printf("operator on the exact profile: %+.4f against rho F L / 2\n", accuracy);
+  EXPECT_LT(std::fabs(accuracy), 0.055);  // tracked bound (physical target 0.02)
 }
