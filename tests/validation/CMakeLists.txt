@@ -12,4 +12,4 @@ valvesph_add_test(NAME solver_validation_channel_mass_balance LABEL validation
 valvesph_add_test(NAME solver_validation_mdbc LABEL validation
   SOURCES test_mdbc.cpp LIBS valvesph_solver TIMEOUT 200)
 valvesph_add_test(NAME solver_validation_wss_pipe LABEL validation
-  SOURCES test_wss_pipe.cpp LIBS valvesph_solver TIMEOUT 200)
+  SOURCES test_wss_pipe.cpp LIBS valvesph_solver valvesph_particle_gen TIMEOUT 200)

@@ -82,9 +82,10 @@ inline void start_hydrostatic(System& s, const fluid::TaitEos& eos, double g, do
 
 /// A straight pipe (r_in = 0) or annulus r_in < r < r_out along z, periodic over 9 dp: fluid
 /// (body 0) on the cell-centred lattice of the cross-section, as the particles stage fills a
-/// lumen; walls (body 1) of three layers of rings laid as the stage lays them (docs/contracts.md:
-/// layer k at (k + 1/2) dp outside the lumen surface, normal out of the lumen, volume the
-/// layer's shell per particle, mass rho0 volume). No gravity; h = 1.4 dp.
+/// lumen before relaxing the fluid next to the wall; walls (body 1) of three layers of rings
+/// laid as the stage lays them (docs/contracts.md: layer k at (k + 1/2) dp outside the lumen
+/// surface, normal out of the lumen, volume the layer's shell per particle, mass rho0 volume).
+/// No gravity; h = 1.4 dp.
 inline void add_annular_pipe(System& s, double r_in, double r_out, double dp, double rho0) {
   init_store(s);
   const double depth = 9 * dp, two_pi = 2 * 3.14159265358979323846;

@@ -15,22 +15,26 @@
 // particle; where today's error is outside it the test asserts a tracked bound (today's
 // measured error plus a margin, with the date) so a regression fails and an improvement shows.
 // 8 particles per radius (8 across the annulus gap), the coarsest that resolves the profile.
-// Limits: the fluid is the raw lattice (the particles stage also relaxes the fluid next to the
-// wall, relax_near_wall, not done here); the local errors do not shrink from 8 to 32 per radius
-// (DISABLED_ResolutionStudy), so they are the fluid model's wall friction next to a staircase
-// lattice, not a resolution effect. About 100 s of CPU in all, the dynamic cases 20-30 s each.
+// The fluid next to the wall is relaxed with the particles stage's own relax_near_wall, as in
+// production: on the raw lattice the local errors were 2-3 times larger and did not shrink from
+// 8 to 32 per radius. VALVESPH_WSS_STUDY=1 prints the resolution study of the report. About
+// 90 s of CPU in all, the dynamic cases 15-25 s each.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "sph_case.hpp"
+#include "valvesph/particle_gen/geometry.hpp"
+#include "valvesph/particle_gen/lumen.hpp"
 #include "wss_case.hpp"
 
 using namespace vsph::solver;
+namespace pgen = vsph::pgen;
 
 namespace {
 
@@ -76,6 +80,67 @@ struct Annulus {
     return kMu * F / (4 * kNu) * std::fabs(-2 * r + (b * b - a * a) / (r * std::log(b / a)));
   }
 };
+
+// A closed tube r = R, z0 < z < z1 (n facets around, m along), added to t; normals out of the
+// tube (outward) or into it.
+void add_tube(pgen::TriMesh& t, double R, double z0, double z1, int n, int m, bool outward) {
+  const int base = static_cast<int>(t.points.size());
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i < n; ++i)
+      t.points.emplace_back(R * std::cos(2 * M_PI * i / n), R * std::sin(2 * M_PI * i / n),
+                            z0 + (z1 - z0) * j / m);
+  const int c0 = static_cast<int>(t.points.size());
+  t.points.emplace_back(0, 0, z0);
+  t.points.emplace_back(0, 0, z1);
+  auto id = [&](int i, int j) { return base + j * n + (i % n); };
+  auto tri = [&](int a, int b, int c) {
+    t.tris.push_back(outward ? std::array<int, 3>{a, b, c} : std::array<int, 3>{a, c, b});
+  };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      tri(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+      tri(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+    }
+  for (int i = 0; i < n; ++i) {
+    tri(c0, id(i + 1, 0), id(i, 0));
+    tri(c0 + 1, id(i, m), id(i + 1, m));
+  }
+}
+
+// The particles stage's near-wall relaxation of the fluid (pgen::relax_near_wall, its 40 steps)
+// on an add_annular_pipe system: the lumen is the tube (minus the inner tube), the caps 3
+// periods away; periodic in z, the fluid's images a period up and down are fixed neighbours,
+// refreshed after each step.
+void relax_pipe_fluid(System& s, double r_in, double r_out, double dp) {
+  const double L = 9 * dp;
+  pgen::TriMesh mesh;
+  add_tube(mesh, r_out, -3 * L, 4 * L, 512, 7, true);
+  if (r_in > 0) add_tube(mesh, r_in, -3 * L, 4 * L, 512, 7, false);
+  const pgen::SurfaceIndex lumen(mesh);
+  ParticleStore& st = s.store;
+  double* x = st.real("position");
+  const BodyRange& f = st.body("fluid");
+  const BodyRange& w = st.body("wall");
+  std::vector<pgen::Vec3> fluid, wall;
+  std::vector<double> wv;
+  for (size_t i = f.begin; i < f.end; ++i) fluid.emplace_back(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+  for (double shift : {0.0, -L, L})
+    for (size_t i = w.begin; i < w.end; ++i) {
+      wall.emplace_back(x[3 * i], x[3 * i + 1], x[3 * i + 2] + shift);
+      wv.push_back(st.real("volume")[i]);
+    }
+  pgen::RelaxOptions o;
+  o.dp = dp, o.h = 1.4 * dp, o.iterations = 1;
+  for (int it = 0; it < 40; ++it) {
+    std::vector<pgen::Vec3> images;
+    for (const pgen::Vec3& p : fluid)
+      for (double shift : {-L, L}) images.emplace_back(p.x(), p.y(), p.z() + shift);
+    pgen::relax_near_wall(fluid, wall, wv, images, lumen, o);
+    for (pgen::Vec3& p : fluid) p.z() -= L * std::floor(p.z() / L);
+  }
+  for (size_t i = f.begin; i < f.end; ++i)
+    for (int a = 0; a < 3; ++a) x[3 * i + a] = fluid[i - f.begin][a];
+}
 
 std::vector<double> wall_shear(const System& s) { return testcase::wall_shear(s, kMu, kRho0); }
 
@@ -140,6 +205,7 @@ fluid::FluidParams water(const std::string& walls, double umax) {
 void run_from_rest(System& s, double r_in, double r_out, double dp, const std::string& walls,
                    double F, double umax, double t_end) {
   testcase::add_annular_pipe(s, r_in, r_out, dp, kRho0);
+  relax_pipe_fluid(s, r_in, r_out, dp);
   s.gravity = {0, 0, F};
   s.add(std::make_unique<fluid::FluidModel>(water(walls, umax)));
   StepControl c;
@@ -190,14 +256,13 @@ class WallTreatment : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(WallTreatment, HagenPoiseuilleLocalWallShear) {
   const PipeResult r = pipe_from_rest(8, GetParam());
-  // Profile: issue 5's 2 % not met, tracked bound (measured 2.37 %, DBC and mDBC, 2026-12-22):
-  // the fluid slips at the wall (see OperatorOnTheExactProfile).
-  EXPECT_LT(r.profile, 0.027);
-  // Mean: issue 5's 2 % (measured +0.28 %; -5.4 % before the operator divided by the lumen
-  // surface's area). rms and worst per particle: issue 5's 2 % not met, tracked bounds
-  // (measured 5.7 % and 11.1 %, 2026-12-22): the wall friction is weaker where the lattice
-  // meets the wall obliquely, so the WSS varies with the angle.
-  expect_within(r.wall, {0.02, 0.065, 0.125});
+  // Measured 2026-12-22 (DBC and mDBC alike): profile L2 1.57 % (issue 5: 2 %); WSS mean
+  // +2.74 %, rms 2.89 %, worst 4.60 %, against issue 5's 2 %: tracked bounds. The mean is
+  // mostly the lattice: 208 fluid particles per slice where the lumen holds 201 dp^2, so the
+  // driving force is 3.5 % above rho F pi R^2 (it was -5.4 % before the operator divided by
+  // the lumen surface's area, and rms 5.7 %, worst 11.1 % without the near-wall relaxation).
+  EXPECT_LT(r.profile, 0.02);
+  expect_within(r.wall, {0.032, 0.034, 0.052});
 }
 
 TEST_P(WallTreatment, AnnulusInnerAndOuterWallShear) {
@@ -215,15 +280,15 @@ TEST_P(WallTreatment, AnnulusInnerAndOuterWallShear) {
   const LocalWss out = local_wss(s, wss, true, 0.5 * (a + b), ref.tau(b));
   print("  inner wall", in, ref.tau(a));
   print("  outer wall", out, ref.tau(b));
-  // Profile: issue 5's 2 % not met, tracked bound (measured 10.0 %, 2026-12-22): the fluid
-  // slips at both walls, a near-uniform +4e-5 m/s (8 % of the peak velocity).
-  EXPECT_LT(e, 0.11);
-  // Means: issue 5's 2 % (measured -1.84 % inner, -0.15 % outer; +13.4 % and -4.0 % before
-  // the operator divided by the lumen surface's area: a mean that ignored the curvature fails).
-  // rms and worst: tracked bounds, issue 5's 2 % not met (measured inner 4.8 % and 7.6 %,
-  // outer 11.4 % and 22.9 %, 2026-12-22).
-  expect_within(in, {0.02, 0.055, 0.09});
-  expect_within(out, {0.02, 0.125, 0.25});
+  // Measured 2026-12-22 (DBC and mDBC alike), against issue 5's 2 %: profile L2 4.32 %
+  // (tracked bound; the fluid slips at both walls); inner wall mean -3.23 %, rms 3.25 %, worst
+  // 3.80 % (tracked bounds); outer wall mean -1.42 %, rms 1.58 % (within 2 %), worst 2.69 %
+  // (tracked bound). The lattice holds 1.5 % less fluid than the lumen (396 per slice for
+  // 402 dp^2). Before the operator divided by the lumen surface's area the means were
+  // +13.4 % and -4.0 %: a WSS that ignores the walls' curvature fails here.
+  EXPECT_LT(e, 0.048);
+  expect_within(in, {0.036, 0.036, 0.043});
+  expect_within(out, {0.02, 0.02, 0.031});
 }
 
 INSTANTIATE_TEST_SUITE_P(Walls, WallTreatment, ::testing::Values("dbc", "mdbc"));
@@ -235,6 +300,7 @@ namespace {
 std::vector<double> exact_profile_wss(System& s, double umax, bool sps, int n = 8) {
   const double R = 1e-3, dp = R / n;
   testcase::add_annular_pipe(s, 0.0, R, dp, kRho0);
+  relax_pipe_fluid(s, 0.0, R, dp);
   fluid::FluidParams p = water("dbc", umax);
   p.terms.density_diffusion = "none";
   p.terms.sps = sps;
@@ -247,24 +313,37 @@ std::vector<double> exact_profile_wss(System& s, double umax, bool sps, int n = 
   return wall_shear(s);
 }
 
+// The resolution study of the report (about 10 min of CPU, not in ctest's run): with
+// VALVESPH_WSS_STUDY=1 OperatorOnTheExactProfile also prints these cases.
+void resolution_study() {
+  const double R = 1e-3, umax = 1e-3, tau_ref = 2 * kMu * umax / R;
+  for (int n : {8, 12, 16, 24, 32}) {
+    System s;
+    const LocalWss w = local_wss(s, exact_profile_wss(s, umax, false, n), true, 0.0, tau_ref);
+    std::printf("exact profile, %d per radius: ", n);
+    print("", w, tau_ref);
+  }
+  for (int n : {8, 12, 16}) pipe_from_rest(n, "dbc");
+}
+
 }  // namespace
 
 TEST(PipeWss, OperatorOnTheExactProfile) {
+  if (std::getenv("VALVESPH_WSS_STUDY")) resolution_study();
   const double R = 1e-3, umax = 1e-3, tau_ref = 2 * kMu * umax / R;
   System s;
   const LocalWss w = local_wss(s, exact_profile_wss(s, umax, false), true, 0.0, tau_ref);
   print("operator on the exact pipe profile, 8 per radius", w, tau_ref);
   // The operator hands the walls the fluid model's wall friction (momentum conservation, see
   // test_poiseuille.cpp), so this measures the discrete friction of the exact profile. Issue
-  // 5's 2 % not met: a tracked band around today's mean (-20.6 %, 2026-12-22; -4.9 % in the
+  // 5's 2 % not met: a tracked band around today's mean (-8.28 %, 2026-12-22; -4.9 % in the
   // flat channel), so a change either way fails and is seen, and a tracked bound on the worst
-  // (30.9 %). Not a resolution effect: -16.2, -17.0, -15.6, -17.9 % at 12, 16, 24, 32 per
-  // radius (DISABLED_ResolutionStudy); -13 % where the lattice meets the wall square, -23 to
-  // -30 % where it meets it at 45 degrees.
+  // (11.6 %). On the raw lattice (no near-wall relaxation) it was -20.6 %, worst 30.9 %, and
+  // did not converge (-16 to -18 % at 12 to 32 per radius).
   EXPECT_EQ(w.zero, 0);
-  EXPECT_GT(w.mean, -0.23);
-  EXPECT_LT(w.mean, -0.18);
-  EXPECT_LT(w.worst, 0.34);
+  EXPECT_GT(w.mean, -0.10);
+  EXPECT_LT(w.mean, -0.065);
+  EXPECT_LT(w.worst, 0.13);
 }
 
 TEST(PipeWss, SpsPartOnTheExactProfile) {
@@ -302,20 +381,9 @@ TEST(PipeWss, SpsPartOnTheExactProfile) {
   // The SPS part is the Shepard average of the fluid's tau n, 1-2 dp from the wall, where the
   // velocity gradient is also low (the wall's ghost velocities). Target 5 % (ours: the
   // Smagorinsky stress is itself an O(dp^2) model term) not met: a tracked band around
-  // today's mean (-43.9 %, 2026-12-22) and a bound on the worst (49.0 %).
-  EXPECT_GT(only.mean, -0.47);
-  EXPECT_LT(only.mean, -0.41);
-  EXPECT_LT(only.worst, 0.52);
-}
-
-// Not in ctest (about 10 min of CPU): the local error against resolution, for the report.
-TEST(PipeWss, DISABLED_ResolutionStudy) {
-  const double R = 1e-3, umax = 1e-3, tau_ref = 2 * kMu * umax / R;
-  for (int n : {8, 12, 16, 24, 32}) {
-    System s;
-    const LocalWss w = local_wss(s, exact_profile_wss(s, umax, false, n), true, 0.0, tau_ref);
-    std::printf("exact profile, %d per radius: ", n);
-    print("", w, tau_ref);
-  }
-  for (int n : {8, 12, 16}) pipe_from_rest(n, "dbc");
+  // today's mean (-26.8 %, 2026-12-22; -43.9 % on the raw lattice) and a bound on the worst
+  // (28.9 %).
+  EXPECT_GT(only.mean, -0.29);
+  EXPECT_LT(only.mean, -0.245);
+  EXPECT_LT(only.worst, 0.31);
 }
