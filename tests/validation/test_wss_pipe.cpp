@@ -221,7 +221,7 @@ struct PipeResult {
 };
 
 // Hagen-Poiseuille from rest, `n` particles per radius, to t = 0.8 R^2 / nu (the start-up
-// series is compared at that time: tau_w is then 0.6 % below steady).
+// series is compared at that time: tau_w is then 0.7 % below steady).
 PipeResult pipe_from_rest(int n, const std::string& walls) {
   const double R = 1e-3, dp = R / n, umax = 1e-3, F = 4 * kNu * umax / (R * R);
   const PipeStartUp ref{R, F};
