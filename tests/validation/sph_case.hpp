@@ -81,3 +81,54 @@ inline void start_hydrostatic(System& s, const fluid::TaitEos& eos, double g, do
 }
 
 }  // namespace vsph::solver::testcase
+
+namespace vsph::solver::testcase {
+
+/// A tank open at the top, vertical axis y (the caller sets gravity): the lumen 0 < x < W, y > 0,
+/// water 0 < y < H on the lattice, three wall layers below and beside up to wall_top carrying
+/// normal and layer as the particles stage writes them (docs/contracts.md: layer k lies
+/// (k + 1/2) dp outside the lumen surface, normal out of the lumen; corners: the Chebyshev layer
+/// and the normalised sum of the face normals). 2-D in x-y (mass rho0 dp^2 per unit depth) or,
+/// with slab, a 3-D slab periodic in z across 9 dp (three cells of 2h; mass rho0 dp^3).
+inline void add_tank_xy(System& s, double W, double H, double wall_top, double dp, double rho0,
+                        bool slab) {
+  init_store(s);
+  std::vector<double> fl, wl, nl;
+  std::vector<int32_t> layer;
+  const long nx = std::lround(W / dp), ny = std::lround(wall_top / dp), nh = std::lround(H / dp);
+  const long nz = slab ? 9 : 1;
+  for (long k = 0; k < nz; ++k)
+    for (long j = -3; j < ny; ++j)
+      for (long i = -3; i < nx + 3; ++i) {
+        const double p[3] = {(i + 0.5) * dp, (j + 0.5) * dp, slab ? (k + 0.5) * dp : 0.0};
+        const long ox = i < 0 ? -i : i >= nx ? i - nx + 1 : 0, oy = j < 0 ? -j : 0;
+        if (ox == 0 && oy == 0) {
+          if (j < nh) fl.insert(fl.end(), p, p + 3);
+          continue;
+        }
+        const double n[3] = {ox ? (i < 0 ? -1.0 : 1.0) : 0.0, oy ? -1.0 : 0.0, 0.0};
+        const double len = std::hypot(n[0], n[1]);
+        wl.insert(wl.end(), p, p + 3);
+        nl.insert(nl.end(), {n[0] / len, n[1] / len, 0.0});
+        layer.push_back(static_cast<int32_t>(std::max(ox, oy) - 1));
+      }
+  ParticleStore& st = s.store;
+  const size_t f0 = st.append(0, fl.size() / 3);
+  std::copy(fl.begin(), fl.end(), st.real("position") + 3 * f0);
+  st.add_real("normal", 3, "1", {"wall"});
+  st.add_int("layer", 1, "1", {"wall"});
+  const size_t w0 = st.append(1, wl.size() / 3);
+  std::copy(wl.begin(), wl.end(), st.real("position") + 3 * w0);
+  std::copy(nl.begin(), nl.end(), st.real("normal") + 3 * w0);
+  std::copy(layer.begin(), layer.end(), st.ints("layer") + w0);
+  st.add_real("mass", 1, "kg");
+  std::fill_n(st.real("mass"), st.size(), rho0 * dp * dp * (slab ? dp : 1.0));
+  Domain d;
+  d.lo = {-3 * dp, -3 * dp, slab ? 0.0 : -dp};
+  d.hi = {W + 3 * dp, wall_top + 2 * dp, slab ? 9 * dp : dp};
+  d.periodic = {false, false, slab};
+  s.spacing = dp;
+  s.configure(d, 1.4 * dp, slab ? 3 : 2);
+}
+
+}  // namespace vsph::solver::testcase

@@ -1,14 +1,11 @@
 // mDBC walls (fluid/wall_mdbc.hpp, English et al. 2022) against DBC in the same 2-D cases
 // (x-y plane; walls with normals and layers as the particles stage writes them):
-// - a water column settling in a tank from rest at rho0: bottom pressure within 2 % of
-//   rho0 g (H - dp/2) (the tolerance, as the DBC validation test_hydrostatic.cpp) and
-//   nearer to it than DBC's (the paper: mDBC still-water pressures converge to hydrostatic), the
-//   bottom fluid layer nearer the lattice spacing from the wall than DBC's, no particle through
-//   a wall (wall-leak check), with both time integrators;
 // - a fluid block thrown onto the tank bottom at 0.1 and 0.2 c0 (no gravity): at 0.2 c0 DBC
 //   blows up (over-compression in the corners) where mDBC runs through without a leak;
 // - checkpoint/resume with mDBC walls bit-identical, both integrators.
-// 15 particles over the depth: the file runs in about 7 s of CPU.
+// The hydrostatic tank with mDBC (bottom pressure against rho0 g (H - dp/2), from rest and from
+// the hydrostatic density, 2-D and 3-D, the bottom layer's gap) is in test_hydrostatic.cpp.
+// The file runs in about 1 s of CPU.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -30,53 +27,8 @@ namespace {
 
 constexpr double kRho0 = 1000.0;
 
-// A 2-D tank (x-y plane, gravity along -y): the lumen 0 < x < W, y > 0, fluid 0 < y < H, three
-// wall layers below and beside up to wall_top. Walls carry normal and layer as the particles
-// stage writes them (docs/contracts.md: layer k lies (k + 1/2) dp outside the lumen surface,
-// normal out of the lumen; corner particles: the Chebyshev layer and the normalised sum of the
-// face normals, as on a lattice).
-void tank_2d(System& s, double W, double H, double wall_top, double dp) {
-  testcase::init_store(s);
-  std::vector<double> fl, wl, nl;
-  std::vector<int32_t> layer;
-  const long nx = std::lround(W / dp), ny = std::lround(wall_top / dp), nh = std::lround(H / dp);
-  for (long j = -3; j < ny; ++j)
-    for (long i = -3; i < nx + 3; ++i) {
-      const double p[3] = {(i + 0.5) * dp, (j + 0.5) * dp, 0.0};
-      const long ox = i < 0 ? -i : i >= nx ? i - nx + 1 : 0, oy = j < 0 ? -j : 0;
-      if (ox == 0 && oy == 0) {
-        if (j < nh) fl.insert(fl.end(), p, p + 3);
-        continue;
-      }
-      double n[3] = {ox ? (i < 0 ? -1.0 : 1.0) : 0.0, oy ? -1.0 : 0.0, 0.0};
-      const double len = std::hypot(n[0], n[1]);
-      wl.insert(wl.end(), p, p + 3);
-      nl.insert(nl.end(), {n[0] / len, n[1] / len, 0.0});
-      layer.push_back(static_cast<int32_t>(std::max(ox, oy) - 1));
-    }
-  ParticleStore& st = s.store;
-  const size_t f0 = st.append(0, fl.size() / 3);
-  std::copy(fl.begin(), fl.end(), st.real("position") + 3 * f0);
-  st.add_real("normal", 3, "1", {"wall"});
-  st.add_int("layer", 1, "1", {"wall"});
-  const size_t w0 = st.append(1, wl.size() / 3);
-  std::copy(wl.begin(), wl.end(), st.real("position") + 3 * w0);
-  std::copy(nl.begin(), nl.end(), st.real("normal") + 3 * w0);
-  std::copy(layer.begin(), layer.end(), st.ints("layer") + w0);
-  // 2-D: a particle's mass is rho0 dp^2 (per unit depth; the fluid model's default is 3-D).
-  st.add_real("mass", 1, "kg");
-  std::fill_n(st.real("mass"), st.size(), kRho0 * dp * dp);
-  Domain d;
-  d.lo = {-3 * dp, -3 * dp, -dp};
-  d.hi = {W + 3 * dp, wall_top + 2 * dp, dp};
-  s.spacing = dp;
-  s.configure(d, 1.4 * dp, 2);
-}
-
 struct Outcome {
-  double bottom_p = 0, p_ref = 0;  // mean bottom-layer pressure, reference, Pa
-  double gap_dp = 0;               // lowest fluid layer to the top wall layer, dp (lattice: 1)
-  double max_past_dp = -1e9;       // furthest past the lumen surface over the run, dp
+  double max_past_dp = -1e9;  // furthest past the lumen surface over the run, dp
   size_t max_leaked = 0;
   long steps = 0;
 };
@@ -93,20 +45,6 @@ fluid::FluidParams water(double c0, const std::string& walls) {
   return p;
 }
 
-// Lowest fluid layer (centre columns) to the top wall layer (y = -dp/2), in dp.
-double bottom_gap(const System& s, double W, double dp) {
-  const double* x = s.store.real("position");
-  const BodyRange& f = s.store.body("fluid");
-  double ymin = 1e9, sum = 0;
-  int n = 0;
-  auto centre = [&](size_t i) { return x[3 * i] > 2 * dp && x[3 * i] < W - 2 * dp; };
-  for (size_t i = f.begin; i < f.end; ++i)
-    if (centre(i)) ymin = std::min(ymin, x[3 * i + 1]);
-  for (size_t i = f.begin; i < f.end; ++i)
-    if (centre(i) && x[3 * i + 1] < ymin + 0.5 * dp) sum += x[3 * i + 1], ++n;
-  return (sum / n + 0.5 * dp) / dp;
-}
-
 void track_leaks(const System& s, Outcome& o) {
   const fluid::WallLeakReport r = fluid::find_wall_leaks(s, body_bit(s.store.body_index("fluid")),
                                                          fluid::leak_check_walls(s.store), {});
@@ -114,13 +52,12 @@ void track_leaks(const System& s, Outcome& o) {
   o.max_leaked = std::max(o.max_leaked, r.leaked);
 }
 
-// Water column H deep in a tank W wide under gravity, for t_end, from the hydrostatic density
-// or from rest at rho0 (the column first falls onto the bottom).
+// Water column H deep in a tank W wide under gravity, at rest at rho0.
 constexpr double kH = 0.1, kW = 0.06, kG = 9.81;
 
 // The column's system (fluid model set up, nothing run).
 void hydrostatic_tank(System& s, TimeIntegrator& integ, const std::string& walls) {
-  tank_2d(s, kW, kH, 1.3 * kH, kH / 15);
+  testcase::add_tank_xy(s, kW, kH, 1.3 * kH, kH / 15, kRho0, false);
   s.gravity = {0, -kG, 0};
   s.add(std::make_unique<fluid::FluidModel>(water(10 * std::sqrt(2 * kG * kH), walls)));
   integ.setup(s);
@@ -133,44 +70,12 @@ StepControl scheme_control(Scheme scheme) {
   return c;
 }
 
-Outcome hydrostatic(const std::string& walls, Scheme scheme, double t_end, bool settled) {
-  const double H = kH, W = kW, dp = H / 15, g = kG;
-  System s;
-  Symplectic integ(scheme_control(scheme));
-  hydrostatic_tank(s, integ, walls);
-  const fluid::FluidParams p = water(10 * std::sqrt(2 * g * H), walls);
-  if (settled) {
-    double* rho = s.store.real("density");
-    const double* x = s.store.real("position");
-    const BodyRange& f = s.store.body("fluid");
-    for (size_t i = f.begin; i < f.end; ++i)
-      rho[i] = p.eos.density(p.eos.rho0 * g * (H - x[3 * i + 1]));
-  }
-  Outcome o;
-  while (s.time < t_end) {
-    integ.step(s);
-    if (s.step % 20 == 0) track_leaks(s, o);
-  }
-  const double* x = s.store.real("position");
-  const double* pr = s.store.real("pressure");
-  const BodyRange& f = s.store.body("fluid");
-  double psum = 0;
-  int np = 0;
-  for (size_t i = f.begin; i < f.end; ++i)
-    if (x[3 * i + 1] < dp && x[3 * i] > 2 * dp && x[3 * i] < W - 2 * dp) psum += pr[i], ++np;
-  o.bottom_p = psum / np;
-  o.p_ref = p.eos.rho0 * g * (H - 0.5 * dp);
-  o.gap_dp = bottom_gap(s, W, dp);
-  o.steps = s.step;
-  return o;
-}
-
 // A fluid block (W_b x H_b, lattice) at speed U towards the tank bottom, gap 2 dp, no gravity;
 // the tank is 2 W_b wide so the block spreads sideways; run until t_end.
 Outcome impact(const std::string& walls, Scheme scheme, double U, double c0, double t_end) {
   const double dp = 0.002, Wt = 0.08, Wb = 0.04, Hb = 0.03, y0 = 2 * dp;
   System s;
-  tank_2d(s, Wt, 0.0, y0 + Hb + 20 * dp, dp);
+  testcase::add_tank_xy(s, Wt, 0.0, y0 + Hb + 20 * dp, dp, kRho0, false);
   // The block: lattice cells of the lumen between y0 and y0 + Hb, centred in x.
   {
     ParticleStore& st = s.store;
@@ -206,39 +111,7 @@ Outcome impact(const std::string& walls, Scheme scheme, double U, double c0, dou
   return o;
 }
 
-void print(const char* name, const Outcome& o) {
-  std::printf(
-      "Hydrostatic %s: bottom pressure %.1f Pa vs %.1f Pa (error %+.4f); fluid-wall "
-      "gap %.3f dp (%.3f h); max %.3f dp past the wall surface, %zu leaked; %ld steps\n",
-      name, o.bottom_p, o.p_ref, o.bottom_p / o.p_ref - 1, o.gap_dp, o.gap_dp / 1.4, o.max_past_dp,
-      o.max_leaked, o.steps);
-}
-
 }  // namespace
-
-TEST(MdbcValidation, HydrostaticTankPressureGapAndNoLeak) {
-  // The column starts at rest at rho0 and settles under gravity (1 s: the start-up waves are
-  // damped). Measured (2-D, 15 particles over the depth): DBC +1.05 %, mDBC +0.15 % symplectic,
-  // +0.02 % Verlet; from the hydrostatic density instead, DBC +2.0 %, mDBC +2.3 % (not tested).
-  // Not general: in the 3-D slab of test_hydrostatic.cpp (2 s) mDBC gave +0.89 % from rest (DBC
-  // -0.51 %) and +2.15 % from the hydrostatic density (DBC +0.39 %), measured once, not tested.
-  const Outcome dbc = hydrostatic("dbc", Scheme::Symplectic, 1.0, false);
-  const Outcome mdbc = hydrostatic("mdbc", Scheme::Symplectic, 1.0, false);
-  const Outcome mdbc_v = hydrostatic("mdbc", Scheme::Verlet, 1.0, false);
-  print("dbc symplectic", dbc);
-  print("mdbc symplectic", mdbc);
-  print("mdbc verlet", mdbc_v);
-  const double dbc_error = std::fabs(dbc.bottom_p / dbc.p_ref - 1);
-  for (const Outcome* o : {&mdbc, &mdbc_v}) {
-    const double error = std::fabs(o->bottom_p / o->p_ref - 1);
-    EXPECT_LT(error, 0.02);       // the tolerance
-    EXPECT_LT(error, dbc_error);  // the paper: mDBC pressures converge to hydrostatic
-    // The bottom fluid layer sits nearer the lattice spacing from the wall than with DBC.
-    EXPECT_LT(std::fabs(o->gap_dp - 1), std::fabs(dbc.gap_dp - 1));
-    EXPECT_EQ(o->max_leaked, 0u);
-    EXPECT_LT(o->max_past_dp, 0.0);  // no fluid particle centre past the wall surface
-  }
-}
 
 // A block 20 x 15 particles thrown onto the bottom of a tank twice as wide (no gravity), 12 ms.
 // At U = 0.2 c0 the fluid spreading along the bottom slams into the tank's corners: with DBC it
