@@ -11,28 +11,33 @@
 //    alpha 4) of a physiological-like pulse: systole, a short mean backflow at its end, diastolic
 //    forward flow; the wall rows reverse for twice as long as the mean. Started from
 //    Womersley's field at t = 0 (no start-up transient).
-// Checks per cycle (two each): mass balance in - out - accumulated within 1 % of the cycle's net
-// inflow (issue 5), in = rho0 A int U dt (the imposed mean, A the lattice section), out = the
-// outlet buffer's measured flow (the results' flow_out), accumulated = the change of the lumen
-// mass; no particle through the wall; the inlet buffer keeps 2/3 of its particles (a column of
-// three loses at most the one the backflow stroke carries past the plane) and is full again
-// (97 %) at the end. Womersley inlet: over the last cycle, the axial velocity in the 5 dp of
-// fluid before the outlet buffer, per radial bin of R / 6, against Womersley's (1955) profile
-// for the flow through that section (profile_error; the pipe's acoustic compliance changes
-// the flow along it, so the reference is the local flow's, not the inlet's): RMS over the bins
-// within 10 % of the peak mean velocity at each of 8 phases, a tolerance of ours: at 6
-// particles across the radius the dynamic-boundary wall's slip puts the wall bin 20-40 % above
-// the analytic value at the peaks and the core 5-10 % below (measured here); issue 5's 2 %
-// profile tolerance is for the steady Poiseuille validation at 20 across. The plug's profile is
-// printed only: 8 dp (0.7 D) after a plug the forward flow is still developing.
-// Measured: balance -0.015 / -0.041 % (plug), 0.61 / 0.61 % (Womersley) per cycle. The latter
-// is a deficit of about one particle mass per cycle that halves with the step (0.30 / 0.33 % at
-// cfl 0.1), as a lag of the measurement would: the outlet flow is measured after the buffer
-// move, so a particle deleted at the plane loses its last partial step and a fluid particle
-// entering the zone drops from weight 1 to d / D, each O(v dt / 2D) of its mass.
-// Resolution and time: dp = 0.1 mm, T = 0.1 s, c0 = 0.17 m/s (Mach <= 0.08; the pipe's quarter-
-// wave frequency c0 / 4L = 30 Hz, three times the fundamental: at c0 = 0.14 the plug case
-// resonated, outlet flow 3x the inlet's, balance 2.4 %), ~640 steps per cycle, 3 500 particles.
+// Checks per cycle (plug: two, Womersley: one, started without a transient): mass balance in -
+// out - accumulated within 1 % of the cycle's net inflow (issue 5's tolerance), in = rho0 A int
+// U dt (the imposed mean, A the lattice section), out = the outlet buffer's measured flow (the
+// results' flow_out), accumulated = the change of the lumen mass; no particle through the wall;
+// the inlet buffer keeps 2/3 of its particles (a column of three loses at most the one the
+// backflow stroke carries past the plane) and is full again (97 %) at the end. Womersley inlet:
+// over its cycle, the axial velocity in the 5 dp of fluid before the outlet buffer, per radial
+// bin of R / 6, against Womersley's (1955) profile for the flow through that section
+// (profile_error; the pipe's acoustic compliance changes the flow along it, so the reference is
+// the local flow's, not the inlet's): RMS over the bins within 10 % of the peak mean velocity at
+// each of 8 phases, a tolerance of ours: at 6 particles across the radius the dynamic-boundary
+// wall's slip puts the wall bin 20-40 % above the analytic value at the peaks and the core 5-10 %
+// below (measured here); issue 5's 2 % profile tolerance is for the steady Poiseuille
+// validation at 20 across. The plug's profile is printed only: 8 dp (0.7 D) after a plug the
+// forward flow is still developing.
+// Sound speed: c0 = 20 x the inlet's peak mean velocity, the aortic arch case's ratio (kC0Ratio;
+// Mach 0.1 against twice that peak, a parabolic centreline): 0.15 m/s plug, 0.16 m/s pulse; the
+// plug also at 0.14 m/s (the pipe's quarter-wave frequency c0 / 4L = 25 Hz, 2.5 times the
+// fundamental), where an earlier version resonated (outlet flow 3x the inlet's, balance 2.4 %).
+// Measured 2026-12-22: balance -0.095 / -0.093 % (plug, 0.15), -0.53 / +0.48 % (plug, 0.14),
+// 0.65 % (Womersley, 0.16; profile 7.7 % RMS). The latter is a deficit of about one particle
+// mass per cycle that halved with the step (at cfl 0.1, measured at c0 0.17), as a lag of the
+// measurement would: the outlet flow is measured after the buffer move, so a particle deleted
+// at the plane loses its last partial step and a fluid particle entering the zone drops from
+// weight 1 to d / D, each O(v dt / 2D) of its mass.
+// Resolution and time: dp = 0.1 mm, T = 0.1 s, ~590 steps per cycle, 3 500 particles; about
+// 75 s of CPU for the file (plug 2 x 11 s, Womersley 52 s).
 // The background pressure p0 = 4 Pa is four times the largest suction measured in the inlet
 // buffer (about 1 Pa), as the 2-D validation keeps the fluid in compression.
 #include <gtest/gtest.h>
@@ -58,7 +63,10 @@ namespace {
 
 constexpr double kDp = 1e-4, kR = 6 * kDp, kL = 14 * kDp, kD = 3 * kDp, kRho0 = 1000;
 // U0: the plug's amplitude, kUp: the pulse's systolic peak (its mean is 0.2 kUp).
-constexpr double kT = 0.1, kU0 = 0.006, kUp = 0.008, kC0 = 0.17, kP0 = 4.0;
+constexpr double kT = 0.1, kU0 = 0.006, kUp = 0.008, kP0 = 4.0;
+// c0 / the inlet's peak mean velocity, as in the aortic arch case (examples/aortic_arch/
+// case.json: c0 = sound_speed_factor 10 x max_speed 2 m/s, its inlet peaking at 1 m/s).
+constexpr double kC0Ratio = 20;
 constexpr double kPi = 3.14159265358979323846;
 // alpha = R sqrt(2 pi / (T nu)) = 4.
 const double kNu = 2 * kPi * kR * kR / (kT * 16.0);
@@ -130,11 +138,11 @@ std::unique_ptr<Pipe> pipe() {
 }
 
 // The models, as valvesph-solve adds them: open boundaries, fluid, wall-leak check.
-void start(Pipe& p, std::map<std::string, OpeningCondition> conditions) {
+void start(Pipe& p, std::map<std::string, OpeningCondition> conditions, double c0) {
   System& s = p.s;
   fluid::FluidParams fp;
   fp.eos.rho0 = kRho0;
-  fp.eos.c0 = kC0;
+  fp.eos.c0 = c0;
   fp.eos.p0 = kP0;
   fp.viscosity = kNu * kRho0;
   OpenBoundaryParams bp;
@@ -305,26 +313,33 @@ void check(const std::vector<Cycle>& cycles, size_t inlet_full) {
 
 }  // namespace
 
+// At the arch case's c0 (20 x the peak 1.25 U0: 0.15 m/s) and at 0.14 m/s, the value an earlier
+// version resonated at (balance 2.4 %). Measured 2026-12-22, balance per cycle: -0.095 / -0.093 %
+// at 0.15, -0.53 / +0.48 % at 0.14 (issue 5's 1 % holds for both).
 TEST(PipeBackflow3d, ReversingPlugInflowKeepsMassBalanceAndBuffers) {
-  const auto t_start = std::chrono::steady_clock::now();
-  auto p = pipe();
-  // A start over a tenth of the cycle (about one acoustic transit 4 L / c0).
-  auto U = smooth_start([](double t) { return kU0 * (0.25 + std::sin(2 * kPi * t / kT)); }, 0.01);
-  OpeningCondition in, out;
-  in.type = OpeningCondition::Type::Velocity;
-  in.velocity = U;
-  out.pressure = 0.0;
-  start(*p, {{"in", in}, {"out", out}});
-  const auto cycles = run(*p, U, 2);
-  const double err = profile_error(cycles.back(), std::sqrt(p->area / kPi), 10);
-  std::printf(
-      "plug: outlet profile vs Womersley of its flow, worst RMS %.2f %% of the peak; %.1f s\n",
-      100 * err, std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
-  check(cycles, p->inlet_full);
-  // The backflow reaches the outlet: the section's mean velocity reverses (imposed -0.75 U0).
-  double u_min = 0;
-  for (const Snapshot& sn : cycles.back().shots) u_min = std::min(u_min, mean_of(sn.u));
-  EXPECT_LT(u_min, -0.5 * kU0);
+  for (double c0 : {kC0Ratio * 1.25 * kU0, 0.14}) {
+    const auto t_start = std::chrono::steady_clock::now();
+    auto p = pipe();
+    // A start over a tenth of the cycle (about one acoustic transit 4 L / c0).
+    auto U = smooth_start([](double t) { return kU0 * (0.25 + std::sin(2 * kPi * t / kT)); }, 0.01);
+    OpeningCondition in, out;
+    in.type = OpeningCondition::Type::Velocity;
+    in.velocity = U;
+    out.pressure = 0.0;
+    start(*p, {{"in", in}, {"out", out}}, c0);
+    const auto cycles = run(*p, U, 2);
+    const double err = profile_error(cycles.back(), std::sqrt(p->area / kPi), 10);
+    std::printf(
+        "plug, c0 %.3f m/s: outlet profile vs Womersley of its flow, worst RMS %.2f %% of the "
+        "peak; %.1f s\n",
+        c0, 100 * err,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+    check(cycles, p->inlet_full);
+    // The backflow reaches the outlet: the section's mean velocity reverses (imposed -0.75 U0).
+    double u_min = 0;
+    for (const Snapshot& sn : cycles.back().shots) u_min = std::min(u_min, mean_of(sn.u));
+    EXPECT_LT(u_min, -0.5 * kU0) << "c0 " << c0;
+  }
 }
 
 TEST(PipeBackflow3d, WomersleyInletWithWallBackflowFromTheCaseFile) {
@@ -356,7 +371,7 @@ TEST(PipeBackflow3d, WomersleyInletWithWallBackflowFromTheCaseFile) {
   const auto wom = conditions.at("in").womersley;
   ASSERT_TRUE(wom);
   EXPECT_NEAR(wom->alpha(1), 4.0, 0.05);
-  start(*p, conditions);  // normalises the profile over the inlet zone
+  start(*p, conditions, kC0Ratio * kUp);  // normalises the profile over the inlet zone
   // From Womersley's field at t = 0 (no start-up transient, as the planar validation does).
   {
     const BodyRange& f = p->s.store.body("fluid");
@@ -378,7 +393,7 @@ TEST(PipeBackflow3d, WomersleyInletWithWallBackflowFromTheCaseFile) {
       "min %.4g m/s, reversed %.0f %%\n",
       wall_min, 100 * wall_rev, mean_min, 100 * mean_rev);
   EXPECT_GT(wall_rev, mean_rev + 0.05);  // the wall reverses for longer than the mean
-  const auto cycles = run(*p, mean, 2);
+  const auto cycles = run(*p, mean, 1);
   const double err = profile_error(cycles.back(), std::sqrt(p->area / kPi), 10);
   std::printf("womersley: outlet profile worst RMS %.2f %% of the peak; %.1f s\n", 100 * err,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
