@@ -1,11 +1,19 @@
 // Dam break of a water column (width a, height 2a: Martin & Moyce 1952, n^2 = 2) in a thin 3-D
-// slab (periodic across), surge front z/a against T = t sqrt(2 g / a). Reference:
-// ../shared/reference/martin_moyce_1952_n2eq2.txt; tolerance 5 % from the issue, checked at
-// T = 2.5 and 3 against the a = 1.125 in series (the a = 2.25 in series, printed too, runs 5-7 %
-// slower there). Before T = 2.5 the simulated front leads both series by 6-9 %: the experiment's
-// gate removal delays its start, which a simulation without a gate does not have.
+// slab (periodic across), started at rest in its hydrostatic state as the experiment's column
+// behind the gate. Reference: the surge front z/a against T = t sqrt(2 g / a) measured by
+// Martin & Moyce, both series (a = 1.125 in and 2.25 in; ../shared/reference/
+// martin_moyce_1952_n2eq2.txt), at every published time the run covers (T < 3.7: the front
+// stays inside the 5 a tank), the simulated front interpolated in time to that instant.
+// Tolerance: 5 % (issue 5's requirement for this case) where it holds today (T >= 2.28 in the
+// 1.125 in series, T >= 3.3 in the 2.25 in one); where it does not, a tracked bound (today's
+// measured error plus 1 percentage point), each listed with its measurement in kBounds. Before
+// T = 2.3 the simulated front leads both series by 6-11 % (the gate's removal delays the
+// experiment's start, which a simulation without a gate does not have, and the digitised
+// early points are few); the two series differ from each other by up to 7 %, the experiment's
+// own scatter. dp = a / 10: about 4 s of CPU.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -17,7 +25,7 @@ using namespace vsph::solver;
 
 namespace {
 
-// (T, Z) pairs of the a = 2.25 in series.
+// (T, Z) pairs of one series ("1.125 in" or "2.25 in").
 std::vector<std::pair<double, double>> reference(const std::string& series) {
   std::ifstream f(std::string(VALVESPH_SHARED_DIR) + "/reference/martin_moyce_1952_n2eq2.txt");
   std::vector<std::pair<double, double>> out;
@@ -37,21 +45,57 @@ std::vector<std::pair<double, double>> reference(const std::string& series) {
   return out;
 }
 
-double interpolate(const std::vector<std::pair<double, double>>& r, double T) {
-  for (size_t k = 1; k < r.size(); ++k)
-    if (T <= r[k].first) {
-      double w = (T - r[k - 1].first) / (r[k].first - r[k - 1].first);
-      return r[k - 1].second + w * (r[k].second - r[k - 1].second);
-    }
-  return r.back().second;
+constexpr double kTEnd = 3.7;
+
+// The bound on |Z / Z_ref - 1| at each published point the run covers: 5 % (issue 5) or a
+// tracked bound, today's error (dp = a / 10, Verlet, measured 2026-12-22) + 0.01.
+struct Bound {
+  const char* series;
+  double T, bound;
+};
+constexpr Bound kBounds[] = {
+    {"1.125 in", 0.849, 0.071},  // +6.02 %: tracked
+    {"1.125 in", 1.212, 0.120},  // +11.00 %: tracked
+    {"1.125 in", 1.602, 0.077},  // +6.61 %: tracked
+    {"1.125 in", 2.283, 0.05},   // +4.75 %
+    {"1.125 in", 2.950, 0.05},   // -0.67 %
+    {"1.125 in", 3.598, 0.05},   // +2.17 %
+    {"2.25 in", 0.832, 0.085},   // +7.47 %: tracked
+    {"2.25 in", 1.219, 0.101},   // +9.09 %: tracked
+    {"2.25 in", 1.997, 0.083},   // +7.27 %: tracked
+    {"2.25 in", 2.547, 0.065},   // +5.47 %: tracked
+    {"2.25 in", 3.345, 0.05},    // +3.27 %
+};
+
+double simulated_front(const System& s, double dp) {
+  const double* x = s.store.real("position");
+  const BodyRange& f = s.store.body("fluid");
+  double front = 0;
+  for (size_t i = f.begin; i < f.end; ++i) front = std::max(front, x[3 * i]);
+  return front + 0.5 * dp;
 }
 
 }  // namespace
 
 TEST(DamBreak, SurgeFrontMatchesMartinMoyce) {
-  auto ref = reference("1.125 in"), ref2 = reference("2.25 in");
-  if (ref.empty() || ref2.empty())
+  struct Point {
+    Bound b;
+    double Z;
+  };
+  std::vector<Point> points;
+  for (const Bound& b : kBounds)
+    for (const auto& [T, Z] : reference(b.series))
+      if (std::fabs(T - b.T) < 1e-9) points.push_back({b, Z});
+  if (points.empty())
     GTEST_SKIP() << "shared reference folder " << VALVESPH_SHARED_DIR << " absent";
+  // Every published point before kTEnd has its bound (the file changed otherwise).
+  size_t covered = 0;
+  for (const char* series : {"1.125 in", "2.25 in"})
+    for (const auto& tz : reference(series)) covered += tz.first < kTEnd;
+  ASSERT_EQ(points.size(), covered);
+  std::sort(points.begin(), points.end(),
+            [](const Point& p, const Point& q) { return p.b.T < q.b.T; });
+
   const double a = 0.1, dp = a / 10, g = 9.81, rho0 = 1000, Lt = 5 * a;
   System s;
   testcase::add_tank_slab(s, a, 2 * a, Lt, 2.5 * a, 3 * a, dp, g);
@@ -66,27 +110,24 @@ TEST(DamBreak, SurgeFrontMatchesMartinMoyce) {
   s.add(std::make_unique<fluid::FluidModel>(p));
   StepControl c;
   c.dt_max = 1.0;
-  // DualSPHysics's own setting for its dam break (StepAlgorithm 1, VerletSteps 40): the
-  // front tracks Martin & Moyce as closely as with the symplectic scheme (+2.2 % / -0.5 %).
+  // DualSPHysics's own setting for its dam break (StepAlgorithm 1, VerletSteps 40).
   c.scheme = Scheme::Verlet;
   TimeIntegrator integ(c);
   integ.setup(s);
   testcase::start_hydrostatic(s, p.eos, g, 2 * a);
   const double tscale = std::sqrt(2 * g / a);
-  double worst = 0;
-  for (double T : {2.5, 3.0}) {
-    while (s.time * tscale < T) integ.step(s);
-    const double* x = s.store.real("position");
-    const BodyRange& f = s.store.body("fluid");
-    double front = 0;
-    for (size_t i = f.begin; i < f.end; ++i) front = std::max(front, x[3 * i]);
-    const double Z = (front + 0.5 * dp) / a, Zr = interpolate(ref, s.time * tscale),
-                 Z2 = interpolate(ref2, s.time * tscale);
+  double T0 = 0, Z0 = simulated_front(s, dp) / a;
+  for (const Point& pt : points) {
+    while (s.time * tscale < pt.b.T) {
+      T0 = s.time * tscale, Z0 = simulated_front(s, dp) / a;
+      integ.step(s);
+    }
+    const double T1 = s.time * tscale, Z1 = simulated_front(s, dp) / a;
+    const double Z = Z0 + (Z1 - Z0) * (pt.b.T - T0) / (T1 - T0), error = Z / pt.Z - 1;
     std::printf(
-        "dam break T = %.3f: front z/a = %.3f, Martin & Moyce a=1.125in %.3f (error "
-        "%+.3f), a=2.25in %.3f (error %+.3f)\n",
-        s.time * tscale, Z, Zr, Z / Zr - 1, Z2, Z / Z2 - 1);
-    worst = std::max(worst, std::fabs(Z / Zr - 1));
+        "dam break T = %.3f: front z/a = %.3f, Martin & Moyce a = %s %.3f: error %+.4f "
+        "(bound %.3f)\n",
+        pt.b.T, Z, pt.b.series, pt.Z, error, pt.b.bound);
+    EXPECT_LT(std::fabs(error), pt.b.bound) << "T = " << pt.b.T << ", a = " << pt.b.series;
   }
-  EXPECT_LT(worst, 0.05);
 }
