@@ -10,7 +10,9 @@
 // T = 2.3 the simulated front leads both series by 6-11 % (the gate's removal delays the
 // experiment's start, which a simulation without a gate does not have, and the digitised
 // early points are few); the two series differ from each other by up to 7 %, the experiment's
-// own scatter. dp = a / 10: about 4 s of CPU.
+// own scatter. Not converged: at dp = a / 20 (measured once, 28 s of CPU, not run here) the
+// front leads further, +9 to +17 % before T = 2.3 and +3.7 to +8.0 % after, so the agreement
+// within 5 % at dp = a / 10 owes part to the coarse run's dissipation. dp = a / 10: 4 s of CPU.
 #include <gtest/gtest.h>
 
 #include <algorithm>
