@@ -37,7 +37,7 @@
 // at the plane loses its last partial step and a fluid particle entering the zone drops from
 // weight 1 to d / D, each O(v dt / 2D) of its mass.
 // Resolution and time: dp = 0.1 mm, T = 0.1 s, ~590 steps per cycle, 3 500 particles; about
-// 75 s of CPU for the file (plug 2 x 11 s, Womersley 52 s).
+// 26 s of CPU on one core for the file (OMP_NUM_THREADS=1; more with threads on a busy machine).
 // The background pressure p0 = 4 Pa is four times the largest suction measured in the inlet
 // buffer (about 1 Pa), as the 2-D validation keeps the fluid in compression.
 #include <gtest/gtest.h>

@@ -14,7 +14,7 @@
 // off than from rest. Variants outside a target are asserted with a tracked bound (today's
 // value plus a stated margin, next to each test), so a regression fails and an improvement shows.
 // 2-D (x-y, 15 particles over the depth) and a 3-D slab periodic across 9 dp (10 over the
-// depth). About 62 s of CPU for the file (2-D 14 s, 3-D 48 s).
+// depth). About 63 s of CPU on one core for the file (the 2-D tests 7 s, the 3-D ones 28 s each).
 #include <gtest/gtest.h>
 
 #include <algorithm>
