@@ -21,6 +21,7 @@
 #include <sstream>
 #include <string>
 
+#include "../shared_data.hpp"
 #include "sph_case.hpp"
 
 using namespace vsph::solver;
@@ -84,12 +85,12 @@ TEST(DamBreak, SurgeFrontMatchesMartinMoyce) {
     Bound b;
     double Z;
   };
+  VALVESPH_NEED_SHARED(std::string(VALVESPH_SHARED_DIR) + "/reference/martin_moyce_1952_n2eq2.txt");
   std::vector<Point> points;
   for (const Bound& b : kBounds)
     for (const auto& [T, Z] : reference(b.series))
       if (std::fabs(T - b.T) < 1e-9) points.push_back({b, Z});
-  if (points.empty())
-    GTEST_SKIP() << "shared reference folder " << VALVESPH_SHARED_DIR << " absent";
+  ASSERT_FALSE(points.empty()) << "no published point read from the reference file";
   // Every published point before kTEnd has its bound (the file changed otherwise).
   size_t covered = 0;
   for (const char* series : {"1.125 in", "2.25 in"})
