@@ -9,11 +9,11 @@ valvesph_add_test(NAME test_structure LABEL unit
 
 valvesph_add_test(NAME test_structure_validation LABEL validation
   SOURCES test_cantilever_plate.cpp test_block_collision.cpp
-  LIBS valvesph_structure TIMEOUT 600)
+  LIBS valvesph_structure valvesph_particle_gen TIMEOUT 600)
 
 valvesph_add_test(NAME test_structure_patch LABEL validation
   SOURCES test_clamped_patch.cpp
-  LIBS valvesph_structure TIMEOUT 600)
+  LIBS valvesph_structure valvesph_particle_gen TIMEOUT 600)
 
 valvesph_add_test(NAME test_structure_integration LABEL integration
   SOURCES test_mitral_synthetic_run.cpp
