@@ -22,3 +22,5 @@ valvesph_add_test(NAME test_structure_integration LABEL integration
 valvesph_add_test(NAME bench_structure LABEL bench
   SOURCES bench_structure.cpp
   LIBS valvesph_structure TIMEOUT 600)
+
+valvesph_add_test(NAME test_structure_fit LABEL unit SOURCES test_power_law_fit.cpp)

@@ -18,9 +18,9 @@
 // examples/mitral_008: 3 layers through 1 mm, columns 0.5 mm apart, h 0.7 mm, E 1.5 MPa,
 // nu 0.49, artificial viscosity alpha 1, hourglass control off). Tracked bound: measured
 // +168.1 % on 22 Dec 2026 (bending stiffness (T/T_theory)^-2 = 0.14 of theory), asserted below
-// +175 % (margin 7 points); the physical target, 3 % (issue 6), is not met. The phantom's sheet
-// (1 mm columns, h 1.4 mm) does not cross zero within 8 theory periods (no period measured),
-// so it is printed, not asserted.
+// +175 % (margin 3 % of the ratio T / T_theory); the physical target, 3 % (issue 6), is not
+// met. The phantom's sheet (1 mm columns, h 1.4 mm) does not swing back within 8 theory periods
+// (next to no bending stiffness, test_clamped_patch.cpp), so it is printed, not asserted.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -22,16 +22,21 @@
 // ProductionLeafletSheet: the sheets the mitral cases run (production_leaflet.hpp: 3 layers
 // through 1 mm; examples/mitral_008 columns 0.5 mm, h 0.7 mm; examples/mitral_phantom 1 mm,
 // h 1.4 mm; E 1.5 MPa, nu 0.49, artificial viscosity alpha 1, hourglass control off), a/t = 8
-// (a 16 mm patch, shear term 10 %), q = 117 Pa. Measured on 22 Dec 2026:
-//   centre deflection +483.1 % (008) / +807.7 % (phantom); tracked bounds +500 / +830 %;
-//   bottom-centre max principal Cauchy stress against the theory's face stress +80.6 / +84.6 %
-//   (against the theory at the particle's depth, t/3 from the mid-plane: +171 / +177 %);
-//   tracked bounds +85 / +90 %; on the bottom ring at r = a/2 (printed) +123 / +161 %.
-// Physical target 10 % (issue 6's patch tolerance) for both, not met: at 3 layers the shipped
-// sheets are 6-9 times too compliant in bending and, under a given pressure, report bending
-// stresses 1.8 times (centre) to 2.6 times (r = a/2) the plate's. The cubic 3-layer sheet
-// (h/t 0.43) is +139 % in w0 and -2 % in centre face stress at a/t = 8 (not settled to 1 %);
-// the wide kernel of the shipped sheets (h/t 0.7 and 1.4) makes the difference.
+// (a 16 mm patch, shear term 10 %), q = 11.7 Pa (0.09 mmHg; theory w0 = 0.005 t). Measured on
+// 22 Dec 2026, 008 / phantom:
+//   centre deflection +668.1 / +3428 %; tracked bounds +690 / +3530 %;
+//   bottom-centre max principal Cauchy stress against the theory's face stress +94.6 / +381 %
+//   (against the theory at the particle's depth, t/3 from the mid-plane: +192 / +621 %);
+//   tracked bounds +100 / +395 %; on the bottom ring at r = a/2 (printed) +131 / +394 %.
+// Margins: 3 % of the measured ratio SPH / theory. Physical target 10 % (issue 6's patch
+// tolerance) for both, not met. At 10 times the load (117 Pa) the same runs gave +483 / +808 %
+// in deflection and +81 / +85 % in centre stress: the phantom's sheet deflects as q^0.4, a
+// membrane's response, so it has next to no bending stiffness (its cantilever does not swing
+// back, test_cantilever_plate.cpp), and its errors depend on the load; the 008 sheet is 7.7
+// times too compliant and close to linear. Under a given pressure both report bending stresses
+// about 2 (008) and 5 (phantom) times the plate's. The cubic 3-layer sheet (h/t 0.43) gave
+// +139 % in w0 and -2 % in centre face stress at a/t = 8, 117 Pa (not settled to 1 %): the
+// kernel, wide against the thickness (h/t 0.7 and 1.4), makes the difference.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -205,12 +210,13 @@ TEST(ClampedPatch, ProductionLeafletSheet) {
     const char* example;
     double deflection, stress;  // tracked bounds on |relative error| (header)
   };
-  for (const Bound& bound : {Bound{"mitral_008", 5.0, 0.85}, Bound{"mitral_phantom", 8.3, 0.9}}) {
+  for (const Bound& bound : {Bound{"mitral_008", 6.9, 1.0}, Bound{"mitral_phantom", 35.3, 3.95}}) {
     const char* ex = bound.example;
     const ProductionLeaflet p = production_leaflet(ex);
     const SolidModel model = p.solid();
     const Plate plate{p.sheet.thickness, 8.0 * p.sheet.thickness, model.material};
-    const double q = 0.05 * plate.t / plate.w0(1.0);
+    // w0 = 0.005 t by theory: the sheets deflecting up to 10 times more stay below 0.05 t
+    const double q = 0.005 * plate.t / plate.w0(1.0);
     // damping 0.5 omega1: 0.6-0.8 of critical for sheets 6-9 times too compliant
     const PatchRun r = run_patch(p.sheet, model, plate.a, q, 0.5, 1e-3);
     const double s_ref = plate.centre_stress(q);
