@@ -4,8 +4,8 @@
 // and Plates, 2000, ch. 5): w0 = q a^4 / (64 D) + q a^2 / (4 kappa G t), D = E t^3 / (12 (1 -
 // nu^2)), kappa = 5/6; its moments equal Kirchhoff's for this plate (the slope obeys the same
 // equation and the same clamp), so the face stress is 6 M / t^2 with M_r = M_theta =
-// (1 + nu) q a^2 / 16 at the centre. Small deflection (w0 = 0.05 t by theory): the linear plate
-// regime, so the relative errors below hold at any load that keeps the deflection small.
+// (1 + nu) q a^2 / 16 at the centre. Small deflection (cubic sheets: w0 = 0.05 t by theory): the
+// linear plate regime, so their relative errors hold at any load that keeps it small.
 // Particles lie on rings (a clean circular clamp; the particle stage's Lloyd-relaxed sampling
 // is not reproduced); the rim is fixed over the kernel support; the pressure acts on the top
 // layer along its current normals (the leaflet load). Quasi-static: see run_patch.
@@ -36,7 +36,9 @@
 // times too compliant and close to linear. Under a given pressure both report bending stresses
 // about 2 (008) and 5 (phantom) times the plate's. The cubic 3-layer sheet (h/t 0.43) gave
 // +139 % in w0 and -2 % in centre face stress at a/t = 8, 117 Pa (not settled to 1 %): the
-// kernel, wide against the thickness (h/t 0.7 and 1.4), makes the difference.
+// kernel, wide against the thickness (h/t 0.7 and 1.4), makes the difference. With hourglass
+// control (off in the cases) the same runs gave, alpha 1: +214 % (008) / -11.5 % (phantom) in
+// w0; alpha 10: -37 / -86 %: it sets the bending stiffness, uncalibrated.
 #include <gtest/gtest.h>
 
 #include <cmath>
