@@ -9,7 +9,8 @@ valvesph_add_test(NAME solver_validation_womersley LABEL validation
   SOURCES test_womersley.cpp LIBS valvesph_solver TIMEOUT 200)
 valvesph_add_test(NAME solver_validation_channel_mass_balance LABEL validation
   SOURCES test_channel_mass_balance.cpp LIBS valvesph_solver TIMEOUT 200)
-valvesph_add_test(NAME solver_validation_mdbc LABEL validation
+# mDBC robustness (an impact DBC does not survive) and resume: no reference, label integration.
+valvesph_add_test(NAME solver_mdbc_impact_resume LABEL integration
   SOURCES test_mdbc.cpp LIBS valvesph_solver TIMEOUT 200)
 valvesph_add_test(NAME solver_validation_wss_pipe LABEL validation
   SOURCES test_wss_pipe.cpp LIBS valvesph_solver valvesph_particle_gen TIMEOUT 200)
