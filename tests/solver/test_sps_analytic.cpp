@@ -7,13 +7,18 @@
 //      tau_aa / rho = -(2/3) C_I dl^2 g^2;
 //    pure strain u = (e x, -e y, 0): |S| = 2 e, tau_xx / rho = 4 (C_s dl e)^2 - (8/3) C_I (dl e)^2,
 //      tau_yy / rho = -4 (C_s dl e)^2 - (8/3) C_I (dl e)^2, tau_zz / rho = -(8/3) C_I (dl e)^2;
+//  - the SPS force (1/rho) div tau on a quadratic shear u = (a y^2, 0, 0), y > 0: S_xy = a y,
+//    |S| = 2 a y, tau_xy / rho = 4 (C_s dl a)^2 y^2, tau_aa / rho = -(8/3) C_I (dl a)^2 y^2, so
+//    (1/rho) div tau = (8 (C_s dl a)^2 y, -(16/3) C_I (dl a)^2 y, 0) (uniform density);
 //  - Tait (Monaghan 1994): p = c0^2 rho0 / gamma [(rho / rho0)^gamma - 1] + p0.
 // Particles are those of a regular lattice whose kernel support (2h) lies inside the block.
 // Tolerances: the SPH gradient is not renormalised, so on a lattice it carries the kernel's
 // discrete second-moment error (measured 0.86 %); physical target 2 % on G (a 2 % change of C_s,
 // well inside the 0.1-0.2 range of published Smagorinsky constants); the stress is quadratic in G,
-// hence 4 % (measured 1.7 %). The EOS is a closed form: 1e-12 relative. A 10 %-jittered lattice
-// (particles after some flow) is a tracked bound: see the test.
+// hence 4 % (measured 1.7 %); the force adds the divergence's own lattice error, hence 5 %
+// (measured 2.55 % for both parts on 2026-12-22; a 7.5 % change of the closed form fails it). The
+// EOS is a closed form: 1e-12 relative. A 10 %-jittered lattice (particles after some flow) is a
+// tracked bound: see the test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,20 +36,20 @@ namespace {
 constexpr double kDp = 1e-3, kH = 1.4 * kDp;
 constexpr int kN = 14;
 
-// A kN^3 fluid lattice (jitter in dp) moving with u = A x; densities rho(i).
-System lattice(const double A[9], double jitter) {
+// An n^3 fluid lattice (jitter in dp) moving with u = A x; densities rho(i).
+System lattice(const double A[9], double jitter, int n = kN) {
   System s;
   s.store.add_body("fluid", "fluid");
   s.store.add_real("position", 3, "m");
   s.store.add_real("velocity", 3, "m/s");
   s.store.add_real("density", 1, "kg/m^3");
-  const size_t first = s.store.append(0, kN * kN * kN);
+  const size_t first = s.store.append(0, n * n * n);
   double* x = s.store.real("position") + 3 * first;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int k = 0; k < kN; ++k)
-    for (int j = 0; j < kN; ++j)
-      for (int i = 0; i < kN; ++i, x += 3) {
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i, x += 3) {
         const int c[3] = {i, j, k};
         for (int a = 0; a < 3; ++a) x[a] = (c[a] + 0.5 + jitter * u(rng)) * kDp;
       }
@@ -57,7 +62,7 @@ System lattice(const double A[9], double jitter) {
   std::fill_n(s.store.real("density"), s.store.size(), 1060.0);
   Domain d;
   d.lo = {-kDp, -kDp, -kDp};
-  d.hi = {(kN + 1) * kDp, (kN + 1) * kDp, (kN + 1) * kDp};
+  d.hi = {(n + 1) * kDp, (n + 1) * kDp, (n + 1) * kDp};
   s.spacing = kDp;
   s.configure(d, kH);
   return s;
@@ -154,6 +159,51 @@ TEST(SpsAnalytic, JitteredLatticeGradientTrackedBound) {
   std::printf("velocity gradient error, 10 %% jitter: shear %.4f, strain %.4f\n", es, ee);
   EXPECT_LT(es, 0.08);
   EXPECT_LT(ee, 0.08);
+}
+
+TEST(SpsAnalytic, ForceOfAQuadraticShearAgainstTheClosedForm) {
+  // A 22^3 lattice: the particles checked have full supports whose own particles have full
+  // supports (4h + dp from every face). Laminar viscosity off; uniform density, so the pressure
+  // term cancels on the lattice and the acceleration is the SPS term alone.
+  const int n = 22;
+  const double a = 3000.0;  // u = a y^2: shear rate 2 a y, about 60 1/s mid-block
+  const double zero[9] = {};
+  System s = lattice(zero, 0.0, n);
+  const double* x = s.store.real("position");
+  double* v = s.store.real("velocity");
+  for (size_t i = 0; i < s.store.size(); ++i) v[3 * i] = a * x[3 * i + 1] * x[3 * i + 1];
+  fluid::FluidParams p = params();
+  p.terms.laminar = false;
+  s.add(std::make_unique<fluid::FluidModel>(p));
+  TimeIntegrator integ;
+  integ.setup(s);
+  integ.evaluate(s);
+  const double* acc = s.store.real("acceleration");
+  x = s.store.real("position");
+  const double margin = 4.0 * kH + kDp, l2a2 = kDp * kDp * a * a;
+  double err[3] = {}, scale[3] = {};  // per component: largest error, largest |want|
+  size_t count = 0;
+  for (size_t i = 0; i < s.store.size(); ++i) {
+    bool deep = true;
+    for (int q = 0; q < 3; ++q)
+      deep = deep && x[3 * i + q] > margin && x[3 * i + q] < n * kDp - margin;
+    if (!deep) continue;
+    const double y = x[3 * i + 1];
+    const double want[3] = {8 * kCs * kCs * l2a2 * y, -16.0 / 3 * kCi * l2a2 * y, 0.0};
+    for (int q = 0; q < 3; ++q) {
+      scale[q] = std::max(scale[q], std::abs(want[q]));
+      err[q] = std::max(err[q], std::abs(acc[3 * i + q] - want[q]));
+    }
+    ++count;
+  }
+  ASSERT_GT(count, 100u);
+  std::printf(
+      "SPS force error over %zu particles: x %.4f, y %.4f (of each component's largest), "
+      "z %.3g m/s^2\n",
+      count, err[0] / scale[0], err[1] / scale[1], err[2]);
+  EXPECT_LT(err[0] / scale[0], 0.05);  // the deviatoric part, C_s
+  EXPECT_LT(err[1] / scale[1], 0.05);  // the isotropic part, C_I
+  EXPECT_LT(err[2], 1e-3 * scale[0]);
 }
 
 TEST(SpsAnalytic, TaitPressureFromGivenDensities) {
