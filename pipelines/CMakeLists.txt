@@ -1,6 +1,6 @@
 find_package(Threads REQUIRED)
 add_library(valvesph_pipelines
-  src/stages.cpp src/process.cpp src/record.cpp src/run_case.cpp src/status.cpp
+  src/stages.cpp src/record.cpp src/run_case.cpp src/status.cpp
   src/cohort.cpp src/batch.cpp src/out_layout.cpp src/case_lock.cpp)
 target_include_directories(valvesph_pipelines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(valvesph_pipelines PUBLIC valvesph_core Threads::Threads)

@@ -9,8 +9,8 @@
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/manifest.hpp"
+#include "valvesph/core/process.hpp"
 #include "valvesph/pipelines/out_layout.hpp"
-#include "valvesph/pipelines/process.hpp"
 #include "valvesph/pipelines/stages.hpp"
 
 namespace vsph::pipe {
@@ -106,7 +106,7 @@ CohortTables cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
   fs::path root = fs::absolute(out_root).lexically_normal();
   fs::create_directories(root / kLogsFolder);
   fs::path help_log = root / kLogsFolder / "report-help.txt";
-  ChildResult help = run_child({exe.string(), "--help"}, help_log);
+  ProcessResult help = run_process({exe.string(), "--help"}, help_log);
   std::string text;
   {
     std::ifstream in(help_log);
@@ -134,7 +134,7 @@ CohortTables cohort_tables(const fs::path& bin_dir, const fs::path& out_root,
   fs::path out = root / kCohortFolder;
   std::vector<std::string> argv{exe.string(), "--cohort", root.string(), "--out", out.string()};
   const fs::path log = root / kLogsFolder / "cohort.log";
-  ChildResult r = run_child(argv, log);
+  ProcessResult r = run_process(argv, log);
   if (!r.ok()) {
     report("cohort: FAILED: " + r.error);
     return {"FAILED: " + r.error + " (log: " + log.string() + ")", false};

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "valvesph/core/check.hpp"
-#include "valvesph/pipelines/process.hpp"
+#include "valvesph/core/process.hpp"
 
 namespace vsph::pipe {
 

@@ -14,9 +14,9 @@
 #include "valvesph/core/case.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/manifest.hpp"
+#include "valvesph/core/process.hpp"
 #include "valvesph/pipelines/case_lock.hpp"
 #include "valvesph/pipelines/out_layout.hpp"
-#include "valvesph/pipelines/process.hpp"
 #include "valvesph/pipelines/record.hpp"
 #include "valvesph/pipelines/stages.hpp"
 
@@ -133,8 +133,8 @@ std::optional<std::pair<std::size_t, std::string>> check_sections(const fs::path
   for (std::size_t i = 0; i <= last; ++i) {
     fs::path exe = stage_executable(opt.bin_dir, stages()[i]);
     if (exe.empty()) continue;
-    ChildResult r = run_child({exe.string(), "--case", case_file.string(), "--check"},
-                              case_dir / "logs" / "check.log");
+    ProcessResult r = run_process({exe.string(), "--case", case_file.string(), "--check"},
+                                  case_dir / "logs" / "check.log");
     if (!r.ok()) return std::pair{i, r.error};
   }
   return std::nullopt;
@@ -279,7 +279,7 @@ CaseOutcome run_case(const fs::path& case_file, const fs::path& out_root, const 
       report(tag + s.name + ": resuming from the checkpoint in " + scratch.string());
     }
     so.log = out.case_dir / "logs" / (s.name + ".log");
-    ChildResult r = run_child(argv, so.log, opt.echo, lock->fd());
+    ProcessResult r = run_process(argv, so.log, {.echo = opt.echo, .keep_fd = lock->fd()});
     so.wall_s = r.wall_s;
     sr.wall_s = r.wall_s;
     sr.log = fs::relative(so.log, out.case_dir).string();

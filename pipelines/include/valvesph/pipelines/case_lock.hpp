@@ -15,7 +15,7 @@ class CaseLock {
   ~CaseLock();
   CaseLock(const CaseLock&) = delete;
   CaseLock& operator=(const CaseLock&) = delete;
-  /// The locked file's descriptor (close-on-exec; run_child passes it on to the stage).
+  /// The locked file's descriptor (close-on-exec; run_process passes it on to the stage).
   int fd() const { return fd_; }
 
  private:
