@@ -2,7 +2,7 @@
 # target linking VTK's rendering; run under xvfb-run when there is no display).
 add_library(valvesph_reports
   src/metrics_data.cpp src/reference_ranges.cpp src/svg_plot.cpp src/html.cpp
-  src/case_data.cpp src/solver_data.cpp src/process.cpp src/pictures.cpp
+  src/case_data.cpp src/solver_data.cpp src/pictures.cpp
   src/report_metrics.cpp src/report_plots.cpp src/report_pictures.cpp src/report_compare.cpp
   src/report_provenance.cpp src/report.cpp src/report_stage.cpp src/cohort.cpp
   src/cohort_main.cpp)

@@ -9,7 +9,7 @@
 
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
-#include "valvesph/reports/process.hpp"
+#include "valvesph/core/process.hpp"
 
 namespace vsph::reports {
 
@@ -145,7 +145,14 @@ std::vector<Picture> render_pictures(const std::vector<PictureSpec>& specs,
     std::vector<std::string> argv{renderer.string(), "--job", job_file.string()};
     if (!xvfb.empty())
       argv.insert(argv.begin(), {xvfb.string(), "-a", "-s", "-screen 0 1280x1024x24"});
-    int rc = run_process(argv, log, timeout_s);
+    int rc = 127;  // the renderer's exit status (128 + a signal); -1: it ran past timeout_s
+    std::string start_error;
+    try {
+      ProcessResult ran = run_process(argv, log, {.append_log = true, .timeout_s = timeout_s});
+      rc = ran.timed_out ? -1 : ran.signal ? 128 + ran.signal : ran.exit_code;
+    } catch (const Error& e) {
+      start_error = e.what();
+    }
     json result = fs::exists(result_file) ? read_json_file(result_file.string()) : json::object();
     std::vector<size_t> left;
     for (size_t i : todo) {
@@ -157,7 +164,7 @@ std::vector<Picture> render_pictures(const std::vector<PictureSpec>& specs,
         out[i].png = read_all(png);
         out[i].error.clear();
       } else {
-        std::string tail = printable(read_all(log));
+        std::string tail = start_error.empty() ? printable(read_all(log)) : start_error;
         if (tail.size() > 300) tail = tail.substr(tail.size() - 300);
         out[i].error = rc == -1 ? "the renderer ran past " + std::to_string(timeout_s) + " s"
                                 : "the renderer failed (exit " + std::to_string(rc) + "): " + tail;

@@ -3,8 +3,8 @@
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/log.hpp"
+#include "valvesph/core/process.hpp"
 #include "valvesph/core/version.hpp"
-#include "valvesph/reports/process.hpp"
 #include "valvesph/reports/report.hpp"
 
 namespace vsph::reports {

@@ -14,7 +14,7 @@
 #include <regex>
 
 #include "fixture_tree.hpp"
-#include "valvesph/reports/process.hpp"
+#include "valvesph/core/process.hpp"
 
 using namespace vsph::test;
 
@@ -22,7 +22,7 @@ namespace {
 
 fs::path chromium() {
   for (const char* n : {"chromium", "chromium-browser"})
-    if (auto p = vsph::reports::find_in_path(n); !p.empty()) return p;
+    if (auto p = vsph::find_in_path(n); !p.empty()) return p;
   return {};
 }
 
@@ -62,7 +62,7 @@ TEST(ReportBrowser, ChromiumLoadsEveryImageAndTheScreenshotIsNotBlank) {
   size_t expected_images = 0;
   for (size_t p = html.find("<img "); p != std::string::npos; p = html.find("<img ", p + 1))
     ++expected_images;
-  bool can_render = std::getenv("DISPLAY") || !vsph::reports::find_in_path("xvfb-run").empty();
+  bool can_render = std::getenv("DISPLAY") || !vsph::find_in_path("xvfb-run").empty();
   if (can_render) {
     EXPECT_GE(expected_images, 6u) << "pictures were not rendered";
   }

@@ -12,8 +12,8 @@
 #include "valvesph/core/config.hpp"
 #include "valvesph/core/csv.hpp"
 #include "valvesph/core/manifest.hpp"
+#include "valvesph/core/process.hpp"
 #include "valvesph/reports/html.hpp"
-#include "valvesph/reports/process.hpp"
 
 using namespace vsph::test;
 using vsph::json;
@@ -34,7 +34,7 @@ std::map<std::string, std::string> shown_metrics(const std::string& html) {
 
 bool rendering_possible() {
   const char* d = std::getenv("DISPLAY");
-  return (d && *d) || !vsph::reports::find_in_path("xvfb-run").empty();
+  return (d && *d) || !vsph::find_in_path("xvfb-run").empty();
 }
 
 }  // namespace
