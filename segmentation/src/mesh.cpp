@@ -131,6 +131,30 @@ Eigen::Matrix<double, 3, 2> bounds(const TriMesh& m) {
   return b;
 }
 
+TriMesh submesh(const TriMesh& m, const std::vector<bool>& keep) {
+  TriMesh out;
+  out.name = m.name;
+  for (const auto& [name, v] : m.point_data) out.point_data[name];
+  for (const auto& [name, v] : m.cell_data) out.cell_data[name];
+  std::vector<int> map(m.points.size(), -1);
+  for (size_t t = 0; t < m.tris.size(); ++t) {
+    if (!keep[t]) continue;
+    std::array<int, 3> f;
+    for (int q = 0; q < 3; ++q) {
+      const int p = m.tris[t][q];
+      if (map[p] < 0) {
+        map[p] = static_cast<int>(out.points.size());
+        out.points.push_back(m.points[p]);
+        for (const auto& [name, v] : m.point_data) out.point_data[name].push_back(v[p]);
+      }
+      f[q] = map[p];
+    }
+    out.tris.push_back(f);
+    for (const auto& [name, v] : m.cell_data) out.cell_data[name].push_back(v[t]);
+  }
+  return out;
+}
+
 InsideTest::InsideTest(const TriMesh& m, int bins) : m_(m), bins_(bins) {
   auto b = bounds(m);
   lo_ = b.col(0).head<2>() - Eigen::Vector2d::Constant(1e-6);

@@ -1,4 +1,5 @@
-// The one translation unit that includes VTK: surface readers/writers and the label surface.
+// The one translation unit that includes VTK: the pipeline's surface reader and writer, and
+// the label surface.
 #include "valvesph/segmentation/vtk_io.hpp"
 
 #include <vtkCellArray.h>
@@ -127,7 +128,11 @@ TriMesh read_surface(const std::filesystem::path& path) {
              f << ": cannot read surface (VTK error code " << reader->GetErrorCode() << ")");
   Ptr<vtkPolyData> pd = clean_triangles(reader->GetOutputPort());
   TriMesh m = to_mesh(pd);
+  m.name = path.stem().string();
   VSPH_CHECK(!m.tris.empty(), f << ": no triangles read (file empty, truncated or not a surface)");
+  VSPH_CHECK(pd->GetCellData()->GetNumberOfArrays() == 0 ||
+                 pd->GetNumberOfPolys() == pd->GetNumberOfCells(),
+             f << ": cell data does not match the triangles (degenerate triangles)");
   for (const auto& p : m.points)
     VSPH_CHECK(p.allFinite(), f << ": surface has non-finite coordinates");
   return m;

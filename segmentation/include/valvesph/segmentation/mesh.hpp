@@ -1,5 +1,6 @@
-// Triangle meshes and polylines in mm, with named per-point and per-cell fields, and the
-// plain geometry the stage measures on them (no VTK here).
+// Triangle meshes and polylines with named per-point and per-cell fields, and the plain
+// geometry measured on them (no VTK here). The one mesh type of the pipeline: segmentation
+// works in mm, particle generation in m (see each stage's reader).
 #pragma once
 #include <Eigen/Core>
 #include <array>
@@ -12,6 +13,7 @@ namespace vsph::seg {
 using Eigen::Vector3d;
 
 struct TriMesh {
+  std::string name;  // what it is, for messages (the file stem when read)
   std::vector<Vector3d> points;
   std::vector<std::array<int, 3>> tris;
   std::map<std::string, std::vector<double>> point_data;  // one value per point
@@ -42,6 +44,8 @@ std::vector<Vector3d> cap_loops(TriMesh& m, const std::vector<std::vector<int>>&
 std::vector<std::vector<int>> triangle_neighbours(const TriMesh& m);
 void flip_orientation(TriMesh& m);
 Eigen::Matrix<double, 3, 2> bounds(const TriMesh& m);  // columns: min, max
+/// The mesh restricted to the triangles with keep[t] true (points renumbered, fields kept).
+TriMesh submesh(const TriMesh& m, const std::vector<bool>& keep);
 
 /// Point-in-closed-mesh test by ray parity along +z (ray jittered off degeneracies).
 class InsideTest {

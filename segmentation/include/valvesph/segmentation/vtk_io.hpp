@@ -8,7 +8,9 @@
 namespace vsph::seg {
 
 /// Reads .stl, .vtp, .vtk (polydata) or .obj; triangulates and merges duplicate points.
-/// Coordinates are returned as stored in the file (the caller applies unit and frame).
+/// Coordinates are returned as stored in the file (the caller applies unit and frame); the
+/// name is the file stem. Single-component fields are kept (point: double, cell: int).
+/// Throws, naming the file, if it is missing, unreadable, empty or not finite.
 TriMesh read_surface(const std::filesystem::path& path);
 /// Writes VTK XML PolyData (binary, compressed) with the mesh's fields.
 void write_vtp(const TriMesh& m, const std::filesystem::path& path);
