@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "valvesph/core/check.hpp"
-#include "valvesph/particle_gen/surface_io.hpp"
+#include "valvesph/segmentation/vtk_io.hpp"
 
 namespace vsph::pgen {
 
@@ -110,6 +110,18 @@ Landmarks read_landmarks(const fs::path& file) {
   return read_json_file(file.string(), [&](const json& j) { return landmarks_from(j, file); });
 }
 
+TriMesh read_structure(const fs::path& path, double to_metres) {
+  TriMesh m = seg::read_surface(path);
+  for (auto& p : m.points) p *= to_metres;
+  if (auto it = m.point_data.find("thickness_mm"); it != m.point_data.end()) {
+    // Checked where it is used (thickness_source segmented): borders may carry 0.
+    for (double& t : it->second) t *= 1e-3;
+    m.point_data[kThicknessField] = std::move(it->second);
+    m.point_data.erase("thickness_mm");
+  }
+  return m;
+}
+
 SegmentationInputs read_segmentation(const fs::path& dir) {
   SegmentationInputs in;
   in.dir = dir;
@@ -119,7 +131,7 @@ SegmentationInputs read_segmentation(const fs::path& dir) {
     std::optional<TriMesh> m;
     fs::path p = s / (std::string(name) + ".vtp");
     if (fs::is_regular_file(p)) {
-      m = read_surface(p, 1e-3);
+      m = read_structure(p, 1e-3);
       m->name = name;
     }
     return m;

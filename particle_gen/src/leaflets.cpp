@@ -62,8 +62,10 @@ LeafletSet build_leaflet(const TriMesh& m, int leaflet_id, const LeafletOptions&
                     << " mm too coarse: " << width / opt.spacing
                     << " particles across (width 2 area / perimeter = " << width * 1e3
                     << " mm), minimum " << opt.min_across << " (particles.min_particles_across)");
+  const auto th = m.point_data.find(kThicknessField);
+  const auto region = m.cell_data.find("region");
   if (opt.thickness <= 0)
-    VSPH_CHECK(m.point_thickness.size() == m.points.size(),
+    VSPH_CHECK(th != m.point_data.end() && th->second.size() == m.points.size(),
                m.name << ": thickness_source is segmented but the surface has no thickness_mm");
 
   SamplerOptions so;
@@ -87,15 +89,15 @@ LeafletSet build_leaflet(const TriMesh& m, int leaflet_id, const LeafletOptions&
     double t = opt.thickness;
     if (t <= 0) {
       const auto& tr = m.tris[h.face];
-      t = h.bary[0] * m.point_thickness[tr[0]] + h.bary[1] * m.point_thickness[tr[1]] +
-          h.bary[2] * m.point_thickness[tr[2]];
+      const std::vector<double>& pt = th->second;
+      t = h.bary[0] * pt[tr[0]] + h.bary[1] * pt[tr[1]] + h.bary[2] * pt[tr[2]];
       VSPH_CHECK(t > 0, m.name << ": segmented thickness_mm is " << t * 1e3 << " at ("
                                << h.point.x() * 1e3 << ", " << h.point.y() * 1e3 << ", "
                                << h.point.z() * 1e3
                                << ") mm (use particles.leaflets.thickness_source declared)");
     }
     s.thickness.push_back(t);
-    s.region.push_back(m.cell_region.empty() ? kRegionNone : m.cell_region[h.face]);
+    s.region.push_back(region == m.cell_data.end() ? kRegionNone : region->second[h.face]);
     int f = 0;
     if (!border.empty() && border.distance(h.point) < band) {
       const Vec3 q = border.closest(h.point);

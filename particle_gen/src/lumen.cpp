@@ -388,9 +388,10 @@ LumenParticles build_lumen(const TriMesh& mesh, const std::vector<Opening>& open
   Body& w = L.wall;
   auto& lay = w.add("layer", 1, "1", true);
   auto& reg = w.add("region", 1, "1", true);
+  const auto region = wall_mesh.cell_data.find("region");
   for (size_t i = 0; i < kept_p.size(); ++i) {
     lay.ints[i] = wl.layer[i];
-    reg.ints[i] = wall_mesh.cell_region.empty() ? kRegionNone : wall_mesh.cell_region[wl.face[i]];
+    reg.ints[i] = region == wall_mesh.cell_data.end() ? kRegionNone : region->second[wl.face[i]];
   }
   // Near-wall relaxation of the fluid and of the buffers deeper than 2h behind their cap (the
   // open side of a cap has no particles to balance the ones near it: those stay fixed).

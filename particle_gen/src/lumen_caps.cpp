@@ -22,8 +22,9 @@ LumenCaps find_caps(const SurfaceIndex& S, const std::vector<Opening>& openings,
                 3.0);
   };
   // Tagged by the segmentation, where the tag agrees with the opening's plane.
-  for (size_t f = 0; f < nf && !mesh.cell_opening.empty(); ++f) {
-    const int o = mesh.cell_opening[f];
+  const auto tag = mesh.cell_data.find("opening_id");
+  for (size_t f = 0; f < nf && tag != mesh.cell_data.end(); ++f) {
+    const int o = tag->second[f];
     if (o < 0) continue;
     VSPH_CHECK(size_t(o) < no, mesh.name << ": opening_id " << o << " of triangle " << f
                                          << " names no opening in landmarks.json");

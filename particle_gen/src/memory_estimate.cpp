@@ -1,5 +1,6 @@
 #include "valvesph/particle_gen/memory_estimate.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -50,7 +51,7 @@ MemoryEstimate estimate_memory(const SegmentationInputs& in, const Config& parti
   const double leaflet_layers = double(particles.section("leaflets").integer("layers"));
   MemoryEstimate e;
   auto leaflet = [&](const TriMesh& m) {
-    e.surface_particles += mesh_area(m) / (dp * dp) * leaflet_layers;
+    e.surface_particles += seg::surface_area(m) / (dp * dp) * leaflet_layers;
   };
   if (scenario == "mitral_structural") {
     if (in.anterior) leaflet(*in.anterior);
@@ -60,8 +61,8 @@ MemoryEstimate estimate_memory(const SegmentationInputs& in, const Config& parti
   if (in.lumen) {
     const int walls =
         wall_layer_count(int(particles.section("aorta").integer("wall_layers")), h, dp);
-    e.volume_particles = mesh_volume(*in.lumen) / (dp * dp * dp);
-    e.surface_particles = mesh_area(*in.lumen) / (dp * dp) * walls;
+    e.volume_particles = std::abs(seg::signed_volume(*in.lumen)) / (dp * dp * dp);
+    e.surface_particles = seg::surface_area(*in.lumen) / (dp * dp) * walls;
   }
   if (particles.section("aortic_valve").string("kind") == "native")
     for (const TriMesh& m : in.aortic_leaflets) leaflet(m);

@@ -53,13 +53,14 @@ TriMesh sheet_mid_surface(const TriMesh& sheet) {
   // Each vertex moves half the local thickness inwards along the sheet's vertex normal.
   SurfaceIndex M(mid);
   std::vector<Vec3> moved(mid.points.size());
-  mid.point_thickness.assign(mid.points.size(), median);
+  std::vector<double>& thickness = mid.point_data[kThicknessField];
+  thickness.assign(mid.points.size(), median);
   for (size_t v = 0; v < mid.points.size(); ++v) {
     // The one-sided mesh's normal (the closed sheet's would tilt at the rim).
     const Vec3 n = sign * M.normal_at(M.closest(mid.points[v]));
     double t = S.ray_distance(mid.points[v] - n * eps, -n) + eps;
     if (!(t > eps && t < 2 * median)) t = median;
-    mid.point_thickness[v] = t;
+    thickness[v] = t;
     moved[v] = mid.points[v] - n * (0.5 * t);
   }
   mid.points = moved;

@@ -18,7 +18,6 @@
 #include "valvesph/particle_gen/native_aortic.hpp"
 #include "valvesph/particle_gen/schema.hpp"
 #include "valvesph/particle_gen/sewing_cuff.hpp"
-#include "valvesph/particle_gen/surface_io.hpp"
 
 namespace vsph::pgen {
 
@@ -277,7 +276,7 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
         VSPH_CHECK(kase, "native aortic surfaces need the case file to resolve paths");
         const std::string unit = sc.string("unit");
         const double f = unit == "mm" ? 1e-3 : unit == "cm" ? 1e-2 : 1.0;
-        meshes.push_back(read_surface(kase->resolve(sc.string("path")), f));
+        meshes.push_back(read_structure(kase->resolve(sc.string("path")), f));
       }
       if (meshes.empty()) meshes = in.aortic_leaflets;
       VSPH_CHECK(!meshes.empty(),
@@ -297,9 +296,9 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
         place_mesh(mid, Vec3(sc[0], sc[1], sc[2]), Vec3(sa[0], sa[1], sa[2]), centre, flow,
                    nc.number("scale"));
         LeafletOptions o = leaflet_options(lc, c);
-        o.thickness = nc.has("thickness_mm")         ? nc.si("thickness_mm")
-                      : !mid.point_thickness.empty() ? -1.0
-                                                     : o.thickness;
+        o.thickness = nc.has("thickness_mm")                  ? nc.si("thickness_mm")
+                      : mid.point_data.count(kThicknessField) ? -1.0
+                                                              : o.thickness;
         o.ventricle_dir = -flow;  // the ventricular face looks upstream
         double rmax = 0;
         for (const auto& p : mid.points) {

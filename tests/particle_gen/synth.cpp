@@ -5,7 +5,7 @@
 #include <random>
 
 #include "valvesph/core/manifest.hpp"
-#include "valvesph/particle_gen/surface_io.hpp"
+#include "valvesph/segmentation/vtk_io.hpp"
 
 namespace vsph::pgen::test {
 
@@ -27,6 +27,7 @@ TriMesh mitral_leaflet(const MitralGeometry& g, double d0, double d1, int region
                        const std::string& name) {
   TriMesh m;
   m.name = name;
+  std::vector<int>& region = m.cell_data["region"];
   for (int j = 0; j <= g.ns; ++j)
     for (int i = 0; i <= g.na; ++i)
       m.points.push_back(cone(g, rad(d0 + (d1 - d0) * i / g.na), double(j) / g.ns));
@@ -36,10 +37,10 @@ TriMesh mitral_leaflet(const MitralGeometry& g, double d0, double d1, int region
       const int reg = region0 + std::min(2, 3 * i / g.na);  // thirds: 1, 2, 3 scallops
       m.tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       m.tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-      m.cell_region.push_back(reg);
-      m.cell_region.push_back(reg);
+      region.push_back(reg);
+      region.push_back(reg);
     }
-  m.point_thickness.assign(m.points.size(), 0.8e-3);
+  m.point_data[kThicknessField].assign(m.points.size(), 0.8e-3);
   return m;
 }
 
@@ -156,7 +157,16 @@ TriMesh thin_sheet(double w, double d, double t, int n) {
 void write_segmentation(const fs::path& dir, const std::vector<TriMesh>& structures,
                         const json& landmarks) {
   fs::create_directories(dir / "structures");
-  for (const auto& s : structures) write_surface_vtp(dir / "structures" / (s.name + ".vtp"), s);
+  for (const auto& s : structures) {
+    TriMesh out;  // as the segmentation writes it: mm, thickness_mm and region
+    out.tris = s.tris;
+    for (const auto& p : s.points) out.points.push_back(p * 1e3);
+    if (auto th = s.point_data.find(kThicknessField); th != s.point_data.end())
+      for (double t : th->second) out.point_data["thickness_mm"].push_back(t * 1e3);
+    if (auto rg = s.cell_data.find("region"); rg != s.cell_data.end())
+      out.cell_data["region"] = rg->second;
+    seg::write_vtp(out, dir / "structures" / (s.name + ".vtp"));
+  }
   std::ofstream(dir / "landmarks.json") << landmarks.dump(2);
   Manifest m;
   m.stage = "segmentation";

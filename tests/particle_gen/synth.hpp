@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "valvesph/core/config.hpp"
-#include "valvesph/particle_gen/mesh.hpp"
+#include "valvesph/particle_gen/geometry.hpp"
 
 namespace vsph::pgen::test {
 

@@ -116,12 +116,14 @@ TEST(Lumen, CapTagsOutOfTheOpeningPlaneAreWall) {
   const double R = 4e-3, L = 16e-3;
   const int n = 64, m = 32;
   TriMesh good = tube(R, L, n, m), bad = good;
-  good.cell_opening.assign(good.tris.size(), -1);
-  bad.cell_opening.assign(bad.tris.size(), -1);
+  std::vector<int>& go = good.cell_data["opening_id"];
+  std::vector<int>& bo = bad.cell_data["opening_id"];
+  go.assign(good.tris.size(), -1);
+  bo.assign(bad.tris.size(), -1);
   for (int i = 0; i < n; ++i) {
-    good.cell_opening[2 * n * m + 2 * i] = bad.cell_opening[2 * n * m + 2 * i] = 0;
-    good.cell_opening[2 * n * m + 2 * i + 1] = 1;
-    bad.cell_opening[2 * n * (m - 1) + 2 * i] = bad.cell_opening[2 * n * (m - 1) + 2 * i + 1] = 1;
+    go[2 * n * m + 2 * i] = bo[2 * n * m + 2 * i] = 0;
+    go[2 * n * m + 2 * i + 1] = 1;
+    bo[2 * n * (m - 1) + 2 * i] = bo[2 * n * (m - 1) + 2 * i + 1] = 1;
   }
   LumenOptions o;
   o.spacing = 0.5e-3;
@@ -300,6 +302,6 @@ TEST(NativeAortic, ThinSheetMidSurfaceAndThickness) {
   EXPECT_NEAR(area, 80e-6, 1e-9);
   for (size_t v = 0; v < mid.points.size(); ++v) {
     EXPECT_NEAR(mid.points[v].y(), 0.0, 1e-9);
-    EXPECT_NEAR(mid.point_thickness[v], 0.5e-3, 1e-9);
+    EXPECT_NEAR(mid.point_data.at(kThicknessField)[v], 0.5e-3, 1e-9);
   }
 }

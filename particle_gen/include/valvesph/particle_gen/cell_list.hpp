@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "valvesph/particle_gen/mesh.hpp"
+#include "valvesph/particle_gen/geometry.hpp"
 
 namespace vsph::pgen {
 

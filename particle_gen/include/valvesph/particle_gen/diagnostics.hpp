@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "valvesph/particle_gen/mesh.hpp"
+#include "valvesph/particle_gen/geometry.hpp"
 
 namespace vsph::pgen {
 

@@ -1,12 +1,19 @@
 // Geometric queries on triangle meshes, backed by CGAL (AABB trees, Side_of_triangle_mesh,
 // Polygon Mesh Processing). CGAL headers stay inside geometry.cpp.
 #pragma once
+#include <Eigen/Geometry>
 #include <memory>
+#include <string>
 #include <vector>
 
-#include "valvesph/particle_gen/mesh.hpp"
+#include "valvesph/segmentation/mesh.hpp"
 
 namespace vsph::pgen {
+
+using Vec3 = Eigen::Vector3d;
+using seg::TriMesh;  // in m in this stage (read_structure converts)
+/// Per-point leaflet thickness (m); the segmentation writes it as thickness_mm.
+inline const std::string kThicknessField = "thickness_m";
 
 struct SurfaceHit {
   Vec3 point;     // closest point on the surface

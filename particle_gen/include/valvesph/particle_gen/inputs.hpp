@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "valvesph/core/config.hpp"
-#include "valvesph/particle_gen/mesh.hpp"
+#include "valvesph/particle_gen/geometry.hpp"
 
 namespace vsph::pgen {
 
@@ -33,6 +33,11 @@ struct Landmarks {
   std::vector<Opening> openings;
   json raw;  // as read (mm)
 };
+
+/// Reads a surface with seg::read_surface, in SI: coordinates times `to_metres` (1e-3 for mm),
+/// point field thickness_mm (mm) becomes kThicknessField (m); cell fields ("region",
+/// "opening_id") as read.
+TriMesh read_structure(const fs::path& path, double to_metres);
 
 /// Reads landmarks.json (mm) into SI; errors name the file and key.
 Landmarks read_landmarks(const fs::path& file);

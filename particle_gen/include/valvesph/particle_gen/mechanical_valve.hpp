@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "valvesph/core/particles.hpp"
-#include "valvesph/particle_gen/mesh.hpp"
+#include "valvesph/particle_gen/geometry.hpp"
 
 namespace vsph::pgen {
 

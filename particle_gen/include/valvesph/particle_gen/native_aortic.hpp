@@ -4,7 +4,7 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "valvesph/particle_gen/mesh.hpp"
+#include "valvesph/particle_gen/geometry.hpp"
 
 namespace vsph::pgen {
 
