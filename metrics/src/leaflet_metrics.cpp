@@ -3,6 +3,7 @@
 #include <map>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/stress.hpp"
 #include "valvesph/core/units.hpp"
 #include "valvesph/metrics/coaptation.hpp"
 #include "valvesph/metrics/metrics_stage.hpp"
@@ -234,7 +235,7 @@ double particle_stresses(const Body& b, bool has_sigma, bool has_fp, std::vector
     if (has_fp) {
       Mat3 F = mat3_row_major(&b.at("deformation_gradient").real[9 * i]);
       Mat3 P = mat3_row_major(&b.at("first_piola").real[9 * i]);
-      sigma = cauchy_from_first_piola(F, P);
+      sigma = cauchy_stress(F, P);
       if (has_sigma) {
         Mat3 stored = mat3_row_major(&b.at("cauchy_stress").real[9 * i]);
         double scale = std::max(stored.norm(), sigma.norm());
@@ -244,7 +245,7 @@ double particle_stresses(const Body& b, bool has_sigma, bool has_fp, std::vector
     } else {
       sigma = mat3_row_major(&b.at("cauchy_stress").real[9 * i]);
     }
-    s1[i] = principal_stresses(sigma)(0);
+    s1[i] = max_principal_stress(sigma);
     svm[i] = von_mises(sigma);
   }
   return check;

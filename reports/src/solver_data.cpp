@@ -1,23 +1,14 @@
 #include "valvesph/reports/solver_data.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <map>
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/h5.hpp"
 #include "valvesph/core/particles.hpp"
 #include "valvesph/core/results.hpp"
+#include "valvesph/core/stress.hpp"
 
 namespace vsph::reports {
-
-double max_principal_stress(const double* s) {
-  Eigen::Matrix3d m;
-  m << s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8];
-  Eigen::Matrix3d sym = 0.5 * (m + m.transpose());
-  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sym, Eigen::EigenvaluesOnly)
-      .eigenvalues()
-      .maxCoeff();
-}
 
 std::vector<json> step_scalars(const fs::path& results_h5, std::vector<double>* times) {
   ResultsReader r(results_h5);
@@ -32,7 +23,7 @@ namespace {
 double mean_sigma1(const Body& b) {
   const auto& s = b.at("cauchy_stress").real;
   double sum = 0;
-  for (size_t i = 0; i < b.count; ++i) sum += max_principal_stress(&s[9 * i]);
+  for (size_t i = 0; i < b.count; ++i) sum += max_principal_stress(mat3_row_major(&s[9 * i]));
   return b.count ? sum / b.count : 0.0;
 }
 
@@ -82,7 +73,8 @@ LeafletState read_leaflets(const fs::path& results_h5, size_t k) {
   out.attributes = s.attributes;
   out.position = b.at("position").real;
   const auto& sig = b.at("cauchy_stress").real;
-  for (size_t i = 0; i < b.count; ++i) out.sigma1.push_back(max_principal_stress(&sig[9 * i]));
+  for (size_t i = 0; i < b.count; ++i)
+    out.sigma1.push_back(max_principal_stress(mat3_row_major(&sig[9 * i])));
   out.leaflet_id =
       b.has("leaflet_id") ? b.at("leaflet_id").ints : std::vector<int32_t>(b.count, -1);
   out.region = b.has("region") ? b.at("region").ints : std::vector<int32_t>(b.count, 0);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/stress.hpp"
 #include "valvesph/metrics/stress.hpp"
 
 using namespace vsph::metrics;
@@ -18,10 +19,12 @@ Mat3 rotation(double a, double b) {
 TEST(Stress, PrincipalOfRotatedDiagonal) {
   Mat3 R = rotation(0.7, -0.4);
   Mat3 s = R * Vec3(3e5, -2e5, 1e5).asDiagonal() * R.transpose();
-  Vec3 p = principal_stresses(s);
-  EXPECT_NEAR(p(0), 3e5, 1e-6);
-  EXPECT_NEAR(p(1), 1e5, 1e-6);
-  EXPECT_NEAR(p(2), -2e5, 1e-6);
+  EXPECT_NEAR(vsph::max_principal_stress(s), 3e5, 1e-6);
+  EXPECT_NEAR(vsph::max_principal_stress(-s), 2e5, 1e-6);
+  // Only the symmetric part counts: a skew part adds nothing.
+  Mat3 skew = Mat3::Zero();
+  skew(0, 1) = 4e5, skew(1, 0) = -4e5;
+  EXPECT_NEAR(vsph::max_principal_stress(s + skew), 3e5, 1e-6);
 }
 
 TEST(Stress, VonMisesClosedForms) {
@@ -51,19 +54,19 @@ TEST(Stress, CauchyFromFirstPiolaNeoHookean) {
   Mat3 P = mu * (F - Finv_t) + lambda * std::log(J) * Finv_t;
   Mat3 expected =
       mu / J * (F * F.transpose() - Mat3::Identity()) + lambda / J * std::log(J) * Mat3::Identity();
-  Mat3 sigma = cauchy_from_first_piola(F, P);
+  Mat3 sigma = vsph::cauchy_stress(F, P);
   EXPECT_LT((sigma - expected).norm(), 1e-6 * expected.norm());
   EXPECT_LT((sigma - sigma.transpose()).norm(), 1e-6 * expected.norm());  // symmetric
   // Zero stress in the reference configuration.
-  EXPECT_NEAR(cauchy_from_first_piola(Mat3::Identity(), Mat3::Zero()).norm(), 0.0, 0.0);
+  EXPECT_NEAR(vsph::cauchy_stress(Mat3::Identity(), Mat3::Zero()).norm(), 0.0, 0.0);
 }
 
 TEST(Stress, RowMajorAndInvertedElementRejected) {
   double v[9] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
-  Mat3 m = mat3_row_major(v);
+  Mat3 m = vsph::mat3_row_major(v);
   EXPECT_EQ(m(0, 1), 2);
   EXPECT_EQ(m(1, 0), 4);
   Mat3 F = Mat3::Identity();
   F(2, 2) = -1;
-  EXPECT_THROW(cauchy_from_first_piola(F, Mat3::Identity()), vsph::Error);
+  EXPECT_THROW(vsph::cauchy_stress(F, Mat3::Identity()), vsph::Error);
 }

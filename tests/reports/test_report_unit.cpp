@@ -7,6 +7,7 @@
 
 #include "fixture_tree.hpp"
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/stress.hpp"
 #include "valvesph/reports/html.hpp"
 #include "valvesph/reports/metrics_data.hpp"
 #include "valvesph/reports/pictures.hpp"
@@ -159,9 +160,9 @@ TEST(ReportStress, MaxPrincipalOfRotatedTensor) {
       sig[3 * i + j] = 0;
       for (int k = 0; k < 3; ++k) sig[3 * i + j] += R[i][k] * d[k] * R[j][k];
     }
-  EXPECT_NEAR(max_principal_stress(sig), 3.0, 1e-12);
+  EXPECT_NEAR(vsph::max_principal_stress(vsph::mat3_row_major(sig)), 3.0, 1e-12);
   double uniaxial[9] = {0, 0, 0, 0, 0, 0, 0, 0, -5};
-  EXPECT_NEAR(max_principal_stress(uniaxial), 0.0, 1e-12);
+  EXPECT_NEAR(vsph::max_principal_stress(vsph::mat3_row_major(uniaxial)), 0.0, 1e-12);
 }
 
 TEST(ReportHtml, Base64AndRedaction) {

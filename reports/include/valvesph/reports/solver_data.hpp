@@ -24,9 +24,6 @@ struct StepChoice {
 /// without it, the step with the largest mean leaflet maximum principal stress.
 StepChoice peak_systole_step(const fs::path& results_h5);
 
-/// Largest eigenvalue of the symmetric part of a row-major 3x3 stress tensor.
-double max_principal_stress(const double* sigma9);
-
 struct LeafletState {
   size_t step = 0;
   double time = 0.0;
