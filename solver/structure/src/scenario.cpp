@@ -7,6 +7,7 @@
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/log.hpp"
 #include "valvesph/core/results.hpp"
+#include "valvesph/core/stress.hpp"
 #include "valvesph/solver/parallel.hpp"
 #include "valvesph/solver/run/checkpoint.hpp"
 #include "valvesph/structure/tlsph_deformation.hpp"
@@ -276,10 +277,8 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   double max_stress = 0.0;
   for (size_t i = 0; i < model.leaflets().size(); ++i) {
     const SolidBody& b = model.leaflets();
-    const Mat3 sig =
-        first_piola(model.solid().material, b.F[i]) * b.F[i].transpose() / b.F[i].determinant();
-    const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (sig + sig.transpose()));
-    max_stress = std::max(max_stress, eig.eigenvalues().maxCoeff());
+    const Mat3 sig = cauchy_stress(b.F[i], first_piola(model.solid().material, b.F[i]));
+    max_stress = std::max(max_stress, max_principal_stress(sig));
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
