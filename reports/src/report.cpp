@@ -10,7 +10,8 @@ namespace vsph::reports {
 namespace {
 
 // The leaflet state at peak systole: from the metrics stage's fields.h5 (the same peak systole
-// and stress as the metric values), else from the solver's results.h5.
+// and stress as the metric values), else from the solver's results.h5 at the metrics stage's
+// peak_systole_time.
 void read_leaflets_state(ReportBuild& b) {
   const StageFolder& metrics = b.main.folders.at("metrics");
   const json& mcfg = metrics.manifest.config;
@@ -38,13 +39,22 @@ void read_leaflets_state(ReportBuild& b) {
     b.solver_note = why_fields + ", and the solver folder has no results.h5";
     return;
   }
+  // Peak systole is the metrics stage's decision; the report does not choose again.
+  const Metric* peak = b.main.metrics.find("peak_systole_time");
+  if (!peak || !peak->is_number()) {
+    b.solver_note = why_fields + ", and the metrics stage did not compute peak_systole_time" +
+                    (peak && !peak->reason.empty() ? " (" + peak->reason + ")" : "");
+    return;
+  }
   try {
-    b.peak = peak_systole_step(r);
+    const double t = peak->value.get<double>();
+    b.peak = StepChoice{output_step_at(r, t), t, "the metrics stage, " + peak->definition};
     b.leaflets = read_leaflets(r, b.peak->step);
     b.leaflet_source = "solver/results.h5 output step " + std::to_string(b.peak->step);
   } catch (const Error& e) {
     b.peak.reset();
-    b.solver_note = why_fields + ", and results.h5 has no usable leaflet stress (" + e.what() + ")";
+    b.solver_note = why_fields + ", and results.h5 has no usable leaflet state at peak systole (" +
+                    e.what() + ")";
   }
 }
 

@@ -1,5 +1,6 @@
 #include "valvesph/reports/solver_data.hpp"
 
+#include <cmath>
 #include <map>
 
 #include "valvesph/core/check.hpp"
@@ -18,45 +19,17 @@ std::vector<json> step_scalars(const fs::path& results_h5, std::vector<double>* 
   return out;
 }
 
-namespace {
-
-double mean_sigma1(const Body& b) {
-  const auto& s = b.at("cauchy_stress").real;
-  double sum = 0;
-  for (size_t i = 0; i < b.count; ++i) sum += max_principal_stress(mat3_row_major(&s[9 * i]));
-  return b.count ? sum / b.count : 0.0;
-}
-
-}  // namespace
-
-StepChoice peak_systole_step(const fs::path& results_h5) {
-  std::vector<double> times;
-  auto scalars = step_scalars(results_h5, &times);
-  VSPH_CHECK(!times.empty(), results_h5.string() << ": no output steps");
-  StepChoice c;
-  bool have = false;
-  double best = 0;
-  for (size_t k = 0; k < scalars.size(); ++k) {
-    auto it = scalars[k].find("transvalvular_pressure");
-    if (it == scalars[k].end() || !it->is_number()) continue;
-    if (!have || it->get<double>() > best) best = it->get<double>(), c.step = k, have = true;
-  }
-  if (have) {
-    c.time = times[c.step];
-    c.how = "largest transvalvular pressure recorded by the solver";
-    return c;
-  }
+size_t output_step_at(const fs::path& results_h5, double time_s) {
   ResultsReader r(results_h5);
-  for (size_t k = 0; k < r.steps(); ++k) {
-    ParticleSet s = r.step(k, {"cauchy_stress"});
-    VSPH_CHECK(s.has("leaflets") && s.body("leaflets").has("cauchy_stress"),
-               results_h5.string() << ": " << step_group(k) << ": no leaflets/cauchy_stress");
-    double m = mean_sigma1(s.body("leaflets"));
-    if (!have || m > best) best = m, c.step = k, have = true;
-  }
-  c.time = times[c.step];
-  c.how = "largest mean leaflet maximum principal stress (no transvalvular pressure recorded)";
-  return c;
+  const std::vector<double>& t = r.times();
+  VSPH_CHECK(!t.empty(), results_h5.string() << ": no output steps");
+  size_t k = 0;
+  for (size_t j = 1; j < t.size(); ++j)
+    if (std::abs(t[j] - time_s) < std::abs(t[k] - time_s)) k = j;
+  VSPH_CHECK(std::abs(t[k] - time_s) <= 1e-9,
+             results_h5.string() << ": no output step at t = " << time_s << " s (nearest " << t[k]
+                                 << " s): the metrics ran on other results");
+  return k;
 }
 
 LeafletState read_leaflets(const fs::path& results_h5, size_t k) {

@@ -149,6 +149,22 @@ TEST(ReportStage, MissingMetricsAreNamedWithTheirReason) {
   remove_output(out);
 }
 
+// Peak systole is the metrics stage's: without its peak_systole_time the report picks no
+// results.h5 step of its own and says why.
+TEST(ReportStage, NoPeakSystoleFromMetricsNoStepOfItsOwn) {
+  fs::path out = fresh_dir("nopeak");
+  fs::path c = make_case_tree(out, {"metrics_mitral_missing.json", "", true, false});
+  fs::path cf = write_case_file(c, R"({"pictures": false})");
+  int rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() + " --in " +
+                   (c / "solver").string() + " --out " + (c / "report").string(),
+               out / "log.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
+  std::string html = read_text(c / "report" / "report.html");
+  EXPECT_NE(html.find("the metrics stage did not compute peak_systole_time"), std::string::npos);
+  EXPECT_EQ(html.find("solver/results.h5 output step"), std::string::npos);
+  remove_output(out);
+}
+
 TEST(ReportStage, ComparesScenariosSideBySide) {
   fs::path out = fresh_dir("compare");
   fs::path a = make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv", false, false});

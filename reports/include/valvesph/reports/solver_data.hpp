@@ -1,6 +1,6 @@
-// What the report takes from the solver's results.h5: the peak-systole step, per-particle
-// maximum principal stress of the leaflets and contact, their distributions per leaflet and
-// region, and the per-step scalars (flows, pressures) recorded by the solver.
+// What the report takes from the solver's results.h5: the step at the metrics stage's peak
+// systole, per-particle maximum principal stress of the leaflets and contact, their
+// distributions per leaflet and region, and the per-step scalars (flows, pressures).
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -20,9 +20,9 @@ struct StepChoice {
   std::string how;  // one line: which criterion chose it
 };
 
-/// Peak systole: the step with the largest recorded transvalvular pressure (step scalars);
-/// without it, the step with the largest mean leaflet maximum principal stress.
-StepChoice peak_systole_step(const fs::path& results_h5);
+/// The output step saved at `time_s` (the metrics stage's peak_systole_time); throws if no
+/// step lies within 1 ns of it (the metrics ran on other results).
+size_t output_step_at(const fs::path& results_h5, double time_s);
 
 struct LeafletState {
   size_t step = 0;
