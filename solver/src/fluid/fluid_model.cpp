@@ -6,11 +6,7 @@
 
 #include "fluid_pairs.hpp"
 #include "valvesph/core/check.hpp"
-#include "valvesph/solver/fluid/continuity_wcsph.hpp"
 #include "valvesph/solver/fluid/density_diffusion_fourtakas2019.hpp"
-#include "valvesph/solver/fluid/density_diffusion_molteni2009.hpp"
-#include "valvesph/solver/fluid/momentum_pressure.hpp"
-#include "valvesph/solver/fluid/viscosity_artificial_monaghan1992.hpp"
 #include "valvesph/solver/fluid/viscosity_laminar_lo_shao2002.hpp"
 #include "valvesph/solver/integrator.hpp"
 #include "valvesph/solver/neighbour_list.hpp"

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "valvesph/solver/fluid/continuity_wcsph.hpp"
 #include "valvesph/solver/fluid/density_diffusion_fourtakas2019.hpp"
+#include "valvesph/solver/fluid/momentum_pressure.hpp"
+#include "valvesph/solver/fluid/viscosity_artificial_monaghan1992.hpp"
 #include "valvesph/solver/fluid/viscosity_laminar_lo_shao2002.hpp"
 
 // Each entry point also has an AVX2 version, chosen at run time where the CPU has it, that
@@ -85,7 +88,7 @@ bool has_avx2() {
 }
 #endif
 
-// The fluid's pair terms, each per pair in the operation order of the scalar loop they replace:
+// The fluid's pair terms, each a functor of its own header (fluid/*.hpp) called per pair:
 // continuity (aortic FSI paper eq. 5), pressure (eq. 7), Monaghan 1992 artificial viscosity,
 // Lo & Shao 2002 laminar viscosity, SPS stress (Dalrymple & Rogers 2006), density diffusion
 // (Fourtakas et al. 2019; Molteni & Colagrossi 2009 with dh = 0).
@@ -114,12 +117,11 @@ template <class T, class Fetch, bool kArt, bool kLam, int kDiff, bool kSps>
       const T gx = F * dx, gy = F * dy, gz = F * dz;
       const T vx = vix - q[kV][l], vy = viy - q[kV + 1][l], vz = viz - q[kV + 2][l];
       const T rhoj = q[kRho][l], mj = q[kM][l], Vj = q[kVol][l];
-      dr[l] += Vj * (vx * gx + vy * gy + vz * gz);
-      T sp = -Vj * (p_i + q[kP][l]) * inv_rhoi;
-      if constexpr (kArt) {
-        const T vdotx = std::min(T(0), vx * dx + vy * dy + vz * dz);
-        sp += mj * c.alpha_h * c.c0 * vdotx / ((r2 + c.eta2) * (T(0.5) * (rhoi + rhoj)));
-      }
+      dr[l] += ContinuityWcsph::pair<T>(Vj, vx * gx + vy * gy + vz * gz);
+      T sp = MomentumPressure::pair<T>(Vj, p_i, q[kP][l], inv_rhoi);
+      if constexpr (kArt)
+        sp += ViscosityArtificialMonaghan1992::pair<T>(c.alpha_h, c.c0, mj, rhoi, rhoj,
+                                                       vx * dx + vy * dy + vz * dz, r2, c.eta2);
       ax[l] += sp * gx, ay[l] += sp * gy, az[l] += sp * gz;
       if constexpr (kLam) {
         const T sv = ViscosityLaminarLoShao2002::pair<T>(c.nu4, mj, rhoi, rhoj, F * r2, r2, c.eta2);

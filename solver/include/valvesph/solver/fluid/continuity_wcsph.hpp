@@ -4,10 +4,11 @@
 namespace vsph::solver::fluid {
 
 struct ContinuityWcsph {
-  /// Contribution of j; vdotgw = u_ij . grad_i W_ij.
+  /// Contribution of j to the sum, V_j = m_j / rho_j, vdotgw = u_ij . grad_i W_ij; the fluid
+  /// model multiplies the sum by rho_i.
   template <class T>
-  static T pair(T rho_i, T m_j, T rho_j, T vdotgw) {
-    return rho_i * m_j / rho_j * vdotgw;
+  static T pair(T V_j, T vdotgw) {
+    return V_j * vdotgw;
   }
 };
 

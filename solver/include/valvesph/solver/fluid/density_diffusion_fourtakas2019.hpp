@@ -1,6 +1,7 @@
 // Density diffusion with the hydrostatic part removed (Fourtakas et al. 2019, Comput. Fluids 190):
 // D_i = 2 delta h c0 sum_j (rho_ji^T - rho_ji^H) (x_ji . grad_i W_ij) / r^2 V_j,
 // rho_ji^H = rho0 [(1 + rho0 g.x_ji / B)^(1/gamma) - 1] (the hydrostatic density difference).
+// With dh = 0 it is the delta-SPH term of Molteni & Colagrossi 2009 (Comput. Phys. Commun. 180).
 #pragma once
 #include <cmath>
 
