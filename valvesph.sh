@@ -26,15 +26,7 @@ case "${1:-}" in
     ;;
   demo)
     setup
-    out="${VALVESPH_DEMO_OUT:-$root/demo_out}"
-    if [ -x "$build/bin/valvesph" ]; then
-      "$build/bin/valvesph" demo --out "$out"
-    else
-      # The driver is not built yet: run the stages that exist (the phantom generator).
-      "$build/bin/valvesph-phantom" mitral --out "$out/phantoms"
-      "$build/bin/valvesph-phantom" aorta --out "$out/phantoms"
-      echo "valvesph: demo outputs in $out"
-    fi
+    "$build/bin/valvesph" demo --out "${VALVESPH_DEMO_OUT:-$root/demo_out}"
     ;;
   test)
     setup

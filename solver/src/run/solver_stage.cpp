@@ -74,10 +74,6 @@ StageSpec solver_stage(const std::vector<Scenario>& table) {
   spec.run = [table](StageContext& ctx) {
     for (const Scenario& sc : table)
       if (sc.name == ctx.kase.scenario) {
-        VSPH_CHECK(sc.run, ctx.kase.file.string()
-                               << ": scenario " << sc.name
-                               << ": not available yet in valvesph-solve (leaflet mechanics is "
-                                  "not built in this version)");
         try {
           sc.run(ctx);
         } catch (const UnusableCheckpoint& e) {

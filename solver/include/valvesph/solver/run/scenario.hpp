@@ -14,7 +14,7 @@ namespace vsph::solver {
 struct Scenario {
   std::string name;                       // the case's "scenario"
   std::function<void(Schema&)> declare;   // adds its subsections to the "solver" schema
-  std::function<void(StageContext&)> run;  // null: not available in this build
+  std::function<void(StageContext&)> run;  // runs it (outputs, checkpoints, summary)
 };
 
 /// The scenario table (solver/app/scenarios.cpp).
