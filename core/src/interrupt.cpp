@@ -28,9 +28,12 @@ StopRequest::StopRequest() {
 StopRequest::~StopRequest() {
   ::sigaction(SIGTERM, &g_old_term, nullptr);
   ::sigaction(SIGINT, &g_old_int, nullptr);
+  g_signal.store(0);
 }
 
 int StopRequest::signal() const { return g_signal.load(); }
+
+int stop_signal() { return g_signal.load(); }
 
 std::string signal_name(int sig) {
   if (sig == SIGTERM) return "SIGTERM";

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/interrupt.hpp"
 
 namespace vsph {
 
@@ -96,10 +97,17 @@ ProcessResult run_process(const std::vector<std::string>& argv, const fs::path& 
   ::close(fds[1]);
   LineScan scan;
   char buf[4096];
+  bool forwarded = false;
   for (;;) {
     pollfd pfd{fds[0], POLLIN, 0};
-    int ready = ::poll(&pfd, 1, ms_left(opt.timeout_s, deadline));
+    int wait_ms = ms_left(opt.timeout_s, deadline);
+    if (wait_ms < 0 || wait_ms > 200) wait_ms = 200;  // a stop between two polls is seen soon
+    int ready = ::poll(&pfd, 1, wait_ms);
+    // A stop asked of the caller (its StopRequest, interrupt.hpp) is passed on to the child,
+    // which may have it already (a signal to the whole group): a stage saves what it can.
+    if (!forwarded && stop_signal()) forwarded = ::kill(pid, stop_signal()) == 0;
     if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0 && (opt.timeout_s <= 0 || Clock::now() < deadline)) continue;
     if (ready == 0) break;  // the deadline: the child is reaped or killed below
     ssize_t n = ::read(fds[0], buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/interrupt.hpp"
 #include "valvesph/core/manifest.hpp"
 #include "valvesph/core/process.hpp"
 #include "valvesph/pipelines/out_layout.hpp"
@@ -41,7 +42,8 @@ BatchResult run_batch(const fs::path& csv, const fs::path& out_root, const Batch
   res.cases.resize(entries.size());
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i; (i = next++) < entries.size();) {
+    // No case starts after a stop was asked for (the driver's StopRequest).
+    for (std::size_t i; !stop_signal() && (i = next++) < entries.size();) {
       try {
         res.cases[i] = run_case(entries[i].case_file, out_root, ro, locked);
       } catch (const std::exception& e) {

@@ -1,9 +1,11 @@
 // valvesph: the pipeline driver (run, status, demo, batch, cohort); see README "Pipelines".
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <optional>
 
 #include "valvesph/core/case.hpp"
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/interrupt.hpp"
 #include "valvesph/pipelines/batch.hpp"
 #include "valvesph/pipelines/out_layout.hpp"
 #include "valvesph/pipelines/run_case.hpp"
@@ -138,6 +140,18 @@ int main(int argc, char** argv) {
     std::cerr << "valvesph: error: " << e.what() << " (see --help)\n";
     return 2;
   }
+  // SIGTERM / SIGINT while a stage runs: passed on to the stage (the solver saves a
+  // checkpoint), no further stage or case starts, exit 128 + signal.
+  std::optional<vsph::StopRequest> stop;
+  if (*run || *demo || *batch) stop.emplace();
+  auto stopped = [&] { return vsph::stop_signal() != 0; };
+  auto interrupted = [&] {
+    const int sig = vsph::stop_signal();
+    std::cerr << "valvesph: interrupted by " << vsph::signal_name(sig)
+              << ": no further stage was started; run again to continue (the solver resumes "
+                 "from its checkpoint)\n";
+    return 128 + sig;
+  };
   try {
     vp::RunOptions ro;
     ro.bin_dir = bin.empty() ? vp::self_bin_dir() : fs::absolute(bin);
@@ -153,6 +167,7 @@ int main(int argc, char** argv) {
       vp::CaseOutcome c = vp::run_case(case_file, out, ro, say);
       for (const auto& e : c.errors())
         std::cerr << "valvesph: error: " << c.case_id << ": " << e << "\n";
+      if (stopped()) return interrupted();
       return c.failed() ? 1 : 0;
       return 0;
     }
@@ -169,7 +184,8 @@ int main(int argc, char** argv) {
       ro.echo = echo;
       std::vector<vp::CaseOutcome> cases;
       for (const char* name : {"mitral_phantom", "aorta_phantom"})
-        cases.push_back(vp::run_case(ex / name / "case.json", out, ro, say));
+        if (!stopped()) cases.push_back(vp::run_case(ex / name / "case.json", out, ro, say));
+      if (stopped()) return interrupted();
       std::cout << "valvesph demo: outputs in " << fs::absolute(out).lexically_normal().string()
                 << "/\n";
       bool failed = false;
@@ -189,6 +205,7 @@ int main(int argc, char** argv) {
       bo.cohort_tables = !no_cohort && row == 0;
       vp::BatchResult r = vp::run_batch(csv, out, bo, say);
       std::cout << vp::format_summary(r);
+      if (stopped()) return interrupted();
       return r.failed > 0 || !r.cohort.ok ? 1 : 0;
     }
     if (*cohort) {

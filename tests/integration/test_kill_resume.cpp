@@ -1,5 +1,6 @@
 // kill -9 of a run in the middle of the (fake) solver, then the same run again: it resumes from
-// the solver's checkpoint and ends with the results of an uninterrupted run.
+// the solver's checkpoint and ends with the results of an uninterrupted run; a SIGTERM to the
+// driver alone stops its stage.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -87,7 +88,7 @@ TEST(PipelineKillResume, AKilledSolverResumesAndMatches) {
 TEST(PipelineKillResume, AStageOutlivingItsKilledDriverKeepsTheCaseLocked) {
   fs::path d = fresh_dir("it_kill_lock");
   fs::path bin = fake_bin(d);
-  fs::path c = write_case(d, "p01", {{"solver", {{"steps", 400}, {"step_ms", 50}}}});
+  fs::path c = write_case(d, "p01", {{"solver", {{"steps", 60}, {"step_ms", 50}}}});
   fs::path out = d / "out";
   std::vector<std::string> args{driver(), "--bin",      bin.string(), "run", c.string(),
                                 "--out",  out.string(), "--threads",  "1",   "--quiet"};
@@ -114,5 +115,37 @@ TEST(PipelineKillResume, AStageOutlivingItsKilledDriverKeepsTheCaseLocked) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_TRUE(fs::exists(out / "p01/report/manifest.json"));
+  fs::remove_all(d);
+}
+
+// SIGTERM to the driver alone (not its group: `kill PID`): the driver passes it on to the
+// running stage, starts nothing else and exits 128 + 15; the stage is gone (the case lock it
+// held is free) and the next run resumes from the solver's checkpoint.
+TEST(PipelineKillResume, ASigtermToTheDriverStopsItsStageAndTheRunResumes) {
+  fs::path d = fresh_dir("it_term");
+  fs::path bin = fake_bin(d);
+  fs::path c = write_case(d, "p01", {{"solver", {{"steps", 60}, {"step_ms", 50}}}});
+  fs::path out = d / "out";
+  pid_t pid = start({driver(), "--bin", bin.string(), "run", c.string(), "--out", out.string(),
+                     "--threads", "1", "--quiet"});
+  fs::path ckpt = out / "p01/solver.scratch/checkpoint.txt";
+  for (int i = 0; i < 400 && checkpoint_step(ckpt) < 3; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  ASSERT_GE(checkpoint_step(ckpt), 3) << "the solver never reached step 3";
+  ASSERT_LT(checkpoint_step(ckpt), 60) << "the solver finished before the stop";
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int st = 0;
+  ASSERT_EQ(::waitpid(pid, &st, 0), pid);
+  ASSERT_TRUE(WIFEXITED(st)) << "the driver died of the signal instead of stopping its stage";
+  EXPECT_EQ(WEXITSTATUS(st), 128 + SIGTERM);
+  EXPECT_FALSE(fs::exists(out / "p01/solver/manifest.json"));
+  EXPECT_FALSE(fs::exists(out / "p01/metrics"));  // no further stage started
+  Shell r =
+      sh(q(driver()) + " --bin " + q(bin) + " run " + q(c) + " --out " + q(out) + " --threads 1");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("p01: solver: resuming from the checkpoint"), std::string::npos) << r.out;
+  auto m = Manifest::read(out / "p01/solver");
+  ASSERT_TRUE(m);
+  EXPECT_GT(m->summary.value("resumed_from_step", -1), 0);
   fs::remove_all(d);
 }

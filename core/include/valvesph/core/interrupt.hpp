@@ -19,6 +19,9 @@ class StopRequest {
   int signal() const;
 };
 
+/// The signal a live StopRequest received (0 if none, or when no StopRequest lives).
+int stop_signal();
+
 /// Thrown by a run that stopped on a signal after saving its state.
 class Interrupted : public Error {
  public:
