@@ -39,6 +39,13 @@ int checkpoint_step(const fs::path& f) {
   return k;
 }
 
+// Waits (at most 10 s) until the fake solver's checkpoint `f` is at step k; returns its step.
+int wait_for_step(const fs::path& f, int k) {
+  for (int i = 0; i < 400 && checkpoint_step(f) < k; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  return checkpoint_step(f);
+}
+
 }  // namespace
 
 TEST(PipelineKillResume, AKilledSolverResumesAndMatches) {
@@ -52,9 +59,7 @@ TEST(PipelineKillResume, AKilledSolverResumesAndMatches) {
   fs::path out = d / "killed";
   pid_t pid = start(args(out));
   fs::path ckpt = out / "p01/solver.scratch/checkpoint.txt";
-  for (int i = 0; i < 400 && checkpoint_step(ckpt) < 10; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  const int at_kill = checkpoint_step(ckpt);
+  const int at_kill = wait_for_step(ckpt, 10);
   ASSERT_GE(at_kill, 10) << "the solver never reached step 10";
   ASSERT_LT(at_kill, 40) << "the solver finished before it could be killed";
   ::kill(-pid, SIGKILL);
@@ -94,8 +99,7 @@ TEST(PipelineKillResume, AStageOutlivingItsKilledDriverKeepsTheCaseLocked) {
                                 "--out",  out.string(), "--threads",  "1",   "--quiet"};
   pid_t pid = start(args);
   fs::path ckpt = out / "p01/solver.scratch/checkpoint.txt";
-  for (int i = 0; i < 400 && checkpoint_step(ckpt) < 2; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  wait_for_step(ckpt, 2);
   ASSERT_GE(checkpoint_step(ckpt), 2) << "the solver never started";
   ::kill(pid, SIGKILL);  // the driver only: its solver goes on, holding the case
   ::waitpid(pid, nullptr, 0);
@@ -129,8 +133,7 @@ TEST(PipelineKillResume, ASigtermToTheDriverStopsItsStageAndTheRunResumes) {
   pid_t pid = start({driver(), "--bin", bin.string(), "run", c.string(), "--out", out.string(),
                      "--threads", "1", "--quiet"});
   fs::path ckpt = out / "p01/solver.scratch/checkpoint.txt";
-  for (int i = 0; i < 400 && checkpoint_step(ckpt) < 3; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  wait_for_step(ckpt, 3);
   ASSERT_GE(checkpoint_step(ckpt), 3) << "the solver never reached step 3";
   ASSERT_LT(checkpoint_step(ckpt), 60) << "the solver finished before the stop";
   ASSERT_EQ(::kill(pid, SIGTERM), 0);

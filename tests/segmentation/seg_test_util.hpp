@@ -59,6 +59,13 @@ inline RunResult run_segment(const json& kase, const fs::path& dir,
   return {WEXITSTATUS(st), ss.str()};
 }
 
+/// A mitral_structural case on the built-in phantom with the given phantom_mitral parameters.
+inline json mitral_phantom_case(const std::string& id, const json& params) {
+  return {{"id", id},
+          {"scenario", "mitral_structural"},
+          {"inputs", {{"phantom", "mitral"}, {"phantom_mitral", params}}}};
+}
+
 inline json read_json(const fs::path& p) {
   std::ifstream in(p);
   return json::parse(in);

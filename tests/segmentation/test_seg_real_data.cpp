@@ -17,7 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path shared(const std::string& rel) { return fs::path(VALVESPH_SHARED_DIR) / "data" / rel; }
-#define NEED(file) VALVESPH_NEED_SHARED(file)
 double mean(const std::vector<double>& v) {
   return std::accumulate(v.begin(), v.end(), 0.0) / v.size();
 }
@@ -27,7 +26,7 @@ double mean(const std::vector<double>& v) {
 // surface of the level set. Tolerances from the issue: mean distance < 0.5 mm (about half the
 // 0.88 mm in-plane voxel), enclosed volume within 3 %.
 TEST(SegRealData, MraAortaLabelSurfaceMatchesVmtk) {
-  NEED(shared("aorta/aorta-label-from-levelset.mha"));
+  VALVESPH_NEED_SHARED(shared("aorta/aorta-label-from-levelset.mha"));
   LabelGrid g = read_label_map(shared("aorta/aorta-label-from-levelset.mha"));
   TriMesh ours = label_surface(g, 1, SurfaceOptions{});
   ASSERT_TRUE(is_closed(ours));
@@ -58,7 +57,7 @@ TEST(SegRealData, MraAortaLabelSurfaceMatchesVmtk) {
 // trigone distance 23.5 +- 4 mm). Tracked bounds: measured 14.1 and 12.5 mm on 2026-12-22, plus
 // 0.5 mm, so a worse rule or a swapped pairing (measured: see the printout) fails.
 TEST(SegRealData, PapillaryRuleOnSecondPatient) {
-  NEED(shared("mitral/mitral_normal_1_annulus_mm.csv"));
+  VALVESPH_NEED_SHARED(shared("mitral/mitral_normal_1_annulus_mm.csv"));
   auto ring = read_points_csv(shared("mitral/mitral_normal_1_annulus_mm.csv"));
   auto real = cluster_two(read_points_csv(shared("mitral/mitral_normal_1_papillary_mm.csv")));
   AnnulusOnlyLandmarks L = annulus_only_landmarks(ring);

@@ -109,9 +109,7 @@ TEST(SegmentPhantomGeometry, MitralMeasurementsAndMidSurfacesAreThePhantoms) {
                  {"saddle_height_mm", g.h},
                  {"anterior_length_mm", g.L_ant},
                  {"posterior_length_mm", g.L_post}};
-  json kase = {{"id", "mpg"},
-               {"scenario", "mitral_structural"},
-               {"inputs", {{"phantom", "mitral"}, {"phantom_mitral", params}}}};
+  json kase = mitral_phantom_case("mpg", params);
   fs::path d = tmp_dir("mitral_phantom_geometry");
   auto r = run_segment(kase, d);
   ASSERT_EQ(r.rc, 0) << r.err;

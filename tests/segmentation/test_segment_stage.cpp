@@ -31,9 +31,7 @@ TEST(SegmentStage, MitralPhantomMeasuredEqualsRequested) {
                  {"saddle_height_mm", 8.0},
                  {"anterior_length_mm", 22.0},
                  {"posterior_length_mm", 15.0}};
-  json kase = {{"id", "mp"},
-               {"scenario", "mitral_structural"},
-               {"inputs", {{"phantom", "mitral"}, {"phantom_mitral", params}}}};
+  json kase = mitral_phantom_case("mp", params);
   fs::path d = tmp_dir("mitral_phantom");
   auto r = run_segment(kase, d);
   ASSERT_EQ(r.rc, 0) << r.err;
