@@ -21,7 +21,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/structure/CMakeLists.txt)
 endif()
 
 target_sources(valvesph_solver PRIVATE
-  src/run/checkpoint.cpp src/run/solver_stage.cpp src/run/fluid_schema.cpp src/run/fluid_run.cpp)
+  src/run/checkpoint.cpp src/run/run_loop.cpp src/run/solver_stage.cpp src/run/fluid_schema.cpp src/run/fluid_run.cpp)
 
 add_executable(valvesph-solve app/main.cpp app/scenarios.cpp)
 target_link_libraries(valvesph-solve PRIVATE valvesph_solver)

@@ -623,7 +623,8 @@ TEST(OpenBoundaryModel, WindkesselOutletDrivenByMeasuredFlow) {
   inflow::WindkesselRcr ref = wk.windkessel;
   ref.advance(Q, 1e-4);
   EXPECT_NEAR(d->ob->imposed_pressure(1), ref.pressure(Q), 1e-9);
-  json sc = d->ob->scalars(s);
+  json sc = json::object();
+  d->ob->step_scalars(s, sc);
   EXPECT_NEAR(sc["flow_out"].get<double>(), Q, 1e-6 * Q);
   EXPECT_NEAR(sc["flow_in"].get<double>(), 0.0, 1e-15);  // the inlet imposes zero
   // Checkpoint state round trip.

@@ -186,7 +186,7 @@ TEST(MitralSyntheticRun, ABlowUpNamesTheStepAndTime) {
     message = e.what();
   }
   ASSERT_FALSE(message.empty()) << "the run did not blow up";
-  EXPECT_NE(message.find("blow-up at step "), std::string::npos) << message;
+  EXPECT_NE(message.find("blow-up: step "), std::string::npos) << message;  // both scenarios
   EXPECT_NE(message.find(", t = "), std::string::npos) << message;
   EXPECT_NE(message.find("inverted"), std::string::npos) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;

@@ -339,15 +339,41 @@ double OpenBoundaryModel::lumen_mass(const System& s) const {
   return sum;
 }
 
-json OpenBoundaryModel::scalars(const System& s) const {
-  json j = json::object();
+void OpenBoundaryModel::step_scalars(const System& s, json& j) const {
   for (size_t o = 0; o < openings_.size(); ++o) {
     const Opening& op = openings_[o];
     j["flow_" + op.name] = op.kind == "inlet" ? -states_[o].flow : states_[o].flow;
     j["pressure_" + op.name] = states_[o].pressure;
   }
   j["lumen_mass"] = lumen_mass(s);
-  return j;
+}
+
+void OpenBoundaryModel::summarize(const System&, json& summary, double) const {
+  json list = json::array();
+  double total_out = 0.0;
+  std::vector<double> vol;
+  for (size_t o = 0; o < openings_.size(); ++o) {
+    const TransferTally& t = states_[o].tally;
+    const bool inlet = openings_[o].kind == "inlet";
+    const double v = (inlet ? t.to_fluid - t.to_buffer : t.to_buffer - t.to_fluid) / p_.eos.rho0;
+    vol.push_back(v);
+    if (!inlet) total_out += v;
+  }
+  for (size_t o = 0; o < openings_.size(); ++o) {
+    const Opening& op = openings_[o];
+    const OpeningState& st = states_[o];
+    json e{{"name", op.name},
+           {"kind", op.kind},
+           {"volume_ml", vol[o] * 1e6},
+           {"particles_created", st.tally.n_created},
+           {"particles_deleted", st.tally.n_deleted},
+           {"particles_dropped", st.tally.n_dropped},
+           {"final_flow_ml_s", (op.kind == "inlet" ? -st.flow : st.flow) * 1e6},
+           {"final_pressure_mmhg", st.pressure / units::kMmHg}};
+    if (op.kind == "outlet" && total_out > 0) e["outflow_share"] = vol[o] / total_out;
+    list.push_back(e);
+  }
+  summary["openings"] = list;
 }
 
 json OpenBoundaryModel::state() const {

@@ -6,6 +6,7 @@
 
 #include "fluid_pairs.hpp"
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/log.hpp"
 #include "valvesph/solver/fluid/density_diffusion_fourtakas2019.hpp"
 #include "valvesph/solver/fluid/viscosity_laminar_lo_shao2002.hpp"
 #include "valvesph/solver/integrator.hpp"
@@ -294,6 +295,7 @@ double FluidModel::max_dt(const System& s) const {
 }
 
 void FluidModel::end_step(System& s) {
+  vmax_run_ = std::max(vmax_run_, stats_.vmax);
   ParticleStore& st = s.store;
   double* rho = st.real("density");
   const double lo = p_.density_band[0] * p_.eos.rho0, hi = p_.density_band[1] * p_.eos.rho0;
@@ -334,6 +336,20 @@ void FluidModel::end_step(System& s) {
       check_band(br, lo, hi, "", "");
     }
   }
+}
+
+void FluidModel::summarize(const System&, json& summary, double) const {
+  summary["sound_speed_m_s"] = p_.eos.c0;
+  summary["max_speed_reached_m_s"] = vmax_run_;
+  if (p_.max_speed > 0.0 && vmax_run_ > p_.max_speed)
+    log::warn() << "fluid speed reached " << vmax_run_ << " m/s, above solver.fluid.max_speed "
+                << p_.max_speed << " m/s: c0 = " << p_.eos.c0 << " m/s is less than "
+                << p_.eos.c0 / vmax_run_ << " x the flow speed (density errors grow as Mach^2); "
+                << "raise max_speed";
+  // mDBC walls at the last evaluation: first-order fits, Shepard fallbacks, no fluid near.
+  if (mdbc_mask_)
+    summary["mdbc_walls"] = {
+        {"linear", mdbc_stats_.linear}, {"shepard", mdbc_stats_.shepard}, {"dry", mdbc_stats_.dry}};
 }
 
 }  // namespace vsph::solver::fluid

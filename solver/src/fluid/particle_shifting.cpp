@@ -75,4 +75,9 @@ void ParticleShifting::restore(const json& j) {
   totals_.last_max = j.value("last_max", 0.0);
 }
 
+void ParticleShifting::summarize(const System& s, json& summary, double) const {
+  summary["particle_shifting"] = {{"coefficient", p_.coefficient},
+                                  {"max_shift_dp", totals_.max_shift / s.spacing}};
+}
+
 }  // namespace vsph::solver::fluid

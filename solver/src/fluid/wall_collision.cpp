@@ -78,4 +78,16 @@ void WallCollision::restore(const json& j) {
   totals_.last_step_count = j.value("last_step_count", 0L);
 }
 
+void WallCollision::step_scalars(const System&, json& j) const {
+  if (active()) j["wall_collisions"] = totals_.last_step_count;
+}
+
+void WallCollision::summarize(const System& s, json& summary, double) const {
+  if (!active()) return;
+  summary["wall_collision"] = {{"limit_dp", p_.limit},
+                               {"corrections", totals_.corrections},
+                               {"steps_with_corrections", totals_.steps_with},
+                               {"max_depth_dp", totals_.max_depth / s.spacing}};
+}
+
 }  // namespace vsph::solver::fluid

@@ -139,6 +139,37 @@ void WallLeakCheck::setup(System& s) {
   VSPH_CHECK(p_.interval >= 1, "wall leak check: interval " << p_.interval << " must be >= 1");
   fluid_ = fm->fluid_mask();
   walls_ = leak_check_walls(s.store);
+  if (!active()) log::info() << "wall-leak check off: no boundary body carries normal and layer";
+}
+
+void WallLeakCheck::step_scalars(const System&, json& j) const {
+  if (active()) j["leaked_particles"] = last_.leaked;
+}
+
+void WallLeakCheck::summarize(const System& s, json& summary, double wall_s) const {
+  json j{{"mode", p_.stop ? "stop" : "warn"}, {"active", active()}};
+  if (active()) {
+    const Totals& t = totals_;
+    auto or_null = [](bool ok, double v) { return ok ? json(v) : json(nullptr); };
+    j["interval_steps"] = p_.interval;
+    j["tolerance_dp"] = p_.leak.tolerance;
+    j["checks"] = t.checks;
+    j["leaked_at_end"] = last_.leaked;
+    j["max_leaked"] = t.max_leaked;
+    j["first_leak_step"] = t.first_leak_step >= 0 ? json(t.first_leak_step) : json(nullptr);
+    j["first_leak_time_s"] = or_null(t.first_leak_step >= 0, t.first_leak_time);
+    // The margin: the furthest any fluid particle lay past the lumen surface (inside: < 0).
+    j["max_distance_past_surface_dp"] =
+        or_null(std::isfinite(t.max_distance), t.max_distance / s.spacing);
+    j["seconds_per_check"] = or_null(t.timed_checks > 0, t.seconds / std::max(1L, t.timed_checks));
+    j["share_of_run_time"] = or_null(wall_s > 0, t.seconds / std::max(wall_s, 1e-12));
+  }
+  summary["wall_leak"] = j;
+  if (totals_.max_leaked > 0)
+    log::warn() << "wall leak: up to " << totals_.max_leaked
+                << " fluid particles past the wall (first at step " << totals_.first_leak_step
+                << ", t = " << totals_.first_leak_time << " s); " << last_.leaked
+                << " at the last check";
 }
 
 void WallLeakCheck::end_step(System& s) {

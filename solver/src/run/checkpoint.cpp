@@ -15,7 +15,7 @@ void throw_interrupted(int sig, double t, long step, const std::filesystem::path
   throw Interrupted(sig, os.str());
 }
 
-void write_checkpoint(const std::filesystem::path& path, const System& s) {
+void write_checkpoint(const std::filesystem::path& path, const System& s, const json& run) {
   ParticleSet set = s.store.to_set({}, true);
   json reg = json::array();
   for (const FieldInfo& f : s.store.fields())
@@ -23,13 +23,14 @@ void write_checkpoint(const std::filesystem::path& path, const System& s) {
   json models = json::object();
   for (const auto& m : s.models) models[m->name()] = m->state();
   set.attributes["checkpoint"] = {{"time", s.time},       {"step", s.step}, {"dt", s.dt},
-                                  {"next_id", s.next_id}, {"fields", reg},  {"models", models}};
+                                  {"next_id", s.next_id}, {"fields", reg},  {"models", models},
+                                  {"run", run}};
   AtomicPath out(path);
   write_particles_file(out.tmp(), set);
   out.commit();
 }
 
-void read_checkpoint(const std::filesystem::path& path, System& s) {
+json read_checkpoint(const std::filesystem::path& path, System& s) {
   VSPH_CHECK(std::filesystem::is_regular_file(path), path.string() << ": no checkpoint to resume");
   ParticleSet set = read_particles_file(path);
   VSPH_CHECK(set.attributes.contains("checkpoint"), path.string() << ": not a solver checkpoint");
@@ -56,6 +57,7 @@ void read_checkpoint(const std::filesystem::path& path, System& s) {
   s.next_id = cp["next_id"];
   for (auto& m : s.models)
     if (cp["models"].contains(m->name())) m->restore(cp["models"][m->name()]);
+  return cp.value("run", json::object());
 }
 
 }  // namespace vsph::solver

@@ -1,7 +1,8 @@
 #include "valvesph/structure/scenario.hpp"
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
@@ -9,7 +10,7 @@
 #include "valvesph/core/results.hpp"
 #include "valvesph/core/stress.hpp"
 #include "valvesph/solver/parallel.hpp"
-#include "valvesph/solver/run/checkpoint.hpp"
+#include "valvesph/solver/run/run_loop.hpp"
 #include "valvesph/structure/tlsph_deformation.hpp"
 
 namespace vsph::structure {
@@ -135,19 +136,102 @@ MitralOptions options_from_config(const Config& c, const std::string& phase, con
 
 namespace {
 
-void write_checkpoint(const fs::path& path, const MitralModel& model, const json& run_state) {
-  ParticleSet cp = model.checkpoint();
-  cp.attributes["run"] = run_state;
-  AtomicPath out(path);
-  write_particles_file(out.tmp(), cp);
-  out.commit();
-}
+// The mitral valve as the run loop drives it: the leaflets' snapshot and scalars, their
+// checkpoint, and the structure's figures for the summary.
+class MitralSimulation : public solver::Simulation {
+ public:
+  explicit MitralSimulation(MitralModel& m) : m_(m) {}
+  double time() const override { return m_.time(); }
+
+  double advance(double t_stop) override {
+    const int remodels = m_.remodels();
+    double dt = 0.0;
+    try {
+      dt = m_.advance(t_stop - m_.time());
+    } catch (const Error& e) {
+      throw solver::BlowUp("step " + std::to_string(steps_ + 1) +
+                           ", t = " + std::to_string(m_.time()) + " s: " + e.what());
+    }
+    ++steps_;
+    if (m_.remodels() != remodels) {
+      const auto& r = m_.remodel_thickness_ratio();
+      log::info() << "remodelled at t = " << m_.time() << " s: thickness / segmented min " << r[0]
+                  << ", mean " << r[1] << ", max " << r[2];
+    }
+    return dt;
+  }
+
+  ParticleSet snapshot() override { return m_.snapshot(); }
+  json scalars() override { return m_.scalars(); }
+
+  void save(const fs::path& file, const json& run) const override {
+    ParticleSet cp = m_.checkpoint();
+    cp.attributes["run"] = run;
+    AtomicPath out(file);
+    write_particles_file(out.tmp(), cp);
+    out.commit();
+  }
+
+  json load(const fs::path& file) override {
+    const ParticleSet cp = read_particles_file(file);
+    m_.restore(cp, file.string());
+    VSPH_CHECK(cp.attributes.contains("run"), file.string() << ": checkpoint lacks its run state");
+    steps_ = cp.attributes["run"].value("steps", 0L);
+    return cp.attributes["run"];
+  }
+
+  void summarize(json& summary, const solver::RunFigures& run) override {
+    double max_stress = 0.0;
+    const SolidBody& b = m_.leaflets();
+    for (size_t i = 0; i < b.size(); ++i) {
+      const Mat3 sig = cauchy_stress(b.F[i], first_piola(m_.solid().material, b.F[i]));
+      max_stress = std::max(max_stress, max_principal_stress(sig));
+    }
+    const double work = double(run.steps_this_run) * double(b.size());
+    // where this run's wall time went: the step's phases, and the rest (outputs, checkpoints)
+    const PhaseTimes& tm = m_.step_state().times;
+    const json phases = {{"deformation", tm.deformation},
+                         {"stress_and_viscosity", tm.internal},
+                         {"hourglass", tm.hourglass},
+                         {"pressure_and_chords", tm.external},
+                         {"integrate", tm.integrate},
+                         {"contact_search", tm.contact_search},
+                         {"contact_impulses", tm.contact_impulses},
+                         {"chord_obstacles", tm.obstacles},
+                         {"outside_steps", std::max(0.0, run.wall_s - tm.total())}};
+    const auto& r = m_.remodel_thickness_ratio();
+    summary["structure"] = {
+        {"leaflet_particles", b.size()},
+        {"chords", m_.chords().size()},
+        {"pathology", m_.options().pathology},
+        {"preload_s", m_.preload()},
+        {"remodels", m_.remodels()},
+        // thickness / segmented thickness at the last reset
+        {"remodel_thickness_ratio", {{"min", r[0]}, {"mean", r[1]}, {"max", r[2]}}},
+        {"steps", run.steps},
+        {"dt_min_s", run.dt_min},
+        {"dt_max_s", run.dt_max},
+        {"outputs", run.outputs},
+        {"wall_s", run.wall_s},
+        {"particle_steps_per_s", run.wall_s > 0 ? work / run.wall_s : 0.0},
+        {"threads", solver::thread_count()},
+        {"phase_seconds", phases},
+        // contact candidate searches (Verlet list rebuilds) in this run
+        {"contact_searches", m_.step_state().contact_cache.searches},
+        {"final_max_principal_stress_pa", max_stress}};
+    log::info() << "structure: " << run.steps << " steps, " << run.steps_this_run
+                << " in this run (" << run.wall_s << " s)";
+  }
+
+ private:
+  MitralModel& m_;
+  long steps_ = 0;
+};
 
 }  // namespace
 
 void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
   VSPH_CHECK(!ctx.in_dirs.empty(), "valvesph-solve: mitral_structural needs --in PARTICLES_DIR");
-  VSPH_CHECK(checkpoint_interval > 0.0, "solver.time.checkpoint_interval must be > 0");
   const fs::path in = ctx.in_dirs[0] / "particles.h5";
   VSPH_CHECK(fs::exists(in), in.string() << ": not found (run valvesph-particles first)");
   const ParticleSet particles = read_particles_file(in);
@@ -157,166 +241,22 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
 
   const double T = c.si("cycle_period");
   const double duration = c.si("duration") > 0.0 ? c.si("duration") : c.number("cycles") * T;
-  // results start at the cycle start; a preload (secondary MR) runs before it, unrecorded
-  const double t_start = model.cycle_start(), t_end = t_start + duration;
-  const double every = c.si("output_interval"), t_first = model.time();
   log::info() << "structure: " << model.leaflets().size() << " leaflet particles, "
               << model.chords().size() << " chords, pathology " << opt.pathology << ", start "
-              << t_start << " s, dt " << model.dt_limit() << " s, " << solver::thread_count()
-              << " threads";
+              << model.cycle_start() << " s, dt " << model.dt_limit() << " s, "
+              << solver::thread_count() << " threads";
   if (model.preload() > 0.0)
     log::info() << "structure: the diseased geometry is reached and settles in a "
                 << model.preload() << " s preload before the cycle (no pressure, tips held)";
-
-  // The run's files live in the scratch folder (kept when the run dies) until it ends.
-  const fs::path ckpt = ctx.scratch / "checkpoint.h5", results = ctx.scratch / "results.h5";
-  const bool preload = model.preload() > 0.0;
-  json st = {{"steps", 0},
-             {"dt_min", 1e30},
-             {"dt_max", 0.0},
-             {"next_output", preload ? t_start : t_start + every},
-             {"next_checkpoint", t_start + checkpoint_interval}};
-  size_t steps = 0;
-  double dt_min = 1e30, dt_max = 0.0, next = 0.0, next_ck = 0.0;
-  auto output = [&](const fs::path& file) {
-    ResultsWriter w = ResultsWriter::open(file);
-    w.set_scalars(w.append(model.time(), model.snapshot()), model.scalars());
-    w.flush();
-  };
-  auto take_state = [&](const json& j) {
-    steps = j.at("steps");
-    dt_min = j.at("dt_min");
-    dt_max = j.at("dt_max");
-    next = j.at("next_output");
-    next_ck = j.at("next_checkpoint");
-  };
-  auto state = [&] {
-    return json{{"steps", steps},      {"dt_min", dt_min},           {"dt_max", dt_max},
-                {"next_output", next}, {"next_checkpoint", next_ck}, {"t_end", t_end}};
-  };
-  if (ctx.resume && fs::is_regular_file(ckpt) && fs::is_regular_file(results)) {
-    solver::load_checkpoint_or_discard(ckpt, [&] {
-      const ParticleSet cp = read_particles_file(ckpt);
-      model.restore(cp, ckpt.string());
-      VSPH_CHECK(cp.attributes.contains("run"), ckpt.string()
-                                                    << ": checkpoint lacks its run state");
-      st = cp.attributes["run"];
-      take_state(st);
-      ResultsWriter w = ResultsWriter::open(results);
-      w.truncate_after(model.time() + 1e-12);
-      w.flush();
-    });
-    log::info() << "resuming from the checkpoint at t = " << model.time() << " s (step "
-                << st["steps"] << ")";
-  } else {
-    if (ctx.resume) log::info() << "no checkpoint in " << ctx.scratch.string() << ": starting anew";
-    // Built beside the scratch folder and renamed into place: a scratch folder that exists
-    // always holds a checkpoint and its results.
-    fs::path fresh = ctx.scratch;
-    fresh += ".new";
-    fs::remove_all(fresh);
-    fs::create_directories(fresh);
-    ctx.mark_checkpoint_dir(fresh);
-    ResultsWriter::create(fresh / "results.h5");
-    if (!preload) output(fresh / "results.h5");
-    write_checkpoint(fresh / "checkpoint.h5", model, st);
-    fs::remove_all(ctx.scratch);
-    fs::rename(fresh, ctx.scratch);
-    take_state(st);
-  }
-
-  const size_t steps0 = steps;
-  const auto wall0 = std::chrono::steady_clock::now();
-  Progress progress("solver.structure", t_end - t_first, "s");
-  progress.resume_at(model.time() - t_first);
-  const StopRequest stop;
-  while (model.time() < t_end - 1e-12) {
-    // a preload ends exactly at the cycle start, where the results begin
-    const int remodels = model.remodels();
-    double dt = 0.0;
-    try {
-      dt = model.advance(model.time() < t_start ? t_start - model.time() : 1e30);
-    } catch (const Error& e) {
-      VSPH_FAIL("blow-up at step " << steps + 1 << ", t = " << model.time() << " s: " << e.what()
-                                   << " (the last checkpoint is kept in " << ckpt.string()
-                                   << "; a run with a changed case starts from the beginning)");
-    }
-    ++steps;
-    if (model.remodels() != remodels) {
-      const auto& r = model.remodel_thickness_ratio();
-      log::info() << "remodelled at t = " << model.time() << " s: thickness / segmented min "
-                  << r[0] << ", mean " << r[1] << ", max " << r[2];
-    }
-    dt_min = std::min(dt_min, dt);
-    dt_max = std::max(dt_max, dt);
-    const bool last = model.time() >= t_end - 1e-12;
-    if (model.time() >= next - 1e-12) {
-      output(results);
-      next += every;
-    }
-    progress.update(model.time() - t_first);  // drawn at most every 10 s
-    if (model.time() >= next_ck - 1e-12 || last || stop.signal()) {
-      while (next_ck <= model.time() + 1e-12) next_ck += checkpoint_interval;
-      write_checkpoint(ckpt, model, state());
-    }
-    if (stop.signal()) solver::throw_interrupted(stop.signal(), model.time(), long(steps), ckpt);
-  }
-  progress.finish();
-
-  compact_results(results);
-  fs::rename(results, ctx.out / "results.h5");
-  fs::copy_file(ckpt, ctx.out / "checkpoint.h5", fs::copy_options::overwrite_existing);
-  {
-    const ParticleSet layout = model.snapshot();
-    ResultsReader r(ctx.out / "results.h5");
-    std::vector<XdmfFrame> frames;
-    for (size_t k = 0; k < r.steps(); ++k) frames.push_back({r.times()[k], step_group(k), &layout});
-    write_xdmf(ctx.out / "results.xdmf", "results.h5", frames, true);
-  }
-
-  double max_stress = 0.0;
-  for (size_t i = 0; i < model.leaflets().size(); ++i) {
-    const SolidBody& b = model.leaflets();
-    const Mat3 sig = cauchy_stress(b.F[i], first_piola(model.solid().material, b.F[i]));
-    max_stress = std::max(max_stress, max_principal_stress(sig));
-  }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  const double work = double(steps - steps0) * double(model.leaflets().size());
-  // where this run's wall time went: the step's phases, and the rest (outputs, checkpoints)
-  const PhaseTimes& tm = model.step_state().times;
-  const nlohmann::json phases = {{"deformation", tm.deformation},
-                                 {"stress_and_viscosity", tm.internal},
-                                 {"hourglass", tm.hourglass},
-                                 {"pressure_and_chords", tm.external},
-                                 {"integrate", tm.integrate},
-                                 {"contact_search", tm.contact_search},
-                                 {"contact_impulses", tm.contact_impulses},
-                                 {"chord_obstacles", tm.obstacles},
-                                 {"outside_steps", std::max(0.0, wall - tm.total())}};
-  ctx.summary["structure"] = {{"leaflet_particles", model.leaflets().size()},
-                              {"chords", model.chords().size()},
-                              {"pathology", opt.pathology},
-                              {"preload_s", model.preload()},
-                              {"remodels", model.remodels()},
-                              // thickness / segmented thickness at the last reset
-                              {"remodel_thickness_ratio",
-                               {{"min", model.remodel_thickness_ratio()[0]},
-                                {"mean", model.remodel_thickness_ratio()[1]},
-                                {"max", model.remodel_thickness_ratio()[2]}}},
-                              {"steps", steps},
-                              {"dt_min_s", dt_min},
-                              {"dt_max_s", dt_max},
-                              {"outputs", ResultsReader(ctx.out / "results.h5").steps()},
-                              {"wall_s", wall},
-                              {"particle_steps_per_s", wall > 0 ? work / wall : 0.0},
-                              {"threads", solver::thread_count()},
-                              {"phase_seconds", phases},
-                              // contact candidate searches (Verlet list rebuilds) in this run
-                              {"contact_searches", model.step_state().contact_cache.searches},
-                              {"final_max_principal_stress_pa", max_stress}};
-  log::info() << "structure: " << steps << " steps, " << steps - steps0 << " in this run (" << wall
-              << " s)";
+  // results start at the cycle start; a preload (secondary MR) runs before it, unrecorded
+  solver::RunSchedule when;
+  when.start = model.cycle_start();
+  when.end = when.start + duration;
+  when.output_interval = c.si("output_interval");
+  when.checkpoint_interval = checkpoint_interval;
+  when.label = "solver.structure";
+  MitralSimulation sim(model);
+  solver::run_simulation(ctx, sim, when);
 }
 
 void declare(Schema& solver) {

@@ -43,6 +43,13 @@ class Model {
   virtual double max_dt(const System&) const { return std::numeric_limits<double>::infinity(); }
   /// After each full step (clamps, diagnostics, boundary ODEs).
   virtual void end_step(System&) {}
+  /// Before each results snapshot and checkpoint is written (a check of the state).
+  virtual void before_write(System&) {}
+  /// Adds this model's figures to a results snapshot's step scalars.
+  virtual void step_scalars(const System&, json&) const {}
+  /// At the end of the run: adds its figures (and warnings) to the stage summary; `wall_s`
+  /// is the run's wall time.
+  virtual void summarize(const System&, json&, double /*wall_s*/) const {}
   /// State outside the particle store (ODEs, counters) for checkpoints.
   virtual json state() const { return json::object(); }
   virtual void restore(const json&) {}

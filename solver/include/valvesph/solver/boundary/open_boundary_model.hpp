@@ -76,7 +76,11 @@ class OpenBoundaryModel : public Model {
   const std::vector<OpeningState>& states() const { return states_; }
   /// Step scalars for results.h5: flow_<name> (m^3/s; positive into the lumen at inlets, out
   /// of it at outlets), pressure_<name> (Pa), lumen_mass (kg).
-  json scalars(const System& s) const;
+  void step_scalars(const System& s, json& j) const override;
+  /// "openings": per opening the net volume through it since t = 0 (into the lumen at inlets,
+  /// out at outlets) from the particles moved, particles created, deleted and dropped, the
+  /// final flow and pressure, and each outlet's share of the total outflow.
+  void summarize(const System& s, json& summary, double wall_s) const override;
   /// Mass in the lumen: fluid plus each buffer particle weighted by d / D (continuous in time
   /// as particles cross the interface or are created at the plane).
   double lumen_mass(const System& s) const;

@@ -38,6 +38,7 @@ struct FluidParams {
   /// the discrete second moment of the kernel (1.8 % at h = 1.4 dp on a lattice), where the
   /// support is full (the trace within 20 % of d).
   bool laplacian_normalisation = true;
+  double max_speed = 0.0;  // m/s, the declared largest flow speed (0: no warning above it)
   double cfl = 0.2;                              // safety factor on the acoustic and force limits
   bool single_precision = false;                 // pair arithmetic in float (positions stay double)
   std::array<double, 2> density_band{0.7, 1.3};  // x rho0; outside is a blow-up
@@ -65,6 +66,11 @@ class FluidModel : public Model {
   void compute(System& s) override;
   double max_dt(const System& s) const override;
   void end_step(System& s) override;
+  /// "max_speed": the fluid's largest speed at the last evaluation.
+  void step_scalars(const System&, json& j) const override { j["max_speed"] = stats_.vmax; }
+  /// Sound speed, the largest speed this process's steps reached (a warning if above the
+  /// declared max_speed), and the mDBC walls' fits at the last evaluation.
+  void summarize(const System& s, json& summary, double wall_s) const override;
 
   const FluidParams& params() const { return p_; }
   const FluidStats& stats() const { return stats_; }
@@ -87,6 +93,7 @@ class FluidModel : public Model {
   BodyMask fluid_mask_ = 0, boundary_mask_ = 0, mdbc_mask_ = 0;
   MdbcStats mdbc_stats_;
   bool count_pairs_ = false;
+  double vmax_run_ = 0.0;  // largest fluid speed of the steps this process ran
   SoaPositions soa_;  // positions as x, y, z arrays for the neighbour search (each evaluation)
 };
 

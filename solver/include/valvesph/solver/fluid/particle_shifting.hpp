@@ -32,6 +32,8 @@ class ParticleShifting : public Model {
   void setup(System& s) override;
   void compute(System&) override {}
   void end_step(System& s) override;
+  /// "particle_shifting": the coefficient and the largest shift.
+  void summarize(const System& s, json& summary, double wall_s) const override;
   json state() const override;
   void restore(const json& j) override;
   const ShiftingTotals& totals() const { return totals_; }

@@ -37,6 +37,10 @@ class WallCollision : public Model {
   void setup(System& s) override;
   void compute(System&) override {}
   void end_step(System& s) override;
+  /// "wall_collisions": the last step's count.
+  void step_scalars(const System&, json& j) const override;
+  /// "wall_collision": limit, corrections, steps with any, the deepest.
+  void summarize(const System& s, json& summary, double wall_s) const override;
   json state() const override;
   void restore(const json& j) override;
   /// False when no wall body carries normal and layer (nothing to collide with).

@@ -80,6 +80,11 @@ class WallLeakCheck : public Model {
   void setup(System& s) override;
   void compute(System&) override {}
   void end_step(System& s) override;
+  /// Checks before every output and checkpoint: no leaked state is written.
+  void before_write(System& s) override { check(s); }
+  void step_scalars(const System&, json& j) const override;
+  /// "wall_leak": mode, checks, leaks and their first step, the margin, the cost; warns if any.
+  void summarize(const System& s, json& summary, double wall_s) const override;
   json state() const override;
   void restore(const json& j) override;
 

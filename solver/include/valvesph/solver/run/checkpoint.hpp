@@ -33,8 +33,11 @@ void load_checkpoint_or_discard(const std::filesystem::path& file, F&& load) {
 [[noreturn]] void throw_interrupted(int sig, double t, long step,
                                     const std::filesystem::path& checkpoint);
 
-void write_checkpoint(const std::filesystem::path& path, const System& s);
-/// Restores store, clock and model states into `s` (models already added, fields set up).
-void read_checkpoint(const std::filesystem::path& path, System& s);
+/// The store, clock and model states of `s`, with `run` (the run loop's state).
+void write_checkpoint(const std::filesystem::path& path, const System& s,
+                      const json& run = json::object());
+/// Restores store, clock and model states into `s` (models already added, fields set up);
+/// returns the run loop's state saved with them.
+json read_checkpoint(const std::filesystem::path& path, System& s);
 
 }  // namespace vsph::solver

@@ -81,6 +81,7 @@ class MitralModel {
   double transvalvular_pressure(double t) const;
   double spacing() const { return dp_; }
   const SolidModel& solid() const { return model_; }
+  const MitralOptions& options() const { return opt_; }
   /// results.h5 snapshot (docs/contracts.md) and its step scalars.
   ParticleSet snapshot() const;
   json scalars() const;
