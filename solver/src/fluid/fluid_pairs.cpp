@@ -6,6 +6,7 @@
 #include "valvesph/solver/fluid/continuity_wcsph.hpp"
 #include "valvesph/solver/fluid/density_diffusion_fourtakas2019.hpp"
 #include "valvesph/solver/fluid/momentum_pressure.hpp"
+#include "valvesph/solver/fluid/turbulence_sps_dalrymple_rogers2006.hpp"
 #include "valvesph/solver/fluid/viscosity_artificial_monaghan1992.hpp"
 #include "valvesph/solver/fluid/viscosity_laminar_lo_shao2002.hpp"
 
@@ -130,16 +131,10 @@ template <class T, class Fetch, bool kArt, bool kLam, int kDiff, bool kSps>
         lz[l] += sv * (viz - pk[o + kVvis + 2]);
         tr[l] -= Vj * F * r2 * r2 / (r2 + c.eta2);
       }
-      if constexpr (kSps) {
-        // m_j (tau_i/rho_i^2 + tau_j/rho_j^2) with tau/rho per particle; fluid j only.
-        const T irj = T(1) / rhoj, fm = q[kFluid][l] * mj;
-        const double* tj = c.tau + 6 * static_cast<size_t>(J[k]);
-        T t[6];
-        for (int e = 0; e < 6; ++e) t[e] = fm * (pi.tau[e] + static_cast<T>(tj[e]) * irj);
-        ax[l] += t[0] * gx + t[3] * gy + t[5] * gz;
-        ay[l] += t[3] * gx + t[1] * gy + t[4] * gz;
-        az[l] += t[5] * gx + t[4] * gy + t[2] * gz;
-      }
+      if constexpr (kSps)
+        TurbulenceSpsDalrympleRogers2006::pair<T>(q[kFluid][l] * mj, pi.tau,
+                                                  c.tau + 6 * static_cast<size_t>(J[k]),
+                                                  T(1) / rhoj, gx, gy, gz, ax[l], ay[l], az[l]);
       if constexpr (kDiff > 0) {
         T dh = 0;
         if constexpr (kDiff == 2) {

@@ -51,7 +51,7 @@ struct PairTerms {
 template <class T>
 struct PairParticle {
   T vx, vy, vz, rho, p, inv_rho;
-  T tau[6];           // tau_i / rho_i (SPS)
+  T tau[6];           // tau_i / rho_i^2 (SPS)
   bool fluid = true;  // fluid: density diffusion and SPS on
 };
 

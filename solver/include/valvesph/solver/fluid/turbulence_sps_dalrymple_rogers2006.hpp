@@ -27,6 +27,19 @@ struct TurbulenceSpsDalrympleRogers2006 {
     for (int k = 0; k < 6; ++k) tau_over_rho[k] = 2.0 * nt * S[k] - (k < 3 ? iso : 0.0);
     *nu_t = nt;
   }
+
+  /// The pair term: a += m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad_i W_ij, with `ti` = tau_i /
+  /// rho_i^2 and tau_j / rho_j from the neighbour's stored tau / rho; `fm` = m_j for a fluid
+  /// neighbour, 0 otherwise (walls carry no SPS stress).
+  template <class T>
+  static void pair(T fm, const T* ti, const double* tj, T inv_rho_j, T gx, T gy, T gz, T& ax,
+                   T& ay, T& az) {
+    T t[6];
+    for (int e = 0; e < 6; ++e) t[e] = fm * (ti[e] + static_cast<T>(tj[e]) * inv_rho_j);
+    ax += t[0] * gx + t[3] * gy + t[5] * gz;
+    ay += t[3] * gx + t[1] * gy + t[4] * gz;
+    az += t[5] * gx + t[4] * gy + t[2] * gz;
+  }
 };
 
 /// Velocity gradient G_i = sum_j V_j (u_j - u_i) (x) grad_i W_ij for particles [begin, end)
