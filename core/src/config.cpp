@@ -99,6 +99,12 @@ Schema& Schema::section_list(std::string name, std::shared_ptr<Schema> item, std
   return *this;
 }
 
+Schema& Schema::moved(std::string old_name, std::string now) {
+  VSPH_CHECK(find(old_name) == nullptr, "moved key " << old_name << " is still declared");
+  moved_.emplace_back(std::move(old_name), std::move(now));
+  return *this;
+}
+
 Schema& Schema::optional() {
   VSPH_CHECK(!params_.empty(), "optional() before any parameter");
   params_.back().optional = true;
@@ -182,6 +188,9 @@ Config Schema::load(const json& j, const std::string& path) const {
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (!it.key().empty() && it.key()[0] == '_') continue;  // "_comment" keys are allowed
+      for (const auto& [name, now] : moved_)
+        VSPH_CHECK(it.key() != name, join_path(path, name)
+                                         << ": this key is gone; set " << now << " instead");
       VSPH_CHECK(find(it.key()) != nullptr,
                  join_path(path, it.key()) << ": unknown key (see --help for the parameters)");
     }

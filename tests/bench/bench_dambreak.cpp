@@ -139,6 +139,7 @@ TEST(Bench, DualSphysicsDamBreak) {
 #endif
     System s = build();
     fluid::FluidParams p;
+    p.terms.sps = false;  // laminar only (the case default adds SPS)
     p.eos.rho0 = 1000;
     p.eos.c0 = 33.7;
     p.viscosity = 0.0;

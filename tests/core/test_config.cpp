@@ -57,6 +57,19 @@ TEST(Config, UnknownKeyNamesPath) {
             "particles.chordae.cout: unknown key (see --help for the parameters)");
 }
 
+TEST(Config, AMovedKeyNamesWhereItIsNow) {
+  auto s = Schema::make("test");
+  s->number("spacing", "mm", 1.0, 0.1, 10.0, "spacing").moved("dp", "particles.spacing_mm");
+  try {
+    s->load(json{{"dp", 2.0}}, "particles");
+    FAIL() << "accepted a moved key";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "particles.dp: this key is gone; set particles.spacing_mm instead");
+  }
+  EXPECT_NO_THROW(s->load(json{{"spacing", 2.0}}, "particles"));
+  EXPECT_THROW(s->moved("spacing", "x"), Error);  // a declared key cannot be moved
+}
+
 TEST(Config, WrongTypeNamesPath) {
   EXPECT_EQ(error_of({{"spacing_mm", "0.3"}}), "particles.spacing_mm: expected a number, got \"0.3\"");
   EXPECT_EQ(error_of({{"layers", 2.5}}), "particles.layers: expected an integer, got 2.5");

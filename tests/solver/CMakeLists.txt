@@ -1,6 +1,7 @@
 valvesph_add_test(NAME solver_engine_tests LABEL unit
   SOURCES test_particle_store.cpp test_cell_grid.cpp test_kernel.cpp test_integrator.cpp
           test_inflow.cpp test_neighbour_select.cpp test_fluid_pairs.cpp test_wall_density.cpp
+          test_fluid_section.cpp
   LIBS valvesph_solver)
 valvesph_add_test(NAME solver_womersley_tests LABEL unit
   SOURCES test_womersley_profile.cpp LIBS valvesph_solver)

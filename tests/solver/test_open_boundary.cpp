@@ -93,6 +93,7 @@ std::unique_ptr<Duct> duct(OpenBoundaryParams p, double jitter = 0.0, int dim = 
     std::fill_n(s.store.real("mass"), s.store.size(), 1000 * kDp * kDp);
   }
   fluid::FluidParams fp;
+  fp.terms.sps = false;  // laminar only (the case default adds SPS)
   fp.eos = p.eos;
   fp.viscosity = 1e-3;
   fp.terms.density_diffusion = "molteni2009";

@@ -81,6 +81,7 @@ std::unique_ptr<Channel> channel(const OpeningCondition& in, double c0, double n
   s.spacing = kDp;
   s.configure(d, 1.4 * kDp, 2);
   fluid::FluidParams fp;
+  fp.terms.sps = false;  // laminar only (the case default adds SPS)
   fp.eos.rho0 = kRho0;
   fp.eos.c0 = c0;
   fp.viscosity = nu * kRho0;

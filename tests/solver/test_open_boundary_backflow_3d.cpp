@@ -141,6 +141,7 @@ std::unique_ptr<Pipe> pipe() {
 void start(Pipe& p, std::map<std::string, OpeningCondition> conditions, double c0) {
   System& s = p.s;
   fluid::FluidParams fp;
+  fp.terms.sps = false;  // laminar only (the case default adds SPS)
   fp.eos.rho0 = kRho0;
   fp.eos.c0 = c0;
   fp.eos.p0 = kP0;

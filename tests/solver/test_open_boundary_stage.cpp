@@ -27,6 +27,7 @@ constexpr double kDp = 1e-3;
 fs::path duct_particles(const fs::path& root) {
   vsph::ParticleSet set;
   set.attributes["spacing"] = kDp;
+  set.attributes["smoothing_length"] = 1.4 * kDp;
   const double c = 3 * kDp, area = 36 * kDp * kDp;
   set.attributes["openings"] = {{{"name", "in"},
                                  {"kind", "inlet"},

@@ -26,6 +26,7 @@ struct Lattice {
   explicit Lattice(double coefficient = 2.0) {
     ParticleSet set;
     set.attributes["spacing"] = kDp;
+    set.attributes["smoothing_length"] = 1.4 * kDp;
     std::vector<double> x;
     for (int k = 0; k < kN; ++k)
       for (int j = 0; j < kN; ++j)
@@ -40,6 +41,7 @@ struct Lattice {
     d.periodic = {true, true, true};
     s.configure(d, 1.4 * kDp);
     fluid::FluidParams fp;
+    fp.terms.sps = false;  // laminar only (the case default adds SPS)
     fp.eos.rho0 = 1000;
     fp.eos.c0 = 10;
     fp.viscosity = 1e-3;

@@ -31,6 +31,7 @@ fs::path particles(const fs::path& root) {
   const double dp = 0.01;
   vsph::ParticleSet set;
   set.attributes["spacing"] = dp;
+  set.attributes["smoothing_length"] = 1.4 * dp;
   std::vector<double> fl, wl;
   for (int k = -3; k < 12; ++k)
     for (int j = -3; j < 9; ++j)

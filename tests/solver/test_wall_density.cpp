@@ -51,6 +51,7 @@ System wall_under_two_fluids() {
 
 fluid::FluidParams water() {
   fluid::FluidParams p;
+  p.terms.sps = false;  // laminar only (the case default adds SPS)
   p.eos.rho0 = 1000, p.eos.c0 = 20;
   p.wall_density_max = 2.0;
   return p;

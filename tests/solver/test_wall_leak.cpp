@@ -47,6 +47,7 @@ struct Points {
 ParticleSet make_set(const Points& fluid, const Points& wall, bool wall_normals) {
   ParticleSet set;
   set.attributes["spacing"] = kDp;
+  set.attributes["smoothing_length"] = 1.4 * kDp;
   auto& f = set.add_body("fluid", "fluid", fluid.size());
   f.add("position", 3, "m").real = fluid.x;
   auto& w = set.add_body("wall", "boundary", wall.size());
@@ -100,6 +101,7 @@ struct Sim {
     if (periodic[2]) d.lo[2] = 0.0, d.hi[2] = period;
     s.configure(d, 1.4 * kDp);
     fluid::FluidParams fp;
+    fp.terms.sps = false;  // laminar only (the case default adds SPS)
     fp.eos.rho0 = 1000;
     fp.eos.c0 = 10;
     fp.viscosity = 1e-3;

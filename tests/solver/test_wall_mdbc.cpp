@@ -149,6 +149,7 @@ TEST(WallMdbc, FluidModelSetsWallDensityEachEvaluation) {
   const double down[3] = {0, 0, -1};
   for (int k = 0; k < 3; ++k) L.add_wall(0.5 * kDp, 0.5 * kDp, -(k + 0.5) * kDp, down, k);
   fluid::FluidParams p;
+  p.terms.sps = false;  // laminar only (the case default adds SPS)
   p.eos.rho0 = kRho0;
   p.eos.c0 = 10;
   p.wall_boundary = "mdbc";

@@ -25,6 +25,7 @@ fs::path particles(const fs::path& root, const std::string& name, bool normals) 
   const double dp = 0.01;
   vsph::ParticleSet set;
   set.attributes["spacing"] = dp;
+  set.attributes["smoothing_length"] = 1.4 * dp;
   std::vector<double> fl, wl, nl;
   std::vector<int32_t> layer;
   for (int k = -3; k < 12; ++k)

@@ -455,6 +455,23 @@ TEST(MitralModel, BadInputsAreNamed) {
   EXPECT_THROW(schema()->load(json{{"poisson_ratio", 0.5}}, "solver.structure"), Error);
 }
 
+TEST(MitralModel, EachBoundParameterDefaultsAsItsOptionsField) {
+  // Declared once: the schema's defaults (in SI) are what a default MitralOptions holds.
+  const std::vector<std::string> drift = options_binding().differing_defaults(MitralOptions{});
+  EXPECT_TRUE(drift.empty()) << "schema and MitralOptions disagree on " << drift.front();
+  // A changed field is found (the comparison is not vacuous).
+  MitralOptions o;
+  o.material.youngs_modulus *= 2.0;
+  o.chordae_contact = false;
+  EXPECT_EQ(options_binding().differing_defaults(o),
+            (std::vector<std::string>{"youngs_modulus", "chordae_contact"}));
+  // Each bound value reaches its field in SI.
+  const MitralOptions r = options_from_config(
+      schema()->load(json{{"youngs_modulus", 2.0}, {"papillary_apical", 7.0}}, "s"), "open");
+  EXPECT_DOUBLE_EQ(r.material.youngs_modulus, 2.0e6);
+  EXPECT_DOUBLE_EQ(r.papillary_apical, 7.0e-3);
+}
+
 TEST(MitralModel, ExampleCaseSectionsLoad) {
   for (const char* ex : {"mitral_phantom", "mitral_008"}) {
     const json j =

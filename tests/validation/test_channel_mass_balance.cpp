@@ -62,6 +62,7 @@ TEST(ChannelOpenBoundaries, MassBalancePerCycleAndDevelopedProfile) {
     return U0 * ramp * (1 + 0.4 * std::sin(2 * M_PI * t / T));
   };
   fluid::FluidParams fp;
+  fp.terms.sps = false;  // laminar only (the case default adds SPS)
   fp.eos.rho0 = rho0;
   fp.eos.c0 = 10 * 1.5 * 1.4 * U0;  // 10 x the largest centre-line speed
   fp.viscosity = nu * rho0;

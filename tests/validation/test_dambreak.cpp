@@ -103,6 +103,7 @@ TEST(DamBreak, SurgeFrontMatchesMartinMoyce) {
   System s;
   testcase::add_tank_slab(s, a, 2 * a, Lt, 2.5 * a, 3 * a, dp, g);
   fluid::FluidParams p;
+  p.terms.sps = false;  // laminar only (the case default adds SPS)
   p.eos.rho0 = rho0;
   p.eos.c0 = 10 * std::sqrt(2 * g * 2 * a);
   p.viscosity = 0.0;

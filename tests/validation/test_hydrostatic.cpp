@@ -52,6 +52,7 @@ struct Settled {
 
 fluid::FluidParams water(const std::string& walls) {
   fluid::FluidParams p;
+  p.terms.sps = false;  // laminar only (the case default adds SPS)
   p.eos.rho0 = kRho0;
   p.eos.c0 = 10 * std::sqrt(2 * kG * kH);
   p.viscosity = 0.0;

@@ -35,6 +35,7 @@ struct Outcome {
 
 fluid::FluidParams water(double c0, const std::string& walls) {
   fluid::FluidParams p;
+  p.terms.sps = false;  // laminar only (the case default adds SPS)
   p.eos.rho0 = kRho0;
   p.eos.c0 = c0;
   p.viscosity = 0.0;

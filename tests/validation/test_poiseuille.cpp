@@ -63,6 +63,7 @@ TEST(Poiseuille, StartUpSteadyProfileAndWallShear) {
   testcase::add_channel_slab(s, L, dp);
   s.gravity = {F, 0, 0};
   fluid::FluidParams p;
+  p.terms.sps = false;  // laminar only (the case default adds SPS)
   p.eos.rho0 = rho0;
   p.eos.c0 = 20 * umax;
   p.viscosity = nu * rho0;
@@ -128,6 +129,7 @@ TEST(Poiseuille, WallShearTakesTheFluidsWallFriction) {
   System s;
   testcase::add_channel_slab(s, L, dp);
   fluid::FluidParams p;
+  p.terms.sps = false;  // laminar only (the case default adds SPS)
   p.eos.rho0 = rho0;
   p.viscosity = nu * rho0;
   p.terms.density_diffusion = "none";

@@ -67,6 +67,7 @@ TEST(Womersley, WallShearAmplitudeAndPhase) {
   System s;
   testcase::add_channel_slab(s, L, dp);
   fluid::FluidParams p;
+  p.terms.sps = false;  // laminar only (the case default adds SPS)
   p.eos.rho0 = rho0;
   p.eos.c0 = 20 * F / w * 1.5;
   p.viscosity = mu;

@@ -6,11 +6,11 @@
 #include "valvesph/solver/boundary/open_boundary_model.hpp"
 #include "valvesph/solver/fluid/fluid_model.hpp"
 #include "valvesph/solver/fluid/particle_shifting.hpp"
-#include "valvesph/solver/fluid/terms.hpp"
 #include "valvesph/solver/fluid/wall_collision.hpp"
 #include "valvesph/solver/fluid/wall_leak.hpp"
 #include "valvesph/solver/fluid/wall_shear_stress.hpp"
 #include "valvesph/solver/integrator.hpp"
+#include "valvesph/solver/run/fluid_section.hpp"
 #include "valvesph/solver/run/run_loop.hpp"
 #include "valvesph/solver/run/scenario.hpp"
 
@@ -21,33 +21,6 @@ namespace {
 const std::vector<std::string> kOutputFields{"position", "velocity", "density",   "pressure",
                                              "wss",      "volume",   "mass",      "normal",
                                              "layer",    "region",   "opening_id"};
-
-fluid::FluidParams fluid_params(const Config& f, const Config& engine) {
-  fluid::FluidParams p;
-  p.eos.rho0 = f.si("density");
-  p.max_speed = f.si("max_speed");
-  p.eos.c0 = f.number("sound_speed_factor") * p.max_speed;
-  p.eos.gamma = f.number("gamma");
-  p.eos.p0 = f.si("background_pressure");
-  p.viscosity = f.si("viscosity");
-  p.terms = fluid::select_terms(f.string("viscosity_model"), f.string("turbulence"),
-                                f.string("density_diffusion"), f.number("delta"),
-                                f.number("artificial_viscosity"));
-  p.sps.cs = f.number("smagorinsky");
-  p.sps.ci = f.number("isotropic_constant");
-  p.wall_no_slip = f.string("wall_no_slip");
-  p.wall_boundary = f.string("wall_boundary");
-  auto band = f.numbers("density_band");
-  VSPH_CHECK(band.size() == 2 && band[0] < 1.0 && band[1] > 1.0,
-             f.path() << ".density_band: needs [low < 1, high > 1]");
-  p.density_band = {band[0], band[1]};
-  p.wall_density_max = f.number("wall_density_max");
-  VSPH_CHECK(p.wall_density_max == 0.0 || p.wall_density_max > 1.0,
-             f.path() << ".wall_density_max: " << p.wall_density_max << " (0: off, or above 1)");
-  p.single_precision = engine.string("precision") == "float";
-  p.cfl = engine.number("cfl");
-  return p;
-}
 
 Domain bounding_domain(const ParticleStore& st, double margin) {
   Domain d;
@@ -129,12 +102,16 @@ void run_fluid(StageContext& ctx) {
                            << "): moving valves are not supported by the aortic_fsi solver yet");
   const bool open =
       s.store.body_index("inlet_buffer") >= 0 || s.store.body_index("outlet_buffer") >= 0;
-  const double h = engine.number("h_factor") * s.spacing;
+  const json& hj = s.store.attributes.value("smoothing_length", json());
+  VSPH_CHECK(hj.is_number(), in.string() << ": root attribute 'smoothing_length' missing");
+  const double h = hj.get<double>();
+  VSPH_CHECK(h >= s.spacing && h <= 3.0 * s.spacing,
+             in.string() << ": smoothing_length " << h << " m is not 1 to 3 x the spacing "
+                         << s.spacing << " m");
   s.configure(bounding_domain(s.store, engine.si("domain_margin") + 2.0 * h), h);
-  auto fg = fcfg.numbers_si("gravity");
-  VSPH_CHECK(fg.size() == 3, fcfg.path() << ".gravity: needs 3 values");
-  s.gravity = {fg[0], fg[1], fg[2]};
-  fluid::FluidParams fp = fluid_params(fcfg, engine);
+  const FluidSection fsec = read_fluid_section(fcfg, engine);
+  const fluid::FluidParams& fp = fsec.fluid;
+  s.gravity = fsec.gravity;
   std::vector<std::string> walls;
   for (const BodyRange& b : s.store.bodies())
     if (b.kind == "boundary") walls.push_back(b.name);
@@ -156,28 +133,14 @@ void run_fluid(StageContext& ctx) {
   }
   auto* fm = static_cast<fluid::FluidModel*>(&s.add(std::make_unique<fluid::FluidModel>(fp)));
   // After the fluid model and before the wall collision, which puts back a shift into the wall.
-  if (fcfg.string("shifting") == "fickian") {
-    fluid::ShiftingParams sp;
-    sp.coefficient = fcfg.number("shifting_coefficient");
-    s.add(std::make_unique<fluid::ParticleShifting>(sp));
-  }
+  if (fsec.shifting == "fickian") s.add(std::make_unique<fluid::ParticleShifting>(fsec.shift));
   // After the fluid model and before the leak check: puts back particles past the wall.
-  if (fcfg.string("wall_collision") == "plastic") {
-    fluid::WallCollisionParams cp;
-    cp.limit = fcfg.number("wall_collision_limit");
-    // Buffers too: their columns move along the opening normal, into an oblique branch wall.
-    s.add(std::make_unique<fluid::WallCollision>(cp));
-  }
+  // Buffers too: their columns move along the opening normal, into an oblique branch wall.
+  if (fsec.wall_collision == "plastic")
+    s.add(std::make_unique<fluid::WallCollision>(fsec.collision));
   // After the fluid model: checks the state its end_step left (every N steps, and before
   // every output and checkpoint, so no leaked state is written).
-  const std::string leak_mode = fcfg.string("wall_leak");
-  if (leak_mode != "off") {
-    fluid::WallLeakCheckParams lp;
-    lp.leak.tolerance = fcfg.number("wall_leak_tolerance");
-    lp.interval = static_cast<long>(fcfg.integer("wall_leak_check_interval"));
-    lp.stop = leak_mode == "stop";
-    s.add(std::make_unique<fluid::WallLeakCheck>(lp));
-  }
+  if (fsec.wall_leak != "off") s.add(std::make_unique<fluid::WallLeakCheck>(fsec.leak));
   StepControl sc;
   sc.dt_max = engine.si("dt_max");
   sc.scheme = scheme_from_string(engine.string("time_integration"));

@@ -1,63 +1,117 @@
 #include "valvesph/solver/fluid/terms.hpp"
+#include "valvesph/solver/run/fluid_section.hpp"
 #include "valvesph/solver/run/scenario.hpp"
 
 namespace vsph::solver {
 
+namespace {
+
+using F = FluidSection;
+
+}  // namespace
+
+const Binding<FluidSection>& fluid_section_binding() {
+  static const Binding<FluidSection> bound = [] {
+    Binding<F> b("blood (aortic FSI paper: 1060 kg/m^3, 3 mPa s, Newtonian)");
+    b.number("density", "kg/m^3", 1060.0, 500.0, 2000.0, "reference density rho0",
+             [](F& f) -> double& { return f.fluid.eos.rho0; })
+        .number("viscosity", "mPa s", 3.0, 0.0, 1000.0, "dynamic viscosity (Newtonian)",
+                [](F& f) -> double& { return f.fluid.viscosity; })
+        .number("max_speed", "m/s", 2.0, 1e-6, 100.0, "largest expected flow speed (sets c0)",
+                [](F& f) -> double& { return f.fluid.max_speed; })
+        .number("sound_speed_factor", "1", 10.0, 10.0, 100.0,
+                "c0 = factor x max_speed (>= 10: Mach <= 0.1)", &F::sound_speed_factor)
+        .number("gamma", "1", 7.0, 1.0, 10.0, "Tait exponent",
+                [](F& f) -> double& { return f.fluid.eos.gamma; })
+        .number("background_pressure", "mmHg", 0.0, -100.0, 500.0,
+                "added to every particle's pressure",
+                [](F& f) -> double& { return f.fluid.eos.p0; })
+        .string("viscosity_model", "lo_shao2002", "laminar viscosity term",
+                fluid::term_names("viscosity"), &F::viscosity_model)
+        .string("turbulence", "dalrymple_rogers2006", "turbulence term (SPS Smagorinsky)",
+                fluid::term_names("turbulence"), &F::turbulence)
+        .number("smagorinsky", "1", 0.12, 0.0, 1.0, "SPS Smagorinsky constant C_s",
+                [](F& f) -> double& { return f.fluid.sps.cs; })
+        .number("isotropic_constant", "1", 0.0066, 0.0, 1.0, "SPS constant C_I",
+                [](F& f) -> double& { return f.fluid.sps.ci; })
+        .string("density_diffusion", "fourtakas2019", "density diffusion term",
+                fluid::term_names("density_diffusion"),
+                [](F& f) -> std::string& { return f.fluid.terms.density_diffusion; })
+        .number("delta", "1", 0.1, 0.0, 1.0, "density diffusion coefficient",
+                [](F& f) -> double& { return f.fluid.terms.delta; })
+        .number("artificial_viscosity", "1", 0.0, 0.0, 1.0, "Monaghan alpha (0: off)",
+                [](F& f) -> double& { return f.fluid.terms.alpha; })
+        .string("wall_no_slip", "adami2012", "wall velocity in the viscous terms",
+                {"adami2012", "dbc"}, [](F& f) -> std::string& { return f.fluid.wall_no_slip; })
+        .string("wall_boundary", "dbc",
+                "wall density: dbc (continuity, Crespo et al. 2007) or mdbc (extrapolated from a "
+                "ghost node in the fluid, English et al. 2022; walls need normal and layer)",
+                {"dbc", "mdbc"}, [](F& f) -> std::string& { return f.fluid.wall_boundary; });
+    b.schema()
+        .numbers("gravity", "m/s^2", {0.0, 0.0, 0.0}, -100.0, 100.0,
+                 "body force per unit mass (x, y, z)")
+        .numbers("density_band", "1", {0.7, 1.3}, 0.0, 10.0, "allowed rho/rho0 (outside: blow-up)");
+    b.number("wall_density_max", "1", 0.0, 0.0, 100.0,
+             "largest rho/rho0 of a dynamic-boundary (dbc) wall particle (above: blow-up; 0: not "
+             "checked)",
+             [](F& f) -> double& { return f.fluid.wall_density_max; })
+        .string("wall_leak", "stop",
+                "fluid particles through the wall (walls with normal and layer only): stop the "
+                "run (blow-up), warn and count, or off",
+                {"stop", "warn", "off"}, &F::wall_leak)
+        .string("wall_collision", "plastic",
+                "a fluid particle past the lumen surface (walls with normal and layer only) is "
+                "put back on it without its velocity into the wall (plastic), or left (off)",
+                {"plastic", "off"}, &F::wall_collision)
+        .number("wall_collision_limit", "1", 0.0, -0.5, 1.0,
+                "collide once more than this x dp past the lumen surface (the first wall layer "
+                "lies 0.5 dp out)",
+                [](F& f) -> double& { return f.collision.limit; })
+        .string("shifting", "off",
+                "particle shifting of the fluid body after each step, Fickian (Lind et al. "
+                "2012, Skillen et al. 2013), for confined flows; or off",
+                {"off", "fickian"}, &F::shifting)
+        .number("shifting_coefficient", "1", 2.0, 0.0, 10.0,
+                "A in dr = -A h |u| dt grad C (Skillen et al. 2013: 2)",
+                [](F& f) -> double& { return f.shift.coefficient; })
+        .integer("wall_leak_check_interval", 10, 1, 1e6,
+                 "steps between wall-leak checks (also checked at every output and checkpoint)",
+                 [](F& f) -> long& { return f.leak.interval; })
+        .number("wall_leak_tolerance", "1", 1.0, 0.5, 10.0,
+                "leaked: more than this x dp past the lumen surface (1: through the first wall "
+                "layer, whose particles lie 0.5 dp out), or no wall and no fluid neighbour "
+                "within the kernel support",
+                [](F& f) -> double& { return f.leak.leak.tolerance; });
+    return b;
+  }();
+  return bound;
+}
+
+FluidSection read_fluid_section(const Config& f, const Config& engine) {
+  FluidSection s;
+  fluid_section_binding().read(f, s);
+  fluid::FluidParams& p = s.fluid;
+  p.eos.c0 = s.sound_speed_factor * p.max_speed;
+  const fluid::FluidTerms named = fluid::select_terms(
+      s.viscosity_model, s.turbulence, p.terms.density_diffusion, p.terms.delta, p.terms.alpha);
+  p.terms = named;
+  const std::vector<double> g = f.numbers_si("gravity");
+  VSPH_CHECK(g.size() == 3, f.path() << ".gravity: needs 3 values");
+  s.gravity = {g[0], g[1], g[2]};
+  const std::vector<double> band = f.numbers("density_band");
+  VSPH_CHECK(band.size() == 2 && band[0] < 1.0 && band[1] > 1.0,
+             f.path() << ".density_band: needs [low < 1, high > 1]");
+  p.density_band = {band[0], band[1]};
+  VSPH_CHECK(p.wall_density_max == 0.0 || p.wall_density_max > 1.0,
+             f.path() << ".wall_density_max: " << p.wall_density_max << " (0: off, or above 1)");
+  s.leak.stop = s.wall_leak == "stop";
+  p.single_precision = engine.string("precision") == "float";
+  p.cfl = engine.number("cfl");
+  return s;
+}
+
 void declare_fluid(Schema& s) {
-  auto f = Schema::make("blood (aortic FSI paper: 1060 kg/m^3, 3 mPa s, Newtonian)");
-  f->number("density", "kg/m^3", 1060.0, 500.0, 2000.0, "reference density rho0");
-  f->number("viscosity", "mPa s", 3.0, 0.0, 1000.0, "dynamic viscosity (Newtonian)");
-  f->number("max_speed", "m/s", 2.0, 1e-6, 100.0, "largest expected flow speed (sets c0)");
-  f->number("sound_speed_factor", "1", 10.0, 10.0, 100.0,
-            "c0 = factor x max_speed (>= 10: Mach <= 0.1)");
-  f->number("gamma", "1", 7.0, 1.0, 10.0, "Tait exponent");
-  f->number("background_pressure", "mmHg", 0.0, -100.0, 500.0,
-            "added to every particle's pressure");
-  f->string("viscosity_model", "lo_shao2002", "laminar viscosity term",
-            fluid::term_names("viscosity"));
-  f->string("turbulence", "dalrymple_rogers2006", "turbulence term (SPS Smagorinsky)",
-            fluid::term_names("turbulence"));
-  f->number("smagorinsky", "1", 0.12, 0.0, 1.0, "SPS Smagorinsky constant C_s");
-  f->number("isotropic_constant", "1", 0.0066, 0.0, 1.0, "SPS constant C_I");
-  f->string("density_diffusion", "fourtakas2019", "density diffusion term",
-            fluid::term_names("density_diffusion"));
-  f->number("delta", "1", 0.1, 0.0, 1.0, "density diffusion coefficient");
-  f->number("artificial_viscosity", "1", 0.0, 0.0, 1.0, "Monaghan alpha (0: off)");
-  f->string("wall_no_slip", "adami2012", "wall velocity in the viscous terms",
-            {"adami2012", "dbc"});
-  f->string("wall_boundary", "dbc",
-            "wall density: dbc (continuity, Crespo et al. 2007) or mdbc (extrapolated from a "
-            "ghost node in the fluid, English et al. 2022; walls need normal and layer)",
-            {"dbc", "mdbc"});
-  f->numbers("gravity", "m/s^2", {0.0, 0.0, 0.0}, -100.0, 100.0,
-             "body force per unit mass (x, y, z)");
-  f->numbers("density_band", "1", {0.7, 1.3}, 0.0, 10.0, "allowed rho/rho0 (outside: blow-up)");
-  f->number("wall_density_max", "1", 0.0, 0.0, 100.0,
-            "largest rho/rho0 of a dynamic-boundary (dbc) wall particle (above: blow-up; 0: not "
-            "checked)");
-  f->string("wall_leak", "stop",
-            "fluid particles through the wall (walls with normal and layer only): stop the run "
-            "(blow-up), warn and count, or off",
-            {"stop", "warn", "off"});
-  f->string("wall_collision", "plastic",
-            "a fluid particle past the lumen surface (walls with normal and layer only) is put "
-            "back on it without its velocity into the wall (plastic), or left (off)",
-            {"plastic", "off"});
-  f->number("wall_collision_limit", "1", 0.0, -0.5, 1.0,
-            "collide once more than this x dp past the lumen surface (the first wall layer "
-            "lies 0.5 dp out)");
-  f->string("shifting", "off",
-            "particle shifting of the fluid body after each step, Fickian (Lind et al. 2012, "
-            "Skillen et al. 2013), for confined flows; or off",
-            {"off", "fickian"});
-  f->number("shifting_coefficient", "1", 2.0, 0.0, 10.0,
-            "A in dr = -A h |u| dt grad C (Skillen et al. 2013: 2)");
-  f->integer("wall_leak_check_interval", 10, 1, 1e6,
-             "steps between wall-leak checks (also checked at every output and checkpoint)");
-  f->number("wall_leak_tolerance", "1", 1.0, 0.5, 10.0,
-            "leaked: more than this x dp past the lumen surface (1: through the first wall "
-            "layer, whose particles lie 0.5 dp out), or no wall and no fluid neighbour within "
-            "the kernel support");
+  const std::shared_ptr<Schema> f = fluid_section_binding().shared();
   s.section("fluid", f, "blood properties and fluid terms");
 
   auto in = Schema::make("inflow: velocity imposed in the inlet buffer (Tafuni et al. 2018)");

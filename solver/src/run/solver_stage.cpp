@@ -9,8 +9,8 @@ namespace {
 
 std::shared_ptr<Schema> engine_schema() {
   auto s = Schema::make("SPH engine");
-  s->number("h_factor", "1", 1.4, 1.0, 2.5,
-            "smoothing length h / particle spacing (aortic FSI paper: 1.4)");
+  s->moved("h_factor",
+           "particles.smoothing_factor (the solver takes particles.h5's smoothing_length)");
   s->string("precision", "double",
             "pair arithmetic: double, or float (faster; positions stay double)",
             {"double", "float"});

@@ -56,9 +56,11 @@ MitralModel::MitralModel(const ParticleSet& set, const MitralOptions& options) :
   VSPH_CHECK(at.contains("spacing") && at["spacing"].is_number() && at["spacing"] > 0,
              "particles.h5: root attribute spacing (m) missing or not > 0");
   dp_ = at["spacing"].get<double>();
-  const double h = at.contains("smoothing_length") && at["smoothing_length"].is_number()
-                       ? at["smoothing_length"].get<double>()
-                       : opt_.h_over_dp * dp_;
+  VSPH_CHECK(at.contains("smoothing_length") && at["smoothing_length"].is_number() &&
+                 at["smoothing_length"] >= dp_ && at["smoothing_length"] <= 3.0 * dp_,
+             "particles.h5: root attribute smoothing_length (m) missing or not 1 to 3 x the "
+             "spacing");
+  const double h = at["smoothing_length"].get<double>();
   if (at.contains("valve_axis")) axis_ = vec3(at["valve_axis"], "valve_axis").normalized();
   if (at.contains("annulus_centre")) centre_ = vec3(at["annulus_centre"], "annulus_centre");
 

@@ -15,110 +15,121 @@
 
 namespace vsph::structure {
 
-std::shared_ptr<Schema> schema() {
-  auto s = Schema::make("leaflet mechanics (total-Lagrangian SPH, contact, chordae)");
-  s->number("youngs_modulus", "MPa", 1.5, 1e-3, 1e3, "leaflet Young's modulus (neo-Hookean)")
-      .number("poisson_ratio", "1", 0.49, 0.0, 0.4999, "leaflet Poisson ratio")
-      .number("density", "kg/m^3", 1100.0, 100.0, 1e5, "leaflet density")
-      .number("h_over_dp", "1", 1.3, 1.0, 2.5,
-              "smoothing length / spacing when particles.h5 declares none")
-      .number("cfl", "1", 0.3, 0.01, 1.0,
-              "dt = cfl min(h, 2 closest spacing) / (solid sound speed + max speed)")
-      .number("viscosity_alpha", "1", 1.0, 0.0, 10.0, "artificial viscosity alpha (eq. 2)")
-      .number("hourglass", "1", 0.0, 0.0, 100.0, "hourglass control alpha (0: off)")
-      .number("damping", "Hz", 0.0, 0.0, 1e5, "mass-proportional damping rate")
-      .number("mass_scaling", "1", 1.0, 1.0, 1e4,
-              "density factor for the time step only (>1 speeds up, adds inertia)")
-      .number("contact_distance", "1", 1.0, 0.1, 3.0, "contact distance / particle spacing")
-      .number("friction", "1", 0.05, 0.0, 2.0, "Coulomb friction coefficient of contact")
-      .number("contact_floor", "1", 0.67, 0.0, 1.0,
-              "pairs closer than this x the contact distance are moved apart to it "
-              "(positions only; 0.67: where the faces of two 1 mm, 3-layer sheets meet at "
-              "0.5 mm spacing; 0: the paper's plastic collision alone)")
-      .boolean("leaflet_contact", true, "contact between the two leaflets")
-      .boolean("self_contact", true, "contact within one leaflet")
-      .boolean("chordae_contact", true, "contact between leaflets and chordae (Rim et al. 2014)")
-      .number("chord_stiffness", "N/m", 0.0, 0.0, 1e6, "chord K; 0 takes particles.h5's")
-      .number("chord_slack", "1", 0.0, 0.0, 2.0,
-              "chord onset factor p: pulls once L >= p L0; p < 1 pre-tensions the chords "
-              "at the segmented phase, loaded over the pressure ramp; 0 takes particles.h5's")
-      .number("chord_insertion_radius", "mm", 0.0, 0.0, 5.0,
-              "0: each chord pulls on its anchor particle (mitral SPH paper); > 0: on the leaflet "
-              "particles within this radius of it, by volume (a chord fans out at its insertion)")
-      .string("pathology", "healthy", "valve condition",
-              {"healthy", "primary_mr", "traumatic_mr", "secondary_mr"})
-      .numbers("affected_regions", "1", {4, 5}, 1, 6,
-               "region tags (A1..A3 = 1..3, P1..P3 = 4..6) of the diseased chords")
-      .number("stiffness_reduction", "1", 0.2, 0.0, 1.0, "primary MR: relative loss of K")
-      .number("annulus_dilation", "1", 1.3, 1.0, 2.0, "secondary MR: annulus radius factor")
-      .number("papillary_apical", "mm", 5.0, 0.0, 30.0, "secondary MR: tips moved apically")
-      .number("papillary_lateral", "mm", 3.0, 0.0, 30.0, "secondary MR: tips moved laterally")
-      .number("pathology_ramp", "s", 0.15, 0.0, 1.0,
-              "secondary MR: time to reach the diseased geometry, before the cycle starts")
-      .number("pathology_settle", "s", 0.05, 0.0, 1.0,
-              "secondary MR: time the diseased geometry settles, unloaded, before the cycle")
-      .number("preload_damping", "Hz", 200.0, 0.0, 1e5,
-              "secondary MR: mass-proportional damping during the preload (dynamic relaxation)")
-      .number("remodel_interval", "s", 0.0, 0.0, 1.0,
-              "secondary MR: > 0 makes the valve's current shape its stress-free one (leaflets and "
-              "chord rest lengths) this often during the preload and at the cycle start (chronic "
-              "remodelling); 0: the leaflets are stretched elastically")
-      .boolean("remodel_chords", true,
-               "secondary MR remodelling: the chords' rest lengths follow the valve too; false: "
-               "they keep their segmented length, so the displaced tips tether the remodelling "
-               "leaflets towards the ventricle (tenting)")
-      .boolean("remodel_thickness", true,
-               "secondary MR remodelling: the leaflets keep their segmented thickness and grow "
-               "in volume and mass as they dilate; false: they thin as the stretched sheet does "
-               "(volume and mass kept)")
-      .number("cycle_period", "s", 0.8, 0.2, 3.0, "cardiac cycle length")
-      .number("cycles", "1", 1.0, 0.001, 10.0, "cycles to simulate")
-      .number("duration", "s", 0.0, 0.0, 30.0, "simulated time; > 0 overrides cycles")
-      .number("start_fraction", "1", -1.0, -1.0, 1.0,
-              "cycle fraction of the segmented phase; -1: 0 if open, 0.3 if closed")
-      .number("peak_pressure", "mmHg", 110.0, 0.0, 300.0, "peak LV - LA pressure (default curve)")
-      .number("pressure_ramp", "s", 0.02, 0.0, 1.0, "pressure ramped from zero over this time")
-      .string("pressure_csv", "", "CSV time_s, LV-LA pressure (replaces the default curve)")
-      .string("pressure_csv_unit", "mmHg", "unit of the pressure CSV values", {"mmHg", "Pa", "kPa"})
-      .number("papillary_amplitude", "mm", 3.0, 0.0, 20.0,
-              "systolic tip motion towards the annulus (default curve)")
-      .string("papillary_csv", "", "CSV time_s, tip displacement towards the annulus (mm)")
-      .number("output_interval", "s", 0.01, 1e-6, 1.0, "time between results.h5 steps");
-  return s;
+// solver.structure: each parameter declared once, bound to its MitralOptions field where it
+// has one (the others are read by options_from_config or by run()).
+const Binding<MitralOptions>& options_binding() {
+  static const Binding<MitralOptions> bound = [] {
+    Binding<MitralOptions> b("leaflet mechanics (total-Lagrangian SPH, contact, chordae)");
+    b.number("youngs_modulus", "MPa", 1.5, 1e-3, 1e3, "leaflet Young's modulus (neo-Hookean)",
+             [](MitralOptions& o) -> double& { return o.material.youngs_modulus; });
+    b.number("poisson_ratio", "1", 0.49, 0.0, 0.4999, "leaflet Poisson ratio",
+             [](MitralOptions& o) -> double& { return o.material.poisson_ratio; });
+    b.number("density", "kg/m^3", 1100.0, 100.0, 1e5, "leaflet density",
+             [](MitralOptions& o) -> double& { return o.material.density; });
+    b.schema().moved("h_over_dp",
+                     "particles.smoothing_factor (the solver takes particles.h5's "
+                     "smoothing_length)");
+    b.number("cfl", "1", 0.3, 0.01, 1.0,
+             "dt = cfl min(h, 2 closest spacing) / (solid sound speed + max speed)",
+             &MitralOptions::cfl);
+    b.number("viscosity_alpha", "1", 1.0, 0.0, 10.0, "artificial viscosity alpha (eq. 2)",
+             &MitralOptions::viscosity_alpha);
+    b.number("hourglass", "1", 0.0, 0.0, 100.0, "hourglass control alpha (0: off)",
+             &MitralOptions::hourglass);
+    b.number("damping", "Hz", 0.0, 0.0, 1e5, "mass-proportional damping rate",
+             &MitralOptions::damping);
+    b.number("mass_scaling", "1", 1.0, 1.0, 1e4,
+             "density factor for the time step only (>1 speeds up, adds inertia)",
+             &MitralOptions::mass_scaling);
+    b.number("contact_distance", "1", 1.0, 0.1, 3.0, "contact distance / particle spacing",
+             &MitralOptions::contact_distance_dp);
+    b.number("friction", "1", 0.05, 0.0, 2.0, "Coulomb friction coefficient of contact",
+             &MitralOptions::friction);
+    b.number("contact_floor", "1", 0.67, 0.0, 1.0,
+             "pairs closer than this x the contact distance are moved apart to it "
+             "(positions only; 0.67: where the faces of two 1 mm, 3-layer sheets meet at "
+             "0.5 mm spacing; 0: the paper's plastic collision alone)",
+             &MitralOptions::contact_floor);
+    b.boolean("leaflet_contact", true, "contact between the two leaflets",
+              &MitralOptions::leaflet_contact);
+    b.boolean("self_contact", true, "contact within one leaflet", &MitralOptions::self_contact);
+    b.boolean("chordae_contact", true, "contact between leaflets and chordae (Rim et al. 2014)",
+              &MitralOptions::chordae_contact);
+    b.number("chord_stiffness", "N/m", 0.0, 0.0, 1e6, "chord K; 0 takes particles.h5's",
+             &MitralOptions::chord_stiffness);
+    b.number("chord_slack", "1", 0.0, 0.0, 2.0,
+             "chord onset factor p: pulls once L >= p L0; p < 1 pre-tensions the chords "
+             "at the segmented phase, loaded over the pressure ramp; 0 takes particles.h5's",
+             &MitralOptions::chord_slack);
+    b.number("chord_insertion_radius", "mm", 0.0, 0.0, 5.0,
+             "0: each chord pulls on its anchor particle (mitral SPH paper); > 0: on the leaflet "
+             "particles within this radius of it, by volume (a chord fans out at its insertion)",
+             &MitralOptions::chord_insertion_radius);
+    b.string("pathology", "healthy", "valve condition",
+             {"healthy", "primary_mr", "traumatic_mr", "secondary_mr"}, &MitralOptions::pathology);
+    b.schema().numbers("affected_regions", "1", {4, 5}, 1, 6,
+                       "region tags (A1..A3 = 1..3, P1..P3 = 4..6) of the diseased chords");
+    b.number("stiffness_reduction", "1", 0.2, 0.0, 1.0, "primary MR: relative loss of K",
+             &MitralOptions::stiffness_reduction);
+    b.number("annulus_dilation", "1", 1.3, 1.0, 2.0, "secondary MR: annulus radius factor",
+             &MitralOptions::annulus_dilation);
+    b.number("papillary_apical", "mm", 5.0, 0.0, 30.0, "secondary MR: tips moved apically",
+             &MitralOptions::papillary_apical);
+    b.number("papillary_lateral", "mm", 3.0, 0.0, 30.0, "secondary MR: tips moved laterally",
+             &MitralOptions::papillary_lateral);
+    b.number("pathology_ramp", "s", 0.15, 0.0, 1.0,
+             "secondary MR: time to reach the diseased geometry, before the cycle starts",
+             &MitralOptions::pathology_ramp);
+    b.number("pathology_settle", "s", 0.05, 0.0, 1.0,
+             "secondary MR: time the diseased geometry settles, unloaded, before the cycle",
+             &MitralOptions::pathology_settle);
+    b.number("preload_damping", "Hz", 200.0, 0.0, 1e5,
+             "secondary MR: mass-proportional damping during the preload (dynamic relaxation)",
+             &MitralOptions::preload_damping);
+    b.number("remodel_interval", "s", 0.0, 0.0, 1.0,
+             "secondary MR: > 0 makes the valve's current shape its stress-free one (leaflets and "
+             "chord rest lengths) this often during the preload and at the cycle start (chronic "
+             "remodelling); 0: the leaflets are stretched elastically",
+             &MitralOptions::remodel_interval);
+    b.boolean("remodel_chords", true,
+              "secondary MR remodelling: the chords' rest lengths follow the valve too; false: "
+              "they keep their segmented length, so the displaced tips tether the remodelling "
+              "leaflets towards the ventricle (tenting)",
+              &MitralOptions::remodel_chords);
+    b.boolean("remodel_thickness", true,
+              "secondary MR remodelling: the leaflets keep their segmented thickness and grow "
+              "in volume and mass as they dilate; false: they thin as the stretched sheet does "
+              "(volume and mass kept)",
+              &MitralOptions::remodel_thickness);
+    b.schema().number("cycle_period", "s", 0.8, 0.2, 3.0, "cardiac cycle length");
+    b.schema().number("cycles", "1", 1.0, 0.001, 10.0, "cycles to simulate");
+    b.schema().number("duration", "s", 0.0, 0.0, 30.0, "simulated time; > 0 overrides cycles");
+    b.schema().number("start_fraction", "1", -1.0, -1.0, 1.0,
+                      "cycle fraction of the segmented phase; -1: 0 if open, 0.3 if closed");
+    b.schema().number("peak_pressure", "mmHg", 110.0, 0.0, 300.0,
+                      "peak LV - LA pressure (default curve)");
+    b.number("pressure_ramp", "s", 0.02, 0.0, 1.0, "pressure ramped from zero over this time",
+             &MitralOptions::pressure_ramp);
+    b.schema().string("pressure_csv", "",
+                      "CSV time_s, LV-LA pressure (replaces the default curve)");
+    b.schema().string("pressure_csv_unit", "mmHg", "unit of the pressure CSV values",
+                      {"mmHg", "Pa", "kPa"});
+    b.schema().number("papillary_amplitude", "mm", 3.0, 0.0, 20.0,
+                      "systolic tip motion towards the annulus (default curve)");
+    b.schema().string("papillary_csv", "", "CSV time_s, tip displacement towards the annulus (mm)");
+    b.schema().number("output_interval", "s", 0.01, 1e-6, 1.0, "time between results.h5 steps");
+    return b;
+  }();
+  return bound;
 }
+
+std::shared_ptr<Schema> schema() { return options_binding().shared(); }
 
 MitralOptions options_from_config(const Config& c, const std::string& phase, const Case* kase) {
   MitralOptions o;
-  o.material = {c.si("youngs_modulus"), c.number("poisson_ratio"), c.si("density")};
-  o.h_over_dp = c.number("h_over_dp");
-  o.cfl = c.number("cfl");
-  o.viscosity_alpha = c.number("viscosity_alpha");
-  o.hourglass = c.number("hourglass");
-  o.damping = c.si("damping");
-  o.mass_scaling = c.number("mass_scaling");
-  o.contact_distance_dp = c.number("contact_distance");
-  o.friction = c.number("friction");
-  o.contact_floor = c.number("contact_floor");
-  o.leaflet_contact = c.boolean("leaflet_contact");
-  o.self_contact = c.boolean("self_contact");
-  o.chordae_contact = c.boolean("chordae_contact");
-  o.chord_stiffness = c.si("chord_stiffness");
-  o.chord_slack = c.number("chord_slack");
-  o.chord_insertion_radius = c.si("chord_insertion_radius");
-  o.pathology = c.string("pathology");
+  options_binding().read(c, o);
   o.affected_regions.clear();
   for (double r : c.numbers("affected_regions")) o.affected_regions.push_back(int(r));
-  o.stiffness_reduction = c.number("stiffness_reduction");
-  o.annulus_dilation = c.number("annulus_dilation");
-  o.papillary_apical = c.si("papillary_apical");
-  o.papillary_lateral = c.si("papillary_lateral");
-  o.pathology_ramp = c.si("pathology_ramp");
-  o.pathology_settle = c.si("pathology_settle");
-  o.preload_damping = c.si("preload_damping");
-  o.remodel_interval = c.si("remodel_interval");
-  o.remodel_chords = c.boolean("remodel_chords");
-  o.remodel_thickness = c.boolean("remodel_thickness");
-  o.pressure_ramp = c.si("pressure_ramp");
   const double T = c.si("cycle_period");
   auto path = [&](const std::string& p) { return kase ? kase->resolve(p) : fs::path(p); };
   o.pressure =

@@ -77,6 +77,9 @@ class Schema : public std::enable_shared_from_this<Schema> {
                   std::optional<double> min, std::optional<double> max, std::string doc);
   Schema& section(std::string name, std::shared_ptr<Schema> sub, std::string doc);
   Schema& section_list(std::string name, std::shared_ptr<Schema> item, std::string doc);
+  /// A key that was renamed or moved: a case that still has it fails naming `now` (where the
+  /// value lives today, e.g. "particles.smoothing_factor").
+  Schema& moved(std::string old_name, std::string now);
   /// Marks the last declared parameter as optional (absent -> null, no default used).
   Schema& optional();
   /// Marks the last declared parameter as required (no default).
@@ -95,6 +98,7 @@ class Schema : public std::enable_shared_from_this<Schema> {
   Param& add(Param p);
   json load_value(const Param& p, const json& v, const std::string& path) const;
   std::vector<Param> params_;
+  std::vector<std::pair<std::string, std::string>> moved_;  // old name, where it is now
   std::string doc_;
 };
 

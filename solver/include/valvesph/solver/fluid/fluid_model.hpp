@@ -19,12 +19,13 @@ struct FluidTerms {
   std::string density_diffusion = "fourtakas2019";  // "none", "molteni2009", "fourtakas2019"
   double delta = 0.1;                               // diffusion coefficient
   bool laminar = true;                              // Lo & Shao 2002
-  bool sps = false;                                 // Dalrymple & Rogers 2006
+  bool sps = true;                                  // Dalrymple & Rogers 2006
   double alpha = 0.0;                               // artificial viscosity (0: off)
 };
 
+/// Defaults are solver.fluid's (blood, c0 = 10 x 2 m/s; test: FluidSection.DefaultsAreTheCases).
 struct FluidParams {
-  TaitEos eos;
+  TaitEos eos{1060.0, 20.0, 7.0, 0.0};
   double viscosity = 3e-3;  // dynamic, Pa s
   FluidTerms terms;
   TurbulenceSpsDalrympleRogers2006 sps;
@@ -38,7 +39,7 @@ struct FluidParams {
   /// the discrete second moment of the kernel (1.8 % at h = 1.4 dp on a lattice), where the
   /// support is full (the trace within 20 % of d).
   bool laplacian_normalisation = true;
-  double max_speed = 0.0;  // m/s, the declared largest flow speed (0: no warning above it)
+  double max_speed = 2.0;  // m/s, the declared largest flow speed (c0 = 10 x this by default)
   double cfl = 0.2;                              // safety factor on the acoustic and force limits
   bool single_precision = false;                 // pair arithmetic in float (positions stay double)
   std::array<double, 2> density_band{0.7, 1.3};  // x rho0; outside is a blow-up

@@ -19,7 +19,6 @@ namespace vsph::structure {
 
 struct MitralOptions {
   NeoHookean material;
-  double h_over_dp = 1.3;  // smoothing length / spacing (if particles.h5 gives none)
   double cfl = 0.3;
   double viscosity_alpha = 1.0;      // Monaghan alpha of eq. 2's Pi
   double hourglass = 0.0;            // Ganzenmueller alpha

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "valvesph/core/config.hpp"
+#include "valvesph/core/schema_binding.hpp"
 #include "valvesph/core/stage.hpp"
 #include "valvesph/structure/mitral_model.hpp"
 
@@ -11,6 +12,8 @@ namespace vsph::structure {
 
 /// Declared parameters of solver.structure (lengths mm, pressures mmHg, moduli MPa).
 std::shared_ptr<Schema> schema();
+/// The same parameters bound to their MitralOptions fields (read by options_from_config).
+const Binding<MitralOptions>& options_binding();
 
 /// Model options from a resolved solver.structure section; `phase` ("open"/"closed") of the
 /// segmentation sets the default start of the cycle; CSV paths resolve against `kase`.
