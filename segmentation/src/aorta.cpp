@@ -13,6 +13,10 @@ namespace vsph::seg {
 
 namespace {
 
+// Depth (voxels) of the slab along each image face in which label fragments on the face are
+// joined into one opening: a cut made on a ragged slice is solid a slice or two in.
+constexpr int kBorderSlabVoxels = 3;
+
 Vector3d tri_normal(const TriMesh& m, int t) {
   const auto& f = m.tris[t];
   Vector3d n = (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
@@ -53,42 +57,52 @@ std::vector<OpeningSpec> openings_at_image_border(const LabelGrid& g, int32_t la
   for (int a = 0; a < 3; ++a)
     for (int side = 0; side < 2; ++side) {
       const int b = (a + 1) % 3, c = (a + 2) % 3;
-      const int fixed = side ? g.size[a] - 1 : 0;
+      const int depth = std::min(kBorderSlabVoxels, g.size[a]);
       const int nb = g.size[b], ncc = g.size[c];
-      auto at = [&](int u, int v) {
+      // Slab voxel (u, v, w): w voxels in from this face.
+      auto at = [&](int u, int v, int w) {
         Eigen::Vector3i ijk;
-        ijk[a] = fixed, ijk[b] = u, ijk[c] = v;
+        ijk[a] = side ? g.size[a] - 1 - w : w, ijk[b] = u, ijk[c] = v;
         return g.index(ijk.x(), ijk.y(), ijk.z());
       };
-      std::vector<char> seen(static_cast<size_t>(nb) * ncc, 0);
+      auto slab = [&](int u, int v, int w) {
+        return u + static_cast<size_t>(nb) * (v + static_cast<size_t>(ncc) * w);
+      };
+      // Pieces of the label in the slab (26-connected): a ragged cut's fragments on the face
+      // join a few voxels in, so each piece touching the face is one opening.
+      std::vector<int> piece(static_cast<size_t>(nb) * ncc * depth, -1);
+      std::vector<Vector3d> sum;
+      std::vector<size_t> count;
       for (int v0 = 0; v0 < ncc; ++v0)
         for (int u0 = 0; u0 < nb; ++u0) {
-          if (seen[u0 + static_cast<size_t>(nb) * v0] || g.labels[at(u0, v0)] != label) continue;
-          // 4-connected patch on this face.
-          std::vector<std::pair<int, int>> stack{{u0, v0}};
-          seen[u0 + static_cast<size_t>(nb) * v0] = 1;
-          Vector3d sum = Vector3d::Zero();
-          size_t n = 0;
+          if (piece[slab(u0, v0, 0)] >= 0 || g.labels[at(u0, v0, 0)] != label) continue;
+          const int id = static_cast<int>(sum.size());
+          sum.push_back(Vector3d::Zero());
+          count.push_back(0);
+          std::vector<Eigen::Vector3i> stack{{u0, v0, 0}};
+          piece[slab(u0, v0, 0)] = id;
           while (!stack.empty()) {
-            auto [u, v] = stack.back();
+            const Eigen::Vector3i q = stack.back();
             stack.pop_back();
-            sum += g.world(at(u, v));
-            ++n;
-            const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
-            for (int k = 0; k < 4; ++k) {
-              int uu = u + du[k], vv = v + dv[k];
-              if (uu < 0 || vv < 0 || uu >= nb || vv >= ncc) continue;
-              size_t s = uu + static_cast<size_t>(nb) * vv;
-              if (seen[s] || g.labels[at(uu, vv)] != label) continue;
-              seen[s] = 1;
-              stack.push_back({uu, vv});
-            }
+            if (q.z() == 0) sum[id] += g.world(at(q.x(), q.y(), 0)), ++count[id];
+            for (int dw = -1; dw <= 1; ++dw)
+              for (int dv = -1; dv <= 1; ++dv)
+                for (int du = -1; du <= 1; ++du) {
+                  const int u = q.x() + du, v = q.y() + dv, w = q.z() + dw;
+                  if (u < 0 || v < 0 || w < 0 || u >= nb || v >= ncc || w >= depth) continue;
+                  if (piece[slab(u, v, w)] >= 0 || g.labels[at(u, v, w)] != label) continue;
+                  piece[slab(u, v, w)] = id;
+                  stack.push_back({u, v, w});
+                }
           }
-          if (n < 4) continue;  // a few stray voxels are not an opening
-          Vector3d normal = g.direction.col(a) * (side ? 1.0 : -1.0);
-          // The surface closes half a voxel beyond the last voxel centre.
-          patches.push_back({sum / double(n) + 0.5 * g.spacing[a] * normal, normal, n});
         }
+      for (size_t id = 0; id < sum.size(); ++id) {
+        if (count[id] < 4) continue;  // a few stray voxels are not an opening
+        Vector3d normal = g.direction.col(a) * (side ? 1.0 : -1.0);
+        // The surface closes half a voxel beyond the last voxel centre.
+        patches.push_back(
+            {sum[id] / double(count[id]) + 0.5 * g.spacing[a] * normal, normal, count[id]});
+      }
     }
   std::sort(patches.begin(), patches.end(), [](auto& x, auto& y) { return x.n > y.n; });
   std::vector<OpeningSpec> out;
@@ -108,6 +122,9 @@ std::vector<Opening> measure_openings(TriMesh& lumen, const std::vector<OpeningS
   for (size_t k = 0; k < specs.size(); ++k) {
     const OpeningSpec& s = specs[k];
     VSPH_CHECK(s.normal.norm() > 0, source << ": opening '" << s.name << "': zero normal");
+    for (size_t j = 0; j < k; ++j)
+      VSPH_CHECK(specs[j].name != s.name,
+                 source << ": opening name '" << s.name << "' given twice");
     Vector3d n = s.normal.normalized();
     bool in_minus = test.inside(s.centre - probe_mm * n),
          in_plus = test.inside(s.centre + probe_mm * n);
@@ -155,6 +172,13 @@ std::vector<Opening> measure_openings(TriMesh& lumen, const std::vector<OpeningS
           }
       }
     }
+    for (const Opening& p : out)
+      VSPH_CHECK((p.centre - o.centre).norm() > 0.25 * std::min(p.diameter_mm, o.diameter_mm) ||
+                     p.normal.dot(o.normal) < 0.9,
+                 source << ": openings '" << p.name << "' and '" << o.name
+                        << "' are the same lumen cross-section at " << o.centre.transpose()
+                        << " mm (fragments of one cut?); declare the openings in inputs.openings "
+                           "or clean the label map there");
     out.push_back(o);
   }
   return out;

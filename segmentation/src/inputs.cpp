@@ -2,6 +2,7 @@
 #include "stage_helpers.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/phantom/phantoms.hpp"
+#include "valvesph/segmentation/junctions.hpp"
 #include "valvesph/segmentation/segment_stage.hpp"
 
 namespace vsph::seg {
@@ -31,11 +32,22 @@ std::shared_ptr<Schema> inputs_schema() {
   opening->string("name", "", "opening name")
       .required()
       .string("kind", "outlet", "inlet or outlet", {"inlet", "outlet"})
-      .numbers("centre", "mm", {}, std::nullopt, std::nullopt,
-               "a point of the opening plane near its centre")
+      .numbers("centre", "", {}, std::nullopt, std::nullopt,
+               "a point of the opening plane near its centre, in inputs.unit and "
+               "inputs.frame (like the surface's points; a label map's physical coordinates)")
       .required()
       .numbers("normal", "1", {}, std::nullopt, std::nullopt,
-               "plane normal (either sign: the outward one is found)")
+               "plane normal in inputs.frame (either sign: the outward one is found)")
+      .required();
+  auto junction = Schema::make("an aortic opening where the lumen label touches another label");
+  junction->string("name", "", "opening name")
+      .required()
+      .string("kind", "inlet", "inlet or outlet", {"inlet", "outlet"})
+      .string("label", "",
+              "the neighbouring label: a value (\"3\"), a segment name of the .seg.nrrd, or a "
+              "whole-heart structure name (myocardium, left_atrium, left_ventricle, right_atrium, "
+              "right_ventricle, aorta, pulmonary_artery = MM-WHS values 1-7; TotalSegmentator "
+              "and 3D Slicer names of them too)")
       .required();
   auto cap = Schema::make("an aortic opening given by its cap surface");
   cap->string("name", "", "opening name")
@@ -62,7 +74,10 @@ std::shared_ptr<Schema> inputs_schema() {
       .string("surface", "", "aortic lumen surface (.stl, .vtp, .vtk, .obj)")
       .optional()
       .section("leaflets", leaflets, "mitral leaflet surfaces (instead of a label map)")
-      .string("unit", "mm", "length unit of the surface, cap and leaflet files", {"mm", "cm", "m"})
+      .string("unit", "mm",
+              "length unit of the surface, cap and leaflet files and of declared opening centres "
+              "(label maps and landmark CSVs are mm)",
+              {"mm", "cm", "m"})
       .string("frame", "LPS", "frame of the surface, landmark files and openings", {"LPS", "RAS"})
       .string("surface_kind", "closed",
               "closed: must be watertight; open_ends: its boundary loops are the openings (capped)",
@@ -73,6 +88,9 @@ std::shared_ptr<Schema> inputs_schema() {
       .optional()
       .section_list("openings", opening,
                     "aortic openings (else from the phantom, caps, open ends or the image border)")
+      .section_list("junctions", junction,
+                    "label map: openings where the lumen label touches a neighbouring label (the "
+                    "inlet at the left ventricle); with them, the image border gives the outlets")
       .section_list("caps", cap,
                     "aortic openings as cap surfaces, one file each: they close the open ends "
                     "of the surface, or sit at the ends of a closed lumen")
@@ -139,7 +157,7 @@ std::vector<fs::path> case_input_files(const Case& c, const std::map<std::string
   return files;
 }
 
-LabelGrid read_case_label_map(const Case& c, const Config& in) {
+LabelGrid read_case_label_map(const Case& c, const Config& in, std::vector<int32_t>* junctions) {
   LabelGrid g = read_label_map(c.resolve(in.string("label_map")));
   const Config seg = in.section("segments"), labels = in.section("labels");
   std::vector<std::pair<std::string, int32_t>> wanted;
@@ -153,6 +171,37 @@ LabelGrid read_case_label_map(const Case& c, const Config& in) {
       wanted.push_back({seg.string(k), value});
       what.push_back(std::string("inputs.segments.") + k);
     }
+  // Junction labels: a value, a segment of the file, or a whole-heart structure name. With
+  // inputs.segments the named segments are selected too, at values above every label's.
+  const auto list = in.sections("junctions");
+  std::vector<int32_t> values;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string key = "inputs.junctions[" + std::to_string(i) + "].label";
+    const std::string text = list[i].string("label");
+    const auto digits = text.find_first_not_of("0123456789");
+    if (!text.empty() && digits == std::string::npos) {
+      values.push_back(static_cast<int32_t>(std::stol(text.substr(0, 9))));
+    } else if (auto s = find_segment(g, text)) {
+      VSPH_CHECK(!wanted.empty() || s->layer == 0,
+                 c.file.string() << ": " << key << ": segment '" << s->name << "' is in layer "
+                                 << s->layer << " of " << g.source.string()
+                                 << "; name the lumen's segment in inputs.segments too");
+      if (wanted.empty()) {
+        values.push_back(s->value);
+      } else {
+        values.push_back(static_cast<int32_t>(100000 + i));
+        wanted.push_back({s->name, values.back()});
+        what.push_back(key);
+      }
+    } else if (auto v = whole_heart_label(text)) {
+      values.push_back(*v);
+    } else {
+      VSPH_FAIL(c.file.string() << ": " << key << ": '" << text
+                                << "' is neither a label value, a segment of " << g.source.string()
+                                << " nor a whole-heart structure name");
+    }
+  }
+  if (junctions) *junctions = values;
   return wanted.empty() ? g : select_segments(g, wanted, what);
 }
 

@@ -8,14 +8,18 @@
 #include "valvesph/core/log.hpp"
 #include "valvesph/segmentation/aorta.hpp"
 #include "valvesph/segmentation/caps.hpp"
+#include "valvesph/segmentation/junctions.hpp"
 #include "valvesph/segmentation/lumen_regions.hpp"
+#include "valvesph/segmentation/plausibility.hpp"
 #include "valvesph/segmentation/vtk_io.hpp"
 
 namespace vsph::seg {
 namespace {
 
+// Declared openings: centres in inputs.unit and inputs.frame, normals in inputs.frame.
 std::vector<OpeningSpec> declared_openings(const Config& in, bool ras) {
   std::vector<OpeningSpec> out;
+  const double mm = unit_mm(in);
   auto list = in.sections("openings");
   for (size_t i = 0; i < list.size(); ++i) {
     const Config& o = list[i];
@@ -23,7 +27,7 @@ std::vector<OpeningSpec> declared_openings(const Config& in, bool ras) {
     auto c = o.numbers("centre"), n = o.numbers("normal");
     VSPH_CHECK(c.size() == 3, p << ".centre: expected 3 numbers");
     VSPH_CHECK(n.size() == 3, p << ".normal: expected 3 numbers");
-    out.push_back({o.string("name"), o.string("kind"), to_lps({c[0], c[1], c[2]}, ras),
+    out.push_back({o.string("name"), o.string("kind"), to_lps(mm * Vector3d(c[0], c[1], c[2]), ras),
                    to_lps({n[0], n[1], n[2]}, ras)});
   }
   return out;
@@ -52,8 +56,9 @@ std::vector<Cap> declared_caps(const Case& kase, const Config& in) {
 }
 
 // Openings where the label leaves the image, kept when they open the main lumen.
+// Named inlet (the largest) and outlet_1.. by size; all outlets when the inlet is known.
 std::vector<OpeningSpec> border_openings(const LabelGrid& g, int32_t label, const TriMesh& lumen,
-                                         double probe) {
+                                         double probe, bool have_inlet) {
   std::vector<OpeningSpec> specs;
   // Border patches of label pieces not connected to the lumen kept above are not openings.
   InsideTest inside(lumen);
@@ -65,8 +70,9 @@ std::vector<OpeningSpec> border_openings(const LabelGrid& g, int32_t label, cons
                   << s.centre.transpose() << " mm is not part of the main lumen; ignored";
   }
   for (size_t i = 0; i < specs.size(); ++i) {
-    specs[i].name = i == 0 ? "inlet" : "outlet_" + std::to_string(i);
-    specs[i].kind = i == 0 ? "inlet" : "outlet";
+    const size_t k = i + have_inlet;
+    specs[i].name = k == 0 ? "inlet" : "outlet_" + std::to_string(k);
+    specs[i].kind = k == 0 ? "inlet" : "outlet";
   }
   return specs;
 }
@@ -100,9 +106,13 @@ std::vector<OpeningSpec> cap_open_ends(TriMesh& lumen, const std::string& source
 
 }  // namespace
 
-TriMesh read_case_surface(const fs::path& f, const Config& in) {
+double unit_mm(const Config& in) {
   const std::string unit = in.string("unit");
-  const double s = unit == "mm" ? 1.0 : (unit == "cm" ? 10.0 : 1000.0);
+  return unit == "mm" ? 1.0 : (unit == "cm" ? 10.0 : 1000.0);
+}
+
+TriMesh read_case_surface(const fs::path& f, const Config& in) {
+  const double s = unit_mm(in);
   TriMesh m = read_surface(f);
   for (auto& p : m.points) p = to_lps(s * p, in.string("frame") == "RAS");
   return m;
@@ -117,6 +127,9 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
   SurfaceOptions so{static_cast<int>(sc.integer("lumen_smoothing_iterations")),
                     sc.number("lumen_passband")};
   const std::vector<Cap> caps = declared_caps(ctx.kase, in);
+  const auto junctions = in.sections("junctions");
+  VSPH_CHECK(junctions.empty() || (in.has("label_map") && caps.empty()),
+             ctx.kase.file.string() << ": inputs.junctions: needs a label_map, and no caps");
   bool closed_by_caps = false;
   if (in.has("phantom")) {
     VSPH_CHECK(in.string("phantom") == "aorta",
@@ -132,17 +145,29 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
       specs.push_back({o.at("name"), o.at("kind"), vec3(o.at("centre"), "phantom opening"),
                        vec3(o.at("normal"), "phantom opening")});
   } else if (in.has("label_map")) {
-    LabelGrid g = read_case_label_map(ctx.kase, in);
+    std::vector<int32_t> junction_label;
+    LabelGrid g = read_case_label_map(ctx.kase, in, &junction_label);
     source = g.source.string();
     const int32_t label = static_cast<int32_t>(in.section("labels").integer("lumen"));
     VSPH_CHECK(g.count_label(label) > 0,
                source << ": lumen label " << label << " is absent or empty");
     log::info() << "segment: lumen label map " << g.size.transpose() << " voxels";
     lumen = label_surface(g, label, so);
+    bool have_inlet = false;
+    for (size_t i = 0; i < junctions.size(); ++i) {
+      const std::string what =
+          ctx.kase.file.string() + ": inputs.junctions[" + std::to_string(i) + "]";
+      for (auto& o : openings_at_label(g, label, junction_label[i], junctions[i].string("name"),
+                                       junctions[i].string("kind"), what))
+        specs.push_back(o);
+      have_inlet |= junctions[i].string("kind") == "inlet";
+    }
+    std::vector<OpeningSpec> more;
     if (!in.sections("openings").empty())
-      specs = declared_openings(in, ras);
+      more = declared_openings(in, ras);
     else if (caps.empty())
-      specs = border_openings(g, label, lumen, probe);
+      more = border_openings(g, label, lumen, probe, have_inlet);
+    specs.insert(specs.end(), more.begin(), more.end());
     VSPH_CHECK(!specs.empty() || !caps.empty(),
                source << ": the lumen does not leave the image and the case declares no openings");
   } else {
@@ -179,6 +204,7 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
   std::vector<Opening> openings =
       caps.empty() ? measure_openings(lumen, specs, probe, source)
                    : openings_from_caps(lumen, caps, closed_by_caps, probe, source);
+  check_aorta_openings(openings, {source, unit});
 
   json L = {{"units", "mm"}, {"frame", "LPS"}, {"openings", json::array()}};
   for (const auto& o : openings) L["openings"].push_back(opening_json(o));
@@ -203,9 +229,10 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
   ctx.summary["kind"] = "aorta";
   ctx.summary["lumen_triangles"] = lumen.tris.size();
   ctx.summary["openings"] = openings.size();
-  ctx.summary["opening_source"] = !caps.empty()                     ? "caps"
-                                  : in.sections("openings").empty() ? "found"
-                                                                    : "declared";
+  const std::string from = !caps.empty()                     ? "caps"
+                           : in.sections("openings").empty() ? "found"
+                                                             : "declared";
+  ctx.summary["opening_source"] = junctions.empty() ? from : "junctions and " + from;
 }
 
 }  // namespace vsph::seg

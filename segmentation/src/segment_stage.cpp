@@ -10,6 +10,7 @@
 #include "valvesph/phantom/phantoms.hpp"
 #include "valvesph/segmentation/leaflet_voxels.hpp"
 #include "valvesph/segmentation/mitral.hpp"
+#include "valvesph/segmentation/plausibility.hpp"
 #include "valvesph/segmentation/vtk_io.hpp"
 
 namespace vsph::seg {
@@ -89,6 +90,8 @@ void run_mitral(StageContext& ctx, const Config& in, const Config& sc) {
   o.papillary = {sc.number("papillary_annulus_distance_mm")};
   log::info() << "segment: mitral label map " << g.size.transpose() << " voxels";
   MitralResult R = analyse_mitral(g, lab, o, ex);
+  check_mitral_sizes(R.measurements,
+                     {g.source.string(), in.has("label_map") ? "" : in.string("unit")});
 
   fs::create_directories(ctx.out / "structures");
   write_vtp(R.anterior.mesh, ctx.out / "structures" / "anterior_leaflet.vtp");

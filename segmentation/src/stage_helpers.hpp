@@ -1,6 +1,7 @@
 // Small helpers shared by the mitral and aortic halves of the stage body (not installed).
 #pragma once
 #include <string>
+#include <vector>
 
 #include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
@@ -34,8 +35,13 @@ inline Vector3d to_lps(Vector3d p, bool ras) {
 
 inline void write_json(const fs::path& p, const json& j) { write_file_atomic(p, j.dump(2) + "\n"); }
 
-/// The case's label map (inputs.label_map), reduced to the segments inputs.segments names.
-LabelGrid read_case_label_map(const Case& c, const Config& in);
+/// The case's label map (inputs.label_map), reduced to the segments inputs.segments names;
+/// `junctions` (when given) gets the label value of each inputs.junctions entry.
+LabelGrid read_case_label_map(const Case& c, const Config& in,
+                              std::vector<int32_t>* junctions = nullptr);
+
+/// Millimetres per unit of inputs.unit (mm 1, cm 10, m 1000).
+double unit_mm(const Config& in);
 
 /// A surface file in the case's unit and frame (inputs.unit, inputs.frame), in LPS mm.
 TriMesh read_case_surface(const fs::path& f, const Config& in);
