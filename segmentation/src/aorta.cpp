@@ -217,14 +217,4 @@ json lumen_measurements(const TriMesh& lumen, const std::vector<Opening>& openin
   return M;
 }
 
-void check_aorta_size(const TriMesh& lumen, const std::string& source, const std::string& unit) {
-  auto b = bounds(lumen);
-  const double extent = (b.col(1) - b.col(0)).maxCoeff();
-  // Adult and paediatric aortic segments span a few cm to about a metre.
-  VSPH_CHECK(extent >= 20 && extent <= 1000,
-             source << ": the lumen is " << extent
-                    << " mm long, implausible for an aorta (20-1000 mm)"
-                    << (unit.empty() ? "" : "; is its unit really '" + unit + "'?"));
-}
-
 }  // namespace vsph::seg

@@ -152,14 +152,20 @@ CapPlane cap_plane(const Cap& cap) {
 }
 
 std::vector<Cap> split_cap_file(const TriMesh& m, const std::string& array,
-                                const std::string& source) {
+                                const std::string& source, const std::vector<int>& only) {
   std::vector<std::vector<int>> groups;
   if (auto it = m.cell_data.find(array); it != m.cell_data.end()) {
     std::map<int, std::vector<int>> by_value;
     for (size_t t = 0; t < m.tris.size(); ++t)
-      by_value[it->second[t]].push_back(static_cast<int>(t));
+      if (only.empty() || std::count(only.begin(), only.end(), it->second[t]))
+        by_value[it->second[t]].push_back(static_cast<int>(t));
+    for (int v : only)
+      VSPH_CHECK(by_value.count(v),
+                 source << ": inputs.cap_ids: no cell with " << array << " = " << v);
     for (auto& [v, ts] : by_value) groups.push_back(std::move(ts));
   } else {
+    VSPH_CHECK(only.empty(),
+               source << ": inputs.cap_ids given but the file has no cell array " << array);
     groups = pieces(m);
   }
   std::vector<Cap> caps;

@@ -98,7 +98,16 @@ std::shared_ptr<Schema> inputs_schema() {
               "all caps in one file: one cap per value of cell array cap_array, else per "
               "connected piece; named inlet (largest) and outlet_1.. by area")
       .optional()
-      .string("cap_array", "CellEntityIds", "cell array of cap_surface telling its caps apart");
+      .string("cap_array", "CellEntityIds", "cell array of cap_surface telling its caps apart")
+      .numbers("cap_ids", "1", {}, 0, std::nullopt,
+               "values of cap_array (cap_surface) or face_array (surface) that are caps; the "
+               "other values (a wall) are not openings")
+      .optional()
+      .string("face_array", "ModelFaceID",
+              "cell array of a closed surface tagging its faces (SimVascular); with it, the "
+              "cap faces (cap_ids, else the .mdl beside the surface) are the openings")
+      .string("inlet_face", "", "name of the cap face that is the inlet (default: the largest)")
+      .optional();
   return s;
 }
 

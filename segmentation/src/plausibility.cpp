@@ -52,9 +52,16 @@ void check_anatomical_size(double value_mm, const std::string& what, double lo_m
   v.precision(3);
   v << value_mm;
   VSPH_CHECK(value_mm >= lo_mm && value_mm <= hi_mm,
-             origin.source << ": " << what << " is " << v.str() << " mm, outside the anatomical "
-                           << lo_mm << "-" << hi_mm << " mm; "
-                           << advice(value_mm, lo_mm, hi_mm, typical_mm, origin));
+             origin.source << ": " << what << " is " << v.str()
+                           << " mm, implausible (anatomical range " << lo_mm << "-" << hi_mm
+                           << " mm); " << advice(value_mm, lo_mm, hi_mm, typical_mm, origin));
+}
+
+void check_aorta_size(const TriMesh& lumen, const LengthOrigin& origin) {
+  const auto b = bounds(lumen);
+  // Adult and paediatric aortic segments span a few cm to about a metre.
+  check_anatomical_size((b.col(1) - b.col(0)).maxCoeff(), "the lumen's extent", 20.0, 1000.0, 100.0,
+                        origin);
 }
 
 void check_aorta_openings(const std::vector<Opening>& openings, const LengthOrigin& origin) {

@@ -2,6 +2,7 @@
 // openings (declared planes, caps, open ends or the image border), measurements and outputs.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "stage_helpers.hpp"
@@ -10,6 +11,7 @@
 #include "valvesph/segmentation/caps.hpp"
 #include "valvesph/segmentation/junctions.hpp"
 #include "valvesph/segmentation/lumen_regions.hpp"
+#include "valvesph/segmentation/model_faces.hpp"
 #include "valvesph/segmentation/plausibility.hpp"
 #include "valvesph/segmentation/vtk_io.hpp"
 
@@ -33,6 +35,16 @@ std::vector<OpeningSpec> declared_openings(const Config& in, bool ras) {
   return out;
 }
 
+// inputs.cap_ids as integers.
+std::vector<int> cap_ids(const Config& in) {
+  std::vector<int> ids;
+  for (double v : in.has("cap_ids") ? in.numbers("cap_ids") : std::vector<double>{}) {
+    VSPH_CHECK(v == std::round(v), "inputs.cap_ids: " << v << " is not an integer face id");
+    ids.push_back(static_cast<int>(v));
+  }
+  return ids;
+}
+
 std::vector<Cap> declared_caps(const Case& kase, const Config& in) {
   std::vector<Cap> caps;
   const auto list = in.sections("caps");
@@ -44,7 +56,8 @@ std::vector<Cap> declared_caps(const Case& kase, const Config& in) {
   }
   if (in.has("cap_surface")) {
     const fs::path f = kase.resolve(in.string("cap_surface"));
-    caps = split_cap_file(read_case_surface(f, in), in.string("cap_array"), f.string());
+    caps =
+        split_cap_file(read_case_surface(f, in), in.string("cap_array"), f.string(), cap_ids(in));
   }
   VSPH_CHECK(caps.empty() || in.sections("openings").empty(),
              kase.file.string() << ": inputs: give openings or caps, not both");
@@ -126,7 +139,7 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
   const double probe = sc.number("opening_probe_mm");
   SurfaceOptions so{static_cast<int>(sc.integer("lumen_smoothing_iterations")),
                     sc.number("lumen_passband")};
-  const std::vector<Cap> caps = declared_caps(ctx.kase, in);
+  std::vector<Cap> caps = declared_caps(ctx.kase, in);
   const auto junctions = in.sections("junctions");
   VSPH_CHECK(junctions.empty() || (in.has("label_map") && caps.empty()),
              ctx.kase.file.string() << ": inputs.junctions: needs a label_map, and no caps");
@@ -178,11 +191,18 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     source = f.string();
     unit = in.string("unit");
     lumen = read_case_surface(f, in);
-    check_aorta_size(lumen, source, unit);
+    check_aorta_size(lumen, {source, unit});
     EdgeStats es = edge_stats(lumen);
     VSPH_CHECK(es.non_manifold == 0,
                source << ": surface has " << es.non_manifold << " non-manifold edges");
-    if (!caps.empty()) {
+    // A model tagged by face (SimVascular): its cap faces are the openings.
+    const std::string fa = in.string("face_array");
+    if (caps.empty() && in.sections("openings").empty() && es.boundary == 0 &&
+        lumen.cell_data.count(fa)) {
+      caps = caps_from_model_faces(lumen, fa, cap_ids(in),
+                                   in.has("inlet_face") ? in.string("inlet_face") : "", f);
+      closed_by_caps = true;  // its cap triangles are tagged already
+    } else if (!caps.empty()) {
       // Caps close the open ends; a closed surface keeps its own ends, the caps sit on them.
       if (es.boundary > 0) close_with_caps(lumen, caps, source);
       closed_by_caps = es.boundary > 0;
@@ -199,7 +219,7 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     VSPH_CHECK(!specs.empty() || !caps.empty(),
                source << ": a closed surface needs its openings declared in inputs.openings");
   }
-  check_aorta_size(lumen, source, unit);
+  check_aorta_size(lumen, {source, unit});
   VSPH_CHECK(is_closed(lumen), source << ": the lumen surface is not watertight");
   std::vector<Opening> openings =
       caps.empty() ? measure_openings(lumen, specs, probe, source)

@@ -25,3 +25,5 @@ valvesph_add_test(NAME test_mitral_surfaces LABEL integration SOURCES test_mitra
 valvesph_add_test(NAME test_segment_phantom_geometry LABEL validation SOURCES test_segment_phantom_geometry.cpp LIBS valvesph_segmentation TIMEOUT 120)
 valvesph_add_test(NAME test_aorta_labels LABEL integration SOURCES test_aorta_labels.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
+valvesph_add_test(NAME test_simvascular_model LABEL integration SOURCES test_simvascular_model.cpp
+                  LIBS valvesph_segmentation TIMEOUT 120)

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 
 #include "seg_test_util.hpp"
@@ -64,6 +65,43 @@ json opening(const json& L, const std::string& name) {
     if (o["name"] == name) return o;
   ADD_FAILURE() << "no opening " << name;
   return json{{"centre", {0, 0, 0}}, {"normal", {0, 0, 0}}, {"area_mm2", 0}, {"kind", ""}};
+}
+// The whole-heart volume of WholeHeartInletAtTheLeftVentricle (described there).
+double lv_plane(double x) { return 22 + 0.3 * (x - 32); }
+LabelVolume whole_heart() {
+  LabelVolume v(Vector3d(0, 0, 0), Vector3d(63, 63, 79), 1.0);
+  for (int k = 0; k < v.size.z(); ++k)
+    for (int j = 0; j < v.size.y(); ++j)
+      for (int i = 0; i < v.size.x(); ++i) {
+        const double e = std::pow((i - 32) / 24.0, 2) + std::pow((j - 32) / 24.0, 2) +
+                         std::pow((k - 10) / 20.0, 2);
+        uint8_t& l = v.labels[v.index(i, j, k)];
+        const double ra = std::hypot(i - 32, j - 32), rp = std::hypot(i - 50, j - 32);
+        if (ra < 11 && k >= lv_plane(i))
+          l = 6;
+        else if (e < 1 && k < lv_plane(i) && k < 28)
+          l = e < 0.75 ? 3 : 1;
+        else if (rp < 7 && k > 30)
+          l = 7;
+        else if (std::hypot(i - 10, j - 50) < 6 && k > 35 && k < 60)
+          l = 2;
+      }
+  return v;
+}
+
+// 3D Slicer's .seg.nrrd of a volume (one layer, raw), segments as (name, value).
+void write_seg_nrrd(const LabelVolume& v, const std::vector<std::pair<std::string, int>>& segs,
+                    const fs::path& p) {
+  std::ofstream f(p, std::ios::binary);
+  f << "NRRD0004\ntype: unsigned char\ndimension: 3\nspace: left-posterior-superior\nsizes: "
+    << v.size.x() << " " << v.size.y() << " " << v.size.z()
+    << "\nspace directions: (1,0,0) (0,1,0) (0,0,1)\nkinds: domain domain domain\n"
+    << "endian: little\nencoding: raw\nspace origin: (0,0,0)\n";
+  for (size_t i = 0; i < segs.size(); ++i)
+    f << "Segment" << i << "_ID:=Segment_" << i << "\nSegment" << i << "_Name:=" << segs[i].first
+      << "\nSegment" << i << "_LabelValue:=" << segs[i].second << "\nSegment" << i << "_Layer:=0\n";
+  f << "\n";
+  f.write(reinterpret_cast<const char*>(v.labels.data()), std::streamsize(v.labels.size()));
 }
 }  // namespace
 
@@ -132,24 +170,7 @@ TEST(AortaLabels, DeclaredOpeningCentresFollowTheUnit) {
 // undeclared neighbours give nothing.
 TEST(AortaLabels, WholeHeartInletAtTheLeftVentricle) {
   fs::path d = tmp_dir("whole_heart");
-  LabelVolume v(Vector3d(0, 0, 0), Vector3d(63, 63, 79), 1.0);
-  auto plane = [](double x) { return 22 + 0.3 * (x - 32); };
-  for (int k = 0; k < v.size.z(); ++k)
-    for (int j = 0; j < v.size.y(); ++j)
-      for (int i = 0; i < v.size.x(); ++i) {
-        const double e = std::pow((i - 32) / 24.0, 2) + std::pow((j - 32) / 24.0, 2) +
-                         std::pow((k - 10) / 20.0, 2);
-        uint8_t& l = v.labels[v.index(i, j, k)];
-        const double ra = std::hypot(i - 32, j - 32), rp = std::hypot(i - 50, j - 32);
-        if (ra < 11 && k >= plane(i))
-          l = 6;
-        else if (e < 1 && k < plane(i) && k < 28)
-          l = e < 0.75 ? 3 : 1;
-        else if (rp < 7 && k > 30)
-          l = 7;
-        else if (std::hypot(i - 10, j - 50) < 6 && k > 35 && k < 60)
-          l = 2;
-      }
+  const LabelVolume v = whole_heart();
   vsph::phantom::write_nifti(v, d / "heart.nii.gz");
   json kase = label_case(d / "heart.nii.gz");
   kase["inputs"]["labels"]["lumen"] = 6;
@@ -166,7 +187,7 @@ TEST(AortaLabels, WholeHeartInletAtTheLeftVentricle) {
   EXPECT_GT(v3(in["normal"]).dot(n_expect), std::cos(3 * M_PI / 180)) << in.dump();
   // On the plane (half a voxel tolerance), at the tube's axis.
   const Vector3d c = v3(in["centre"]);
-  EXPECT_NEAR(c.z(), plane(c.x()), 1.0) << in.dump();
+  EXPECT_NEAR(c.z(), lv_plane(c.x()), 1.0) << in.dump();
   EXPECT_LT(std::hypot(c.x() - 32, c.y() - 32), 1.5) << in.dump();
   // The tube's section perpendicular to the fitted normal (tilted): pi r^2 / cos(16.7 deg).
   const double a = M_PI * 121 / std::abs(n_expect.z());
@@ -234,8 +255,9 @@ TEST(AortaLabels, PlausibilityAdviceNamesTheUnit) {
   };
   EXPECT_EQ(message([&] { check_mitral_sizes(m(30, 38, 23, 14), {"v.vtp", "mm"}); }), "");
   std::string e = message([&] { check_mitral_sizes(m(30, 38, 23, 1.4), {"p.stl", "mm"}); });
-  EXPECT_NE(e.find("p.stl: the posterior leaflet length is 1.4 mm, outside the anatomical 3-60"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find("p.stl: the posterior leaflet length is 1.4 mm, implausible (anatomical range 3-60"),
+      std::string::npos)
       << e;
   e = message([&] { check_mitral_sizes(m(300, 380, 230, 140), {"v.stl", "cm"}); });
   EXPECT_NE(e.find("AP diameter is 300 mm"), std::string::npos) << e;
@@ -246,4 +268,31 @@ TEST(AortaLabels, PlausibilityAdviceNamesTheUnit) {
     vsph::seg::check_aorta_openings({o}, {"ct.nii.gz", ""});
   });
   EXPECT_NE(e.find("voxel spacing looks 10 times too small"), std::string::npos) << e;
+}
+
+// The same heart as a 3D Slicer segmentation with Slicer's terminology names: the lumen by
+// inputs.segments, the neighbour by its TotalSegmentator name (a synonym of the segment's).
+TEST(AortaLabels, WholeHeartSegmentsByName) {
+  fs::path d = tmp_dir("whole_heart_seg");
+  const LabelVolume v = whole_heart();
+  vsph::phantom::write_nifti(v, d / "heart.nii.gz");
+  json kase = label_case(d / "heart.nii.gz");
+  kase["inputs"]["labels"]["lumen"] = 6;
+  kase["inputs"]["junctions"] = {{{"name", "inlet"}, {"label", "left_ventricle"}}};
+  auto r = run_segment(kase, d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json L = read_json(d / "out" / "landmarks.json");
+  write_seg_nrrd(v,
+                 {{"Myocardium", 1},
+                  {"Left atrium", 2},
+                  {"Left ventricle of heart", 3},
+                  {"Aorta", 6},
+                  {"Pulmonary artery", 7}},
+                 d / "heart.seg.nrrd");
+  kase = label_case(d / "heart.seg.nrrd");
+  kase["inputs"]["segments"] = {{"lumen", "Aorta"}};
+  kase["inputs"]["junctions"] = {{{"name", "inlet"}, {"label", "heart_ventricle_left"}}};
+  r = run_segment(kase, d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(read_json(d / "out" / "landmarks.json")["openings"], L["openings"]);
 }

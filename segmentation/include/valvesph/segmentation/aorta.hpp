@@ -37,7 +37,5 @@ std::vector<Opening> measure_openings(TriMesh& lumen, const std::vector<OpeningS
 json opening_json(const Opening& o);
 /// Lumen volume, surface and wall area (surface less the caps), in measurements.json form.
 json lumen_measurements(const TriMesh& lumen, const std::vector<Opening>& openings);
-/// Rejects a lumen whose size is implausible for an aorta in the declared unit.
-void check_aorta_size(const TriMesh& lumen, const std::string& source, const std::string& unit);
 
 }  // namespace vsph::seg

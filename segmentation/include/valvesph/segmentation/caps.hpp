@@ -24,10 +24,11 @@ struct CapPlane {
 };
 CapPlane cap_plane(const Cap& cap);
 
-/// The caps in one file: one per value of cell array `array` when the file has it, else one
-/// per connected piece; named inlet (largest area) and outlet_1, outlet_2, ... by area.
+/// The caps in one file: one per value of cell array `array` when the file has it (only the
+/// values in `only`, when given: the rest, a wall for instance, is ignored), else one per
+/// connected piece; named inlet (largest area) and outlet_1, outlet_2, ... by area.
 std::vector<Cap> split_cap_file(const TriMesh& m, const std::string& array,
-                                const std::string& source);
+                                const std::string& source, const std::vector<int>& only = {});
 
 /// Closes an open lumen with its caps: every boundary loop of the lumen must lie on exactly
 /// one cap's plane and within its disc, and every cap must close one loop. A cap whose

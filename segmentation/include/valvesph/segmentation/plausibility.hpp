@@ -17,10 +17,13 @@ struct LengthOrigin {
 };
 
 /// Stops when `value_mm` lies outside [lo_mm, hi_mm]: "<source>: <what> is <v> mm,
-/// outside the anatomical lo-hi mm (<bounds_source>); <advice>", the advice naming the unit
+/// implausible (anatomical range lo-hi mm); <advice>", the advice naming the unit
 /// (mm, cm, m) that would bring it nearest typical_mm, or the voxel spacing of a label map.
 void check_anatomical_size(double value_mm, const std::string& what, double lo_mm, double hi_mm,
                            double typical_mm, const LengthOrigin& origin);
+
+/// The aortic lumen's extent (largest side of its bounding box; bounds next to the code).
+void check_aorta_size(const TriMesh& lumen, const LengthOrigin& origin);
 
 /// The aortic lumen's largest opening diameter (bounds next to the code).
 void check_aorta_openings(const std::vector<Opening>& openings, const LengthOrigin& origin);
