@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "valvesph/particle_gen/cell_list.hpp"
 
@@ -32,6 +33,21 @@ KernelSums summarise(const std::vector<double>& sums) {
   for (double v : sums) a += v;
   k.mean = a / double(sums.size());
   return k;
+}
+
+std::string near_wall_sum_advice(double across, int relaxation_iterations) {
+  // The aorta phantom's 8 mm carotid: 5.3 spacings across give sums down to 0.91, 8 give
+  // sums within 5 % of 1 (tests/particle_gen/test_stage.cpp, AortaPhantom).
+  const double enough_across = 8;
+  std::ostringstream w;
+  if (across < enough_across)
+    w << "fewer than " << enough_across << " spacings across: a finer particles.spacing_mm "
+      << "resolves a branch this thin";
+  else
+    w << "not thin, so the spacing is not the cause: look at lumen.vtp there for a sharp edge "
+      << "or fold of the wall, or relax the fluid longer "
+      << "(particles.aorta.fluid_relaxation_iterations, now " << relaxation_iterations << ")";
+  return w.str();
 }
 
 }  // namespace vsph::pgen

@@ -28,7 +28,15 @@ LumenCaps find_caps(const SurfaceIndex& S, const std::vector<Opening>& openings,
     if (o < 0) continue;
     VSPH_CHECK(size_t(o) < no, mesh.name << ": opening_id " << o << " of triangle " << f
                                          << " names no opening in landmarks.json");
-    if (std::abs(S.face_normal(int(f)).dot(openings[o].normal)) > std::cos(25 * M_PI / 180))
+    // In the plane: its normal within 25 degrees of the opening's, or its corners within
+    // dp / 10 of the plane (a sliver of a flat cap has no trustworthy normal).
+    double off = 0;
+    for (int v = 0; v < 3; ++v)
+      off = std::max(
+          off,
+          std::abs((mesh.points[mesh.tris[f][v]] - openings[o].centre).dot(openings[o].normal)));
+    if (std::abs(S.face_normal(int(f)).dot(openings[o].normal)) > std::cos(25 * M_PI / 180) ||
+        off <= 0.1 * dp)
       cap_of[f] = o;
     else
       ++c.mistagged[o];

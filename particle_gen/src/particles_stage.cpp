@@ -371,11 +371,12 @@ void aorta(const SegmentationInputs& in, const Config& cfg, const Common& c, con
         for (const auto& o : L.openings)
           if ((o.centre - nw.at[worst]).norm() < (near->centre - nw.at[worst]).norm()) near = &o;
         const Vec3 x = nw.at[worst] * 1e3;
+        const double across = near->diameter / c.dp;
         log::warn() << "particles: near-wall kernel sum " << nw.sum[worst] << " at (" << x.x()
-                    << ", " << x.y() << ", " << x.z() << ") mm, nearest opening '" << near->name
-                    << "' (" << mm(near->diameter) << " mm, " << near->diameter / c.dp
-                    << " spacings across): outside 1 +- 0.05, a finer particles.spacing_mm "
-                    << "resolves branches this thin";
+                    << ", " << x.y() << ", " << x.z() << ") mm, outside 1 +- 0.05; nearest "
+                    << "opening '" << near->name << "' (" << mm(near->diameter) << " mm, " << across
+                    << " spacings across): "
+                    << near_wall_sum_advice(across, lo.fluid_relaxation_iterations);
       }
     }
   }

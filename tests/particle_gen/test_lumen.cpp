@@ -15,6 +15,7 @@
 #include "valvesph/particle_gen/geometry.hpp"
 #include "valvesph/particle_gen/inputs.hpp"
 #include "valvesph/particle_gen/lumen.hpp"
+#include "valvesph/particle_gen/lumen_caps.hpp"
 #include "valvesph/particle_gen/mechanical_valve.hpp"
 #include "valvesph/particle_gen/native_aortic.hpp"
 
@@ -135,6 +136,40 @@ TEST(Lumen, CapTagsOutOfTheOpeningPlaneAreWall) {
   EXPECT_EQ(b.cap_faces, a.cap_faces);
   EXPECT_DOUBLE_EQ(b.lumen_area, a.lumen_area);
   EXPECT_EQ(b.wall.count, a.wall.count);
+}
+
+// A clean flat cap with a sliver (a point 1e-10 m in from the rim, 1e-9 m off the plane: float
+// rounding of an STL) is all cap: no triangle "does not lie in its plane".
+TEST(Lumen, SliverOfAFlatCapIsCap) {
+  const double R = 4e-3, L = 16e-3;
+  const int n = 64, m = 32;
+  TriMesh t = tube(R, L, n, m);
+  const size_t fan = 2 * n * m + 1;  // the first triangle of the outlet fan (c1, a, b)
+  const auto [c1, a, b] = t.tris[fan];
+  const int q = int(t.points.size());
+  const Vec3 mid = 0.5 * (t.points[a] + t.points[b]);
+  t.points.push_back(mid - 1e-10 * Vec3(mid.x(), mid.y(), 0).normalized() + Vec3(0, 0, 1e-9));
+  t.tris[fan] = {c1, a, q};
+  t.tris.push_back({a, b, q});
+  t.tris.push_back({b, c1, q});
+  std::vector<int>& id = t.cell_data["opening_id"];
+  id.assign(t.tris.size(), -1);
+  for (int i = 0; i < n; ++i) id[2 * n * m + 2 * i] = 0, id[2 * n * m + 2 * i + 1] = 1;
+  id[t.tris.size() - 2] = id[t.tris.size() - 1] = 1;
+  const SurfaceIndex S(t);
+  const LumenCaps caps = find_caps(S, tube_openings(R, L), 0.5e-3);
+  EXPECT_EQ(caps.mistagged[0], 0u);
+  EXPECT_EQ(caps.mistagged[1], 0u);
+  EXPECT_EQ(caps.faces[1], size_t(n + 2));
+}
+
+// Finer spacing is advised only where the nearest opening is thin (a 40 mm inlet at 1 mm
+// is 40 spacings across: the spacing is not why its kernel sums are off).
+TEST(Lumen, KernelSumAdviceOnlyBlamesSpacingForThinBranches) {
+  EXPECT_NE(near_wall_sum_advice(5.3, 40).find("finer particles.spacing_mm"), std::string::npos);
+  const std::string wide = near_wall_sum_advice(40, 40);
+  EXPECT_EQ(wide.find("finer"), std::string::npos) << wide;
+  EXPECT_NE(wide.find("fluid_relaxation_iterations, now 40"), std::string::npos) << wide;
 }
 
 TEST(Lumen, LatticePastTheOpeningPlaneUpToTheCapIsBuffer) {

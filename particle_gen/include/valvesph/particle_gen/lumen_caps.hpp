@@ -16,7 +16,8 @@ struct LumenCaps {
 };
 
 /// Cap triangles per opening: the segmentation's opening_id cell data where a tagged triangle
-/// lies in its opening's plane (normal within 25 degrees of the opening normal); an opening
+/// lies in its opening's plane (normal within 25 degrees of the opening normal, or corners
+/// within dp / 10 of the plane: slivers and zero-area triangles of a flat cap); an opening
 /// without such triangles gets the triangles parallel to its plane (within 18 degrees), within
 /// 0.75 diameters of its centre and a quarter diameter (at least dp / 4) of its plane. An
 /// opening with no cap at all is an error naming it ("plane does not cut").
