@@ -88,6 +88,10 @@ std::shared_ptr<Schema> inputs_schema() {
       .optional()
       .section_list("openings", opening,
                     "aortic openings (else from the phantom, caps, open ends or the image border)")
+      .boolean("open_branch_ends", false,
+               "label map: cut each branch that ends inside the image (longer than 1.5 "
+               "diameters and 10 mm) square half a diameter from its end, as an outlet "
+               "branch_end_N")
       .section_list("junctions", junction,
                     "label map: openings where the lumen label touches a neighbouring label (the "
                     "inlet at the left ventricle); with them, the image border gives the outlets")

@@ -8,6 +8,7 @@
 #include "stage_helpers.hpp"
 #include "valvesph/core/log.hpp"
 #include "valvesph/segmentation/aorta.hpp"
+#include "valvesph/segmentation/branch_ends.hpp"
 #include "valvesph/segmentation/caps.hpp"
 #include "valvesph/segmentation/junctions.hpp"
 #include "valvesph/segmentation/lumen_regions.hpp"
@@ -165,7 +166,6 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     VSPH_CHECK(g.count_label(label) > 0,
                source << ": lumen label " << label << " is absent or empty");
     log::info() << "segment: lumen label map " << g.size.transpose() << " voxels";
-    lumen = label_surface(g, label, so);
     bool have_inlet = false;
     for (size_t i = 0; i < junctions.size(); ++i) {
       const std::string what =
@@ -175,12 +175,21 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
         specs.push_back(o);
       have_inlet |= junctions[i].string("kind") == "inlet";
     }
+    std::vector<OpeningSpec> ends;
+    if (in.boolean("open_branch_ends")) {
+      const auto seeds = opening_voxels(g, label, junction_label);
+      VSPH_CHECK(!seeds.empty(), source << ": inputs.open_branch_ends: the lumen neither leaves "
+                                           "the image nor meets a junction label to measure from");
+      ends = cut_branch_ends(g, label, seeds);
+    }
+    lumen = label_surface(g, label, so);
     std::vector<OpeningSpec> more;
     if (!in.sections("openings").empty())
       more = declared_openings(in, ras);
     else if (caps.empty())
       more = border_openings(g, label, lumen, probe, have_inlet);
     specs.insert(specs.end(), more.begin(), more.end());
+    specs.insert(specs.end(), ends.begin(), ends.end());
     VSPH_CHECK(!specs.empty() || !caps.empty(),
                source << ": the lumen does not leave the image and the case declares no openings");
   } else {

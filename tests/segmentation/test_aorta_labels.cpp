@@ -68,7 +68,9 @@ json opening(const json& L, const std::string& name) {
 }
 // The whole-heart volume of WholeHeartInletAtTheLeftVentricle (described there).
 double lv_plane(double x) { return 22 + 0.3 * (x - 32); }
-LabelVolume whole_heart() {
+// With `branch`: a branch of radius 4 mm leaves the aorta at z = 55 towards -y and ends
+// inside the image, rounded, at y = 6 (its last voxels at y = 2).
+LabelVolume whole_heart(bool branch = false) {
   LabelVolume v(Vector3d(0, 0, 0), Vector3d(63, 63, 79), 1.0);
   for (int k = 0; k < v.size.z(); ++k)
     for (int j = 0; j < v.size.y(); ++j)
@@ -77,7 +79,9 @@ LabelVolume whole_heart() {
                          std::pow((k - 10) / 20.0, 2);
         uint8_t& l = v.labels[v.index(i, j, k)];
         const double ra = std::hypot(i - 32, j - 32), rp = std::hypot(i - 50, j - 32);
-        if (ra < 11 && k >= lv_plane(i))
+        const double rb = std::hypot(i - 32, k - 55);
+        if ((ra < 11 && k >= lv_plane(i)) ||
+            (branch && ((rb < 4 && j >= 6 && j < 32) || std::hypot(rb, j - 6) < 4)))
           l = 6;
         else if (e < 1 && k < lv_plane(i) && k < 28)
           l = e < 0.75 ? 3 : 1;
@@ -124,6 +128,12 @@ TEST(AortaLabels, RaggedBorderSliceIsOneOpening) {
   EXPECT_NEAR(v3(opening(L, "outlet_1")["normal"]).z(), 1.0, 1e-6);
   EXPECT_NEAR(v3(opening(L, "inlet")["normal"]).z(), -1.0, 1e-6);
   EXPECT_EQ(caps_off_plane(d / "out").first, 0);
+  // The ragged slice has no branch end to cut.
+  json kase = label_case(d / "ragged.nii.gz");
+  kase["inputs"]["open_branch_ends"] = true;
+  r = run_segment(kase, d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(read_json(d / "out" / "landmarks.json")["openings"], L["openings"]);
 }
 
 // Two declared openings on one cross-section are an error naming both.
@@ -181,6 +191,7 @@ TEST(AortaLabels, WholeHeartInletAtTheLeftVentricle) {
   json L = read_json(d / "out" / "landmarks.json");
   ASSERT_EQ(L["openings"].size(), 2u) << L.dump();
   json in = opening(L, "inlet"), out = opening(L, "outlet_1");
+  std::cout << "inlet: " << in.dump() << "\n";
   EXPECT_EQ(in["kind"], "inlet");
   EXPECT_EQ(out["kind"], "outlet");
   const Vector3d n_expect = Vector3d(0.3, 0, -1).normalized();
@@ -295,4 +306,32 @@ TEST(AortaLabels, WholeHeartSegmentsByName) {
   r = run_segment(kase, d);
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(read_json(d / "out" / "landmarks.json")["openings"], L["openings"]);
+}
+
+// The branch ending inside the image is cut square half a diameter from its end, normal
+// along it (-y); without open_branch_ends it stays closed and is no opening.
+TEST(AortaLabels, BranchEndInsideTheImageIsCutAsAnOutlet) {
+  fs::path d = tmp_dir("branch_end");
+  vsph::phantom::write_nifti(whole_heart(true), d / "heart.nii.gz");
+  json kase = label_case(d / "heart.nii.gz");
+  kase["inputs"]["labels"]["lumen"] = 6;
+  kase["inputs"]["junctions"] = {{{"name", "inlet"}, {"label", "left_ventricle"}}};
+  auto r = run_segment(kase, d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(read_json(d / "out" / "landmarks.json")["openings"].size(), 2u);
+  kase["inputs"]["open_branch_ends"] = true;
+  r = run_segment(kase, d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  json L = read_json(d / "out" / "landmarks.json");
+  ASSERT_EQ(L["openings"].size(), 3u) << L.dump();
+  const json b = opening(L, "branch_end_1");
+  std::cout << "branch end: " << b.dump() << "\n";
+  EXPECT_EQ(b["kind"], "outlet");
+  EXPECT_GT(v3(b["normal"]).dot(Vector3d(0, -1, 0)), std::cos(10 * M_PI / 180)) << b.dump();
+  const Vector3d c = v3(b["centre"]);
+  EXPECT_LT(std::hypot(c.x() - 32, c.z() - 55), 1.0) << b.dump();
+  EXPECT_GT(c.y(), 4.0) << b.dump();
+  EXPECT_LT(c.y(), 11.0) << b.dump();
+  EXPECT_NEAR(b["diameter_mm"].get<double>(), 8.0, 1.2) << b.dump();
+  EXPECT_EQ(caps_off_plane(d / "out").first, 0);
 }
