@@ -194,6 +194,8 @@ LabelGrid read_case_label_map(const Case& c, const Config& in, std::vector<int32
     const auto digits = text.find_first_not_of("0123456789");
     if (!text.empty() && digits == std::string::npos) {
       values.push_back(static_cast<int32_t>(std::stol(text.substr(0, 9))));
+      VSPH_CHECK(values.back() > 0, c.file.string()
+                                        << ": " << key << ": label 0 is the background");
     } else if (auto s = find_segment(g, text)) {
       VSPH_CHECK(!wanted.empty() || s->layer == 0,
                  c.file.string() << ": " << key << ": segment '" << s->name << "' is in layer "

@@ -6,6 +6,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/log.hpp"
@@ -35,7 +36,7 @@ std::vector<ModelFace> read_mdl_faces(const fs::path& mdl) {
     try {
       size_t used = 0;
       f.id = std::stoi(a["id"], &used);
-      VSPH_CHECK(used == a["id"].size(), "");
+      if (used != a["id"].size()) throw std::invalid_argument(a["id"]);
     } catch (const std::exception&) {
       VSPH_FAIL(mdl.string() << ": face '" << a["name"] << "': id '" << a["id"]
                              << "' is not an integer");

@@ -129,3 +129,22 @@ TEST(SimVascularModel, CmModelDeclaredAsMmNamesTheUnit) {
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.err.find("looks like cm declared as 'm'"), std::string::npos) << r.err;
 }
+
+// An .mdl that misses a face of the model, or types a face as neither wall nor cap.
+TEST(SimVascularModel, BadMdlIsNamed) {
+  fs::path d = tmp_dir("sv_bad_mdl");
+  vsph::seg::write_vtp(sv_model(), d / "demo.vtp");
+  std::ofstream(d / "demo.mdl") << "<faces>\n<face id=\"1\" name=\"wall_aorta\" type=\"wall\"/>\n"
+                                   "<face id=\"2\" name=\"cap_aorta\" type=\"cap\"/>\n</faces>\n";
+  auto r = run_segment(sv_case(d / "demo.vtp", "cm"), d);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("demo.mdl: face id 3 of"), std::string::npos) << r.err;
+  std::ofstream(d / "demo.mdl") << "<face id=\"1\" name=\"wall_aorta\" type=\"wall\"/>\n"
+                                   "<face id=\"2\" name=\"cap_aorta\" type=\"cap\"/>\n"
+                                   "<face id=\"3\" name=\"outflow\" type=\"inflow\"/>\n";
+  r = run_segment(sv_case(d / "demo.vtp", "cm"), d);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("face 'outflow' (id 3) is neither a wall nor a cap"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(d / "out" / "landmarks.json"));
+}
