@@ -114,8 +114,28 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
   attach /= static_cast<double>(nseed);
   Vector3d shift = frame.centre - attach;
   shift -= shift.dot(frame.normal) * frame.normal;
+  // Past the leaflet too: a fixed fraction puts the axis inside a leaflet whose attachment arc
+  // is wide or that reaches far across (a network prediction of a closed valve: the azimuth
+  // then wraps and the chart fans the surface over the orifice). The axis goes just beyond
+  // the leaflet voxels within kStrip of the line, but stays inside the annulus (kInside of
+  // the ring's distance that way) so the annulus remains star-shaped about it.
+  constexpr double kStrip = 3.0, kInside = 0.9;
+  const Vector3d u = shift.normalized();
+  double reach = o.chart_shift * shift.norm(), ring_reach = 0;
+  for (size_t idx : voxels) {
+    if (!std::isfinite(dist[idx])) continue;
+    Vector3d d = g.world(idx) - frame.centre;
+    d -= d.dot(frame.normal) * frame.normal;
+    const double a = d.dot(u);
+    if ((d - a * u).norm() < kStrip) reach = std::max(reach, a + g.spacing.maxCoeff());
+  }
+  for (const auto& q : ring.points) {
+    Vector3d d = q - frame.centre;
+    d -= d.dot(frame.normal) * frame.normal;
+    if ((d - d.dot(u) * u).norm() < kStrip) ring_reach = std::max(ring_reach, d.dot(u));
+  }
   PlaneFrame chart = frame;
-  chart.centre = frame.centre + o.chart_shift * shift;
+  chart.centre = frame.centre + std::min(reach, kInside * ring_reach) * u;
   // Annulus point at each chart azimuth: the densely sampled ring point nearest in azimuth.
   Polyline fine = annulus.sample(4 * 720);
   std::vector<double> fine_az(fine.points.size());
@@ -139,6 +159,7 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
   std::vector<std::vector<Bin>> bins(nc);
   LeafletSurface out;
   out.annulus_contact.assign(nc, 0.0);
+  std::vector<int> contact(nc, 0);  // per chart column: voxels next to the annulus
   for (size_t idx : voxels) {
     if (!std::isfinite(dist[idx])) continue;
     Vector3d p = g.world(idx);
@@ -147,25 +168,50 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
     if (static_cast<int>(bins[c].size()) <= r) bins[c].resize(r + 1);
     bins[c][r].sum += p;
     ++bins[c][r].n;
-    if (r < 2)
+    if (r < 2) {
       out.annulus_contact[std::min(nc - 1, static_cast<int>(frame.azimuth(p) / two_pi * nc))] += 1;
+      contact[c] += 1;
+    }
     ++out.voxels;
   }
   VSPH_CHECK(out.voxels > 0, g.source.string()
                                  << ": label " << label << " does not touch the annulus anywhere");
-  // The leaflet's arc: every column outside the widest circular run of (nearly) empty ones.
+  // The leaflet's arc: the chart columns of its attachment (the widest circular run of columns
+  // with voxels next to the annulus, gaps of up to kGap columns bridged) and arc_margin_mm
+  // either side for commissural tissue past the attachment's ends. Label voxels in other
+  // columns lie across the orifice from the attachment (a label spilling over the orifice,
+  // a coaptation zone wrapped round the other leaflet, bleed into it): they are not charted,
+  // since their azimuth belongs to the other leaflet's arc.
+  const int kGap = 3,
+            kMargin = static_cast<int>(std::ceil(o.arc_margin_mm * nc / polyline_length(ring)));
+  auto widest_run = [nc](auto&& on) {  // (start, length) of the widest circular run of on(c)
+    int start = 0, len = 0;
+    for (int c = 0; c < nc; ++c) {
+      if (!on(c) || on((c + nc - 1) % nc)) continue;
+      int n = 0;
+      while (n < nc && on((c + n) % nc)) ++n;
+      if (n > len) start = c, len = n;
+    }
+    if (len == 0 && on(0)) len = nc;  // on everywhere
+    return std::pair{start, len};
+  };
+  auto touches = [&](int c) {
+    for (int k = -kGap / 2; k <= kGap / 2; ++k)
+      if (contact[(c + k + nc) % nc] > 0) return true;
+    return false;
+  };
+  auto [arc_start, arc_len] = widest_run(touches);
+  std::vector<char> in_arc(nc, arc_len + 2 * kMargin >= nc);
+  for (int k = -kMargin; k < arc_len + kMargin; ++k) in_arc[((arc_start + k) % nc + nc) % nc] = 1;
   std::vector<int> total(nc, 0);
   for (int c = 0; c < nc; ++c)
     for (const Bin& b : bins[c]) total[c] += b.n;
-  auto used = [&](int c) { return total[(c + nc) % nc] >= 3; };
-  int best_start = 0, best_len = -1;
-  for (int c = 0; c < nc; ++c) {
-    if (used(c) || !used(c - 1)) continue;  // gap starts at c
-    int len = 0;
-    while (len < nc && !used(c + len)) ++len;
-    if (len > best_len) best_len = len, best_start = c;
-  }
-  int first = best_len < 0 ? 0 : (best_start + best_len) % nc;
+  for (int c = 0; c < nc; ++c)
+    if (!in_arc[c]) out.uncharted_voxels += total[c];
+  auto used = [&](int c) { return in_arc[c] && total[c] >= 3; };
+  // Every arc column with voxels, in order from the end of the widest run of unused ones.
+  auto [gap_start, gap_len] = widest_run([&](int c) { return !used(c); });
+  const int first = (gap_start + gap_len) % nc;
   for (int k = 0; k < nc; ++k) {
     int c = (first + k) % nc;
     if (used(c)) out.columns.push_back(c);

@@ -15,7 +15,10 @@ struct ChartOptions {
   double row_mm = 1.0;            // geodesic-distance bin
   int smoothing_iterations = 10;  // Taubin smoothing passes on the chart grid
   double chart_shift = 0.6;       // chart axis moved from the annulus centre, away from the
-                                  // leaflet's attachment, by this fraction of their distance
+                                  // leaflet's attachment, by at least this fraction of their
+                                  // distance (further where the leaflet reaches past it)
+  double arc_margin_mm = 10.0;    // charted past the ends of the leaflet's attachment arc:
+                                  // commissural tissue, up to a commissural scallop's width
 };
 
 struct LeafletSurface {
@@ -26,6 +29,7 @@ struct LeafletSurface {
   std::vector<double> annulus_contact;  // per azimuth column of the annulus frame (not the
                                         // leaflet's chart): voxels next to the annulus
   size_t voxels = 0;                    // voxels of the label reached from the annulus
+  size_t uncharted_voxels = 0;          // of those, outside the leaflet's arc (not charted)
 };
 
 /// `annulus` must be fitted in `axis_frame` (normal = valve axis, atrium to ventricle).
