@@ -10,6 +10,7 @@ add_library(valvesph_segmentation
   src/image_header.cpp src/image_header_nifti.cpp src/image_header_nrrd.cpp
   src/image_header_meta.cpp src/image_header_check.cpp
   src/label_grid.cpp src/mesh.cpp src/curve.cpp src/leaflet_surface.cpp src/mitral.cpp
+  src/mitral_quality.cpp
   src/papillary.cpp src/aorta.cpp src/caps.cpp src/inputs.cpp src/segment_stage.cpp
   src/segment_aorta.cpp src/lumen_regions.cpp src/leaflet_voxels.cpp)
 target_include_directories(valvesph_segmentation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

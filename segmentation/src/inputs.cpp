@@ -98,6 +98,10 @@ std::shared_ptr<Schema> segmentation_schema() {
       .number("papillary_annulus_distance_mm", "mm", 23.5, 10.0, 50.0,
               "estimated tips: distance from each tip to its trigone and scallop-cleft "
               "annulus points (2 and 4 clock hours from the anterior midpoint)")
+      .string("mitral_quality", "stop",
+              "stop: a leaflet mid-surface past a quality stop threshold (over the orifice, "
+              "label lost, middle cut short) is an error; warn: a warning only",
+              {"stop", "warn"})
       .number("leaflet_voxel_mm", "mm", 0.5, 0.1, 2.0,
               "voxel size the leaflet surfaces are turned into labels at")
       .integer("lumen_smoothing_iterations", 20, 0, 500,

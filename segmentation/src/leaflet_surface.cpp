@@ -117,17 +117,25 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
   // Past the leaflet too: a fixed fraction puts the axis inside a leaflet whose attachment arc
   // is wide or that reaches far across (a network prediction of a closed valve: the azimuth
   // then wraps and the chart fans the surface over the orifice). The axis goes just beyond
-  // the leaflet voxels within kStrip of the line, but stays inside the annulus (kInside of
-  // the ring's distance that way) so the annulus remains star-shaped about it.
-  constexpr double kStrip = 3.0, kInside = 0.9;
+  // the leaflet voxels within kStrip of the line, by kClear (a voxel there spans h / kClear of
+  // azimuth, a few columns), but stays inside the annulus (kInside of the ring's distance that
+  // way) so the annulus remains star-shaped about it. The farthest kStrip * 2 mm^2 x 1 mm of
+  // voxels do not count: a thin bridge or spur must not push the axis out.
+  constexpr double kStrip = 3.0, kClear = 3.0, kInside = 0.9;
   const Vector3d u = shift.normalized();
-  double reach = o.chart_shift * shift.norm(), ring_reach = 0;
+  std::vector<double> along;  // strip voxels' distance along u
   for (size_t idx : voxels) {
     if (!std::isfinite(dist[idx])) continue;
     Vector3d d = g.world(idx) - frame.centre;
     d -= d.dot(frame.normal) * frame.normal;
     const double a = d.dot(u);
-    if ((d - a * u).norm() < kStrip) reach = std::max(reach, a + g.spacing.maxCoeff());
+    if ((d - a * u).norm() < kStrip) along.push_back(a);
+  }
+  const size_t spur = static_cast<size_t>(2 * kStrip / g.voxel_volume());
+  double reach = o.chart_shift * shift.norm(), ring_reach = 0;
+  if (along.size() > spur) {
+    std::nth_element(along.begin(), along.end() - 1 - spur, along.end());
+    reach = std::max(reach, *(along.end() - 1 - spur) + kClear);
   }
   for (const auto& q : ring.points) {
     Vector3d d = q - frame.centre;
@@ -151,11 +159,15 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
     return fine.points[best];
   };
 
-  // Chart bins: (column, row) -> sum of voxel centres and count.
+  // Chart bins: (column, row) -> weighted sum of voxel centres and weight. A voxel near the
+  // axis spans more azimuth than a column: it is shared among the columns it spans, so the
+  // columns converging there all reach the free edge instead of ending where they get
+  // thinner than a voxel.
   struct Bin {
     Vector3d sum = Vector3d::Zero();
-    int n = 0;
+    double n = 0;
   };
+  const double h = g.spacing.maxCoeff();
   std::vector<std::vector<Bin>> bins(nc);
   LeafletSurface out;
   out.annulus_contact.assign(nc, 0.0);
@@ -163,11 +175,23 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
   for (size_t idx : voxels) {
     if (!std::isfinite(dist[idx])) continue;
     Vector3d p = g.world(idx);
-    int c = std::min(nc - 1, static_cast<int>(chart.azimuth(p) / two_pi * nc));
+    const double az = chart.azimuth(p);
+    int c = std::min(nc - 1, static_cast<int>(az / two_pi * nc));
     int r = static_cast<int>(dist[idx] / o.row_mm);
-    if (static_cast<int>(bins[c].size()) <= r) bins[c].resize(r + 1);
-    bins[c][r].sum += p;
-    ++bins[c][r].n;
+    Vector3d d = p - chart.centre;
+    d -= d.dot(chart.normal) * chart.normal;
+    const double span = std::min(two_pi, h / std::max(d.norm(), 1e-9));  // azimuth it spans
+    int c0 = c, c1 = c;
+    if (span > two_pi / nc) {
+      c0 = static_cast<int>(std::floor((az - 0.5 * span) / two_pi * nc));
+      c1 = std::max(c0, static_cast<int>(std::floor((az + 0.5 * span) / two_pi * nc)));
+    }
+    for (int k = c0; k <= c1; ++k) {
+      auto& col = bins[((k % nc) + nc) % nc];
+      if (static_cast<int>(col.size()) <= r) col.resize(r + 1);
+      col[r].sum += p / (c1 - c0 + 1);
+      col[r].n += 1.0 / (c1 - c0 + 1);
+    }
     if (r < 2) {
       out.annulus_contact[std::min(nc - 1, static_cast<int>(frame.azimuth(p) / two_pi * nc))] += 1;
       contact[c] += 1;
@@ -203,11 +227,13 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
   auto [arc_start, arc_len] = widest_run(touches);
   std::vector<char> in_arc(nc, arc_len + 2 * kMargin >= nc);
   for (int k = -kMargin; k < arc_len + kMargin; ++k) in_arc[((arc_start + k) % nc + nc) % nc] = 1;
-  std::vector<int> total(nc, 0);
+  std::vector<double> total(nc, 0);
   for (int c = 0; c < nc; ++c)
     for (const Bin& b : bins[c]) total[c] += b.n;
+  double uncharted = 0;
   for (int c = 0; c < nc; ++c)
-    if (!in_arc[c]) out.uncharted_voxels += total[c];
+    if (!in_arc[c]) uncharted += total[c];
+  out.uncharted_voxels = static_cast<size_t>(std::lround(uncharted));
   auto used = [&](int c) { return in_arc[c] && total[c] >= 3; };
   // Every arc column with voxels, in order from the end of the widest run of unused ones.
   auto [gap_start, gap_len] = widest_run([&](int c) { return !used(c); });
@@ -218,13 +244,15 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
   }
   VSPH_CHECK(out.columns.size() >= 3,
              g.source.string() << ": label " << label << " spans too few azimuths for a surface");
-  // Column lengths, trimmed by a running median so single stray rows do not spike the edge.
+  // Column lengths, trimmed by a running median so single stray rows do not spike the edge;
+  // trailing rows holding under one voxel do not count (near the axis a voxel is shared among
+  // columns: a thin bridge running on from the free edge would otherwise lengthen several).
   const int ncol = static_cast<int>(out.columns.size());
   std::vector<int> len(ncol);
   for (int i = 0; i < ncol; ++i) {
     auto& col = bins[out.columns[i]];
     int r = static_cast<int>(col.size()) - 1;
-    while (r > 0 && col[r].n == 0) --r;
+    while (r > 0 && col[r].n < 1) --r;
     len[i] = r + 1;
   }
   std::vector<int> trimmed(ncol);
@@ -250,6 +278,10 @@ LeafletSurface leaflet_mid_surface(const LabelGrid& g, int32_t label, int32_t an
     std::vector<int> rows;
     for (int r = 0; r < trimmed[i]; ++r)
       if (col[r].n > 0) rows.push_back(r);
+    if (!rows.empty()) {  // from the first row with voxels (the annulus tube fills rows before)
+      out.cells += trimmed[i] - rows.front();
+      out.empty_cells += trimmed[i] - rows.front() - rows.size();
+    }
     for (int r = 0; r < trimmed[i]; ++r) {
       Vector3d p;
       if (col[r].n > 0) {

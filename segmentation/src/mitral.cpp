@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/segmentation/mitral_quality.hpp"
 
 namespace vsph::seg {
 namespace {
@@ -249,6 +250,7 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
     hmin = std::min(hmin, frame.height(p));
     hmax = std::max(hmax, frame.height(p));
   }
+  const double height = hmax - hmin;
   area2d = std::abs(area2d);
   const double apd = (horn - post).norm(), cw = (al - pm).norm();
 
@@ -265,10 +267,10 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
   M["annulus_area_2d"] =
       measurement(area2d, "mm2", "area of the annulus projected on its least-squares plane");
   M["annular_height"] =
-      measurement(hmax - hmin, "mm", "extent of the annulus along the valve axis (saddle height)");
+      measurement(height, "mm", "extent of the annulus along the valve axis (saddle height)");
   M["sphericity_index"] = measurement(apd / cw, "1", "annulus AP diameter / commissural width");
   M["annular_height_to_commissural_width_ratio"] =
-      measurement((hmax - hmin) / cw, "1", "annular height / commissural width (AHCWR)");
+      measurement(height / cw, "1", "annular height / commissural width (AHCWR)");
   const char* names[7] = {"", "A1", "A2", "A3", "P1", "P2", "P3"};
   for (auto* L : {&R.anterior, &R.posterior}) {
     const bool post_leaflet = L == &R.posterior;
@@ -291,6 +293,19 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
           area[r], "mm2", std::string("mid-surface area of Carpentier region ") + names[r]);
   }
   R.measurements = M;
+  // Mid-surface quality; "near" the other leaflet: under half the leaflets' mean thickness
+  // (touching labels put their mid-surfaces a mean thickness apart).
+  const double near_mm = 0.25 * (M["anterior_leaflet_segmented_thickness"]["value"].get<double>() +
+                                 M["posterior_leaflet_segmented_thickness"]["value"].get<double>());
+  const double arc_a = circumference * best_len / nc, arc_p = circumference - arc_a;
+  const int32_t ann_label = ex.annulus_points.empty() ? lab.annulus : -1;
+  R.quality = check_mitral_quality(
+      f,
+      leaflet_quality(g, lab.anterior, ann_label, R.anterior, frame, arc_a,
+                      M["anterior_leaflet_length"]["value"], R.posterior.mesh, near_mm),
+      leaflet_quality(g, lab.posterior, ann_label, R.posterior, frame, arc_p,
+                      M["posterior_leaflet_length"]["value"], R.anterior.mesh, near_mm),
+      near_mm, o.quality_stop);
 
   json tipj = {{"anterolateral", vec(tips[0])}, {"posteromedial", vec(tips[1])}};
   R.landmarks = {

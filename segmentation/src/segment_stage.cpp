@@ -87,6 +87,7 @@ void run_mitral(StageContext& ctx, const Config& in, const Config& sc) {
   o.anterolateral_direction = Vector3d(ald[0], ald[1], ald[2]);
   o.flip_axis = sc.boolean("flip_valve_axis");
   o.papillary = {sc.number("papillary_annulus_distance_mm")};
+  o.quality_stop = sc.string("mitral_quality") == "stop";
   log::info() << "segment: mitral label map " << g.size.transpose() << " voxels";
   MitralResult R = analyse_mitral(g, lab, o, ex);
 
@@ -102,6 +103,7 @@ void run_mitral(StageContext& ctx, const Config& in, const Config& sc) {
   ctx.summary["mid_surface_inside_label_fraction"] = {R.inside_fraction_anterior,
                                                       R.inside_fraction_posterior};
   ctx.summary["papillary_source"] = R.landmarks["papillary_source"];
+  ctx.summary["mid_surface_quality"] = R.quality;
 }
 
 }  // namespace

@@ -23,3 +23,5 @@ valvesph_add_test(NAME test_label_formats LABEL integration SOURCES test_label_f
 valvesph_add_test(NAME test_mitral_surfaces LABEL integration SOURCES test_mitral_surfaces.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
 valvesph_add_test(NAME test_segment_phantom_geometry LABEL validation SOURCES test_segment_phantom_geometry.cpp LIBS valvesph_segmentation TIMEOUT 120)
+valvesph_add_test(NAME test_mitral_noisy_labels LABEL validation SOURCES test_mitral_noisy_labels.cpp
+                  LIBS valvesph_segmentation TIMEOUT 120)

@@ -30,6 +30,8 @@ struct LeafletSurface {
                                         // leaflet's chart): voxels next to the annulus
   size_t voxels = 0;                    // voxels of the label reached from the annulus
   size_t uncharted_voxels = 0;          // of those, outside the leaflet's arc (not charted)
+  size_t cells = 0, empty_cells = 0;    // chart cells of the surface; of those, without voxels
+                                        // (holes in the label: their nodes are interpolated)
 };
 
 /// `annulus` must be fitted in `axis_frame` (normal = valve axis, atrium to ventricle).

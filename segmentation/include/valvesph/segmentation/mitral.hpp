@@ -23,6 +23,7 @@ struct MitralOptions {
   Vector3d anterolateral_direction{1, 0, 0};  // LPS: patient left
   bool flip_axis = false;
   std::string phase = "open";
+  bool quality_stop = true;  // mid-surface quality past a stop threshold: throw (else warn)
   PapillaryRule papillary;
 };
 
@@ -36,6 +37,7 @@ struct MitralResult {
   LeafletSurface anterior, posterior;
   Polyline annulus;
   json landmarks, measurements;
+  json quality;  // mid-surface quality numbers (check_mitral_quality)
   double inside_fraction_anterior = 0, inside_fraction_posterior = 0;  // mid-surface QA
 };
 
