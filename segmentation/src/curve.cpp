@@ -1,6 +1,7 @@
 #include "valvesph/segmentation/curve.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -95,6 +96,15 @@ ClosedCurve fit_closed_curve(const std::vector<Vector3d>& pts, const PlaneFrame&
     AtA(k, k) += 1e-3 * th.size() * ((k + 1) / 2) * ((k + 1) / 2) / (harmonics * harmonics);
   c.coef = AtA.ldlt().solve(A.transpose() * B);
   return c;
+}
+
+// Annular height, highest to lowest annulus point (Salgo et al. 2002, Circulation 106:711),
+// measured normal to the annulus's least-squares plane.
+double annular_height(const std::vector<Vector3d>& curve) {
+  const PlaneFrame f = fit_plane(curve);
+  double lo = 1e300, hi = -1e300;
+  for (const auto& p : curve) lo = std::min(lo, f.height(p)), hi = std::max(hi, f.height(p));
+  return hi - lo;
 }
 
 }  // namespace vsph::seg

@@ -240,17 +240,15 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
   }
 
   // Annulus areas: 3D of the fan from the centroid, 2D of its projection on the plane.
-  double area3d = 0, area2d = 0, hmin = 1e300, hmax = -1e300;
+  double area3d = 0, area2d = 0;
   const auto& ap = R.annulus.points;
   for (size_t i = 0; i < ap.size(); ++i) {
     const Vector3d &p = ap[i], &q = ap[(i + 1) % ap.size()];
     Vector3d cr = (p - frame.centre).cross(q - frame.centre);
     area3d += 0.5 * cr.norm();
     area2d += 0.5 * cr.dot(frame.normal);
-    hmin = std::min(hmin, frame.height(p));
-    hmax = std::max(hmax, frame.height(p));
   }
-  const double height = hmax - hmin;
+  const double height = annular_height(ap);
   area2d = std::abs(area2d);
   const double apd = (horn - post).norm(), cw = (al - pm).norm();
 
@@ -266,8 +264,9 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
       measurement(area3d, "mm2", "area of the annulus spanned by triangles from its centroid");
   M["annulus_area_2d"] =
       measurement(area2d, "mm2", "area of the annulus projected on its least-squares plane");
-  M["annular_height"] =
-      measurement(height, "mm", "extent of the annulus along the valve axis (saddle height)");
+  M["annular_height"] = measurement(height, "mm",
+                                    "max minus min signed distance of the annulus curve's points "
+                                    "to their least-squares plane (saddle height)");
   M["sphericity_index"] = measurement(apd / cw, "1", "annulus AP diameter / commissural width");
   M["annular_height_to_commissural_width_ratio"] =
       measurement(height / cw, "1", "annular height / commissural width (AHCWR)");

@@ -1,7 +1,9 @@
 // Unit checks of the segmentation geometry on small shapes with known answers.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 
@@ -125,6 +127,50 @@ TEST(SegGeometry, FourierCurveOfASaddle) {
   double h = std::pow(20.0 - 15.0, 2) / std::pow(35.0, 2);
   double per = kPi * 35 * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
   EXPECT_NEAR(polyline_length(s), per, 0.03 * per);
+}
+
+// Annular height on analytic saddle rings, moved and turned anywhere: a saddle of height H
+// about its plane gives H exactly; a tilted one (z += 0.2 x) the spread about its own
+// least-squares plane, found here by a direct search over the plane's tilt (by symmetry its
+// normal lies in the x-z plane), not H + 0.4 a as an extent along a fixed axis would; through
+// the fitted curve (8 harmonics, 180 points as the stage samples it) within 0.1 mm, a fifth
+// of an echo voxel (measured -0.005 and -0.058 mm: the fit's ridge term damps the harmonics).
+TEST(SegGeometry, AnnularHeightOfSaddleRings) {
+  const double a = 20, b = 15, H = 8;
+  const Eigen::Matrix3d rot =
+      (Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized())).toRotationMatrix();
+  const Vector3d shift(-12, 40, 7);
+  for (double tilt : {0.0, 0.2}) {
+    std::vector<Vector3d> flat, ring;  // in the saddle's frame; moved and turned
+    for (int i = 0; i < 720; ++i) {
+      const double t = 2 * kPi * i / 720, x = a * std::cos(t);
+      flat.emplace_back(x, b * std::sin(t), 0.5 * H * std::cos(2 * t) + tilt * x);
+      ring.push_back(rot * flat.back() + shift);
+    }
+    auto spread = [&](double phi, double* sq) {  // about the plane of normal (-sin, 0, cos)
+      const Vector3d n(-std::sin(phi), 0, std::cos(phi));
+      double lo = 1e9, hi = -1e9, s2 = 0;
+      for (const auto& p : flat) lo = std::min(lo, p.dot(n)), hi = std::max(hi, p.dot(n));
+      for (const auto& p : flat) s2 += p.dot(n) * p.dot(n);  // the centroid is the origin
+      if (sq) *sq = s2;
+      return hi - lo;
+    };
+    double lo = -0.5, hi = 0.5;  // golden-section search of the least-squares tilt
+    for (int it = 0; it < 200; ++it) {
+      const double m1 = hi - 0.618 * (hi - lo), m2 = lo + 0.618 * (hi - lo);
+      double s1, s2;
+      spread(m1, &s1), spread(m2, &s2);
+      (s1 < s2 ? hi : lo) = s1 < s2 ? m2 : m1;
+    }
+    const double expect = spread(0.5 * (lo + hi), nullptr);
+    if (tilt == 0) EXPECT_NEAR(expect, H, 1e-6);
+    EXPECT_NEAR(annular_height(ring), expect, 1e-6) << "tilt " << tilt;
+    if (tilt > 0) EXPECT_GT(std::abs(annular_height(ring) - (H + 2 * tilt * a)), 1.0);
+    const ClosedCurve c = fit_closed_curve(ring, fit_plane(ring), 8);
+    std::printf("tilt %.1f: annular height %.4f (curve fit %.4f), least-squares %.4f mm\n", tilt,
+                annular_height(ring), annular_height(c.sample(180).points), expect);
+    EXPECT_NEAR(annular_height(c.sample(180).points), expect, 0.1) << "tilt " << tilt;
+  }
 }
 
 TEST(SegGeometry, PapillaryRuleOnACircularAnnulus) {

@@ -32,4 +32,9 @@ struct ClosedCurve {
 ClosedCurve fit_closed_curve(const std::vector<Vector3d>& pts, const PlaneFrame& frame,
                              int harmonics);
 
+/// Annular (saddle) height: max minus min of the signed distances of the annulus curve's
+/// points to their own least-squares plane (every point given enters; pass the fitted curve
+/// sampled uniformly around it).
+double annular_height(const std::vector<Vector3d>& curve);
+
 }  // namespace vsph::seg
