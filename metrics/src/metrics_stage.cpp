@@ -85,7 +85,21 @@ std::shared_ptr<Schema> metrics_schema() {
              "valve plane disc; default: the annulus-flagged leaflet "
              "particles")
       .optional();
-  s->section_list("planes", plane, "cross-section planes for flow, pressure drop and EOA");
+  s->section_list("planes", plane,
+                  "cross-section planes for flow, pressure drop and EOA; when given, no plane "
+                  "is placed automatically");
+  s->boolean("auto_planes", true,
+             "aortic_fsi without metrics.planes: place lvot (upstream), vena_contracta and "
+             "ascending (downstream) discs on the inlet opening's axis (the segmentation's "
+             "inlet, read from results, particles or landmarks), at the distances below along "
+             "the inflow, radius 1.1 x the inlet's");
+  s->number("lvot_distance", "mm", 8.0, 0.0, 500.0,
+            "auto plane lvot: distance from the inlet plane along the inflow");
+  s->number("vena_contracta_distance", "mm", 20.0, 0.0, 500.0,
+            "auto plane vena_contracta: distance from the inlet plane along the inflow");
+  s->number("ascending_distance", "mm", 35.0, 0.0, 500.0,
+            "auto plane ascending: distance from the inlet plane along the inflow (defaults: "
+            "the aortic_arch example's planes, placed along its inlet axis by hand)");
   return s;
 }
 
@@ -148,6 +162,14 @@ Settings Settings::from(const Config& c, const std::string& scenario) {
     s.planes.push_back(pl);
     s.plane_roles.push_back(q.string("role"));
   }
+  s.auto_planes = c.boolean("auto_planes");
+  s.auto_plane_distances = {c.si("lvot_distance"), c.si("vena_contracta_distance"),
+                            c.si("ascending_distance")};
+  VSPH_CHECK(s.auto_plane_distances[0] < s.auto_plane_distances[1] &&
+                 s.auto_plane_distances[1] < s.auto_plane_distances[2],
+             p << ": lvot_distance < vena_contracta_distance < ascending_distance expected, got "
+               << c.number("lvot_distance") << ", " << c.number("vena_contracta_distance") << ", "
+               << c.number("ascending_distance") << " mm");
   return s;
 }
 
@@ -254,6 +276,19 @@ void run_metrics(StageContext& ctx) {
   Settings settings = Settings::from(ctx.section("metrics"), scenario);
   Geometry geometry = load_geometry(data, ctx.in_dirs);
   if (settings.valve_axis) geometry.valve_axis = settings.valve_axis;
+  std::string plane_source = "metrics.planes";
+  if (settings.planes.empty() && settings.auto_planes && scenario == "aortic_fsi")
+    plane_source = place_planes_from_inlet(settings, geometry);
+  json planes = json::array();
+  for (size_t i = 0; i < settings.planes.size(); ++i) {
+    const Plane& p = settings.planes[i];
+    planes.push_back({{"name", p.name},
+                      {"role", settings.plane_roles[i]},
+                      {"centre_mm", {1e3 * p.centre.x(), 1e3 * p.centre.y(), 1e3 * p.centre.z()}},
+                      {"normal", {p.normal.x(), p.normal.y(), p.normal.z()}},
+                      {"radius_mm", 1e3 * p.radius}});
+  }
+  ctx.summary["planes"] = {{"source", plane_source}, {"planes", planes}};
   MetricSheet sheet;
   Curves curves(data.times());
   ParticleSet fields;

@@ -257,6 +257,44 @@ TEST(MetricsStage, AorticSyntheticCycle) {
             std::string::npos);
 }
 
+// No metrics.planes: lvot, vena_contracta and ascending are placed on the inlet opening's
+// axis (the synthetic tube's inlet at z = 0, outward normal -z, radius 4 mm) at the declared
+// distances, and give exactly the metrics of the same planes declared by hand; the manifest
+// says where they came from. Distances out of order are a case error.
+TEST(MetricsStage, AorticPlanesPlacedFromTheInlet) {
+  fs::path solver = synth::fresh_dir("aortic_auto_solver");
+  synth::write_aortic(solver);
+  const std::string dist =
+      R"("lvot_distance": 4, "vena_contracta_distance": 8, "ascending_distance": 12)";
+  Sheet a = run_case("aortic_auto",
+                     R"({"id": "a", "scenario": "aortic_fsi", "metrics": {)" + dist + "}}", solver);
+  Sheet e = run_case("aortic_explicit", R"({"id": "e", "scenario": "aortic_fsi", "metrics": {
+    "planes": [
+    {"name": "lvot", "role": "upstream", "centre": [0, 0, 4], "normal": [0, 0, 1], "radius": 4.4},
+    {"name": "vena_contracta", "role": "vena_contracta", "centre": [0, 0, 8], "normal": [0, 0, 1],
+     "radius": 4.4},
+    {"name": "ascending", "role": "downstream", "centre": [0, 0, 12], "normal": [0, 0, 1],
+     "radius": 4.4}]}})",
+                     solver);
+  for (const char* k : {"flow_rate_peak_lvot", "flow_rate_peak_vena_contracta",
+                        "flow_rate_peak_ascending", "pressure_drop_peak", "pressure_drop_mean",
+                        "peak_jet_velocity", "eoa_continuity", "eoa_gorlin"})
+    EXPECT_NEAR(a.value(k), e.value(k), 1e-9 * std::max(1.0, std::abs(e.value(k)))) << k;
+  EXPECT_NEAR(a.value("pressure_drop_peak"), 2.0e4 * 8e-3 / vsph::units::kMmHg, 1e-9);
+  const json m = vsph::read_json_file((a.dir / "manifest.json").string());
+  const json& planes = m["summary"]["planes"];
+  EXPECT_NE(planes["source"].get<std::string>().find("opening inlet"), std::string::npos);
+  ASSERT_EQ(planes["planes"].size(), 3u);
+  EXPECT_NEAR(planes["planes"][1]["centre_mm"][2].get<double>(), 8.0, 1e-9);
+  EXPECT_NEAR(planes["planes"][1]["radius_mm"].get<double>(), 4.4, 1e-9);
+  EXPECT_EQ(vsph::read_json_file((e.dir / "manifest.json").string())["summary"]["planes"]["source"],
+            "metrics.planes");
+  run_case("aortic_auto_order",
+           R"({"id": "o", "scenario": "aortic_fsi", "metrics": {"lvot_distance": 10,
+               "vena_contracta_distance": 8}})",
+           solver, 1);
+}
+
 TEST(MetricsStage, PlaneNameWithCommaAndQuoteRoundTripsThroughCurvesCsv) {
   fs::path solver = synth::fresh_dir("aortic_quoted_solver");
   synth::write_aortic(solver);

@@ -3,6 +3,7 @@
 // the simulated time) is listed as not_computed with the reason; the stage fails only when
 // no metric at all could be computed, or when results.h5 or the case itself is unusable.
 #pragma once
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -42,6 +43,8 @@ struct Settings {
   std::vector<std::string> plane_roles;  // flow, upstream, downstream, vena_contracta
   std::optional<Plane> valve_plane;
   std::optional<Vec3> valve_axis;  // declared (atrium/ventricle to aorta direction)
+  bool auto_planes = true;         // place planes from the inlet when none are declared
+  std::array<double, 3> auto_plane_distances{8e-3, 20e-3, 35e-3};  // lvot, vc, ascending
   static Settings from(const Config& c, const std::string& scenario);
 };
 
@@ -71,6 +74,12 @@ struct Run {
   /// The steps to search for maxima: the cycle when valid, else every step.
   std::pair<double, double> search_window() const;
 };
+
+/// metrics.auto_planes: lvot (upstream), vena_contracta and ascending (downstream) discs on
+/// the inlet opening's axis at settings.auto_plane_distances, radius 1.1 x the inlet's, added
+/// to settings.planes; the inlet is the opening named "inlet", else the widest of kind inlet.
+/// Returns what they were placed from (for the manifest), or why none were (no inlet known).
+std::string place_planes_from_inlet(Settings& settings, const Geometry& geometry);
 
 void peak_systole_metrics(Run& run);
 void orifice_metrics(Run& run);
