@@ -34,7 +34,9 @@ struct Limit {
 // is normal, above it the middle was cut short, 1.5 times cannot come from a sheet hanging from its
 // arc. Nodes on the other leaflet's surface (closer than half the leaflets' mean thickness): labels
 // overlapping there, or a surface crossing into the other label; the particle stage drops such
-// posterior columns as in contact.
+// posterior columns as in contact. Under a tenth on clean labels (008: 0.07 / 0.08); 0.3 is far
+// past a coaptation rim (the old chart on the 008 prediction: 0.57 of the posterior, and 1981
+// particle columns dropped against 154).
 const Limit kLimits[] = {
     {&LeafletQuality::outside_fraction, "outside_fraction",
      "of its projected area lies outside the label's own projection (over the orifice)", 0.05,
@@ -49,7 +51,7 @@ const Limit kLimits[] = {
     {&LeafletQuality::length_ratio, "length_ratio",
      "is its mean length (area / attachment arc) over its central length", 1.0, 1.5},
     {&LeafletQuality::near_other_fraction, "near_other_fraction",
-     "of its nodes lie on the other leaflet's mid-surface (overlapping labels)", 0.10, 0},
+     "of its nodes lie on the other leaflet's mid-surface (overlapping labels)", 0.10, 0.30},
 };
 
 }  // namespace

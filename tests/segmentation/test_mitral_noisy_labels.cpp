@@ -148,8 +148,9 @@ TEST(MitralNoisyLabels, ClosedLeafletPastTheCentre) {
 }
 
 // A mid-surface spread over the orifice (a disc spanning the annulus in place of the anterior
-// leaflet), a middle cut short (central length a tenth of the true one) and a label partly off
-// the surface (a large island) are each stopped, with the number in the message.
+// leaflet), a middle cut short (central length a tenth of the true one), a surface on the
+// other leaflet's and a label partly off the surface (a large island) are each stopped, with
+// the number in the message.
 TEST(MitralNoisyLabels, QualityChecksStopBadSurfaces) {
   const LabelGrid g = phantom_grid();
   MitralResult R = analyse(g, "open", true);
@@ -189,6 +190,13 @@ TEST(MitralNoisyLabels, QualityChecksStopBadSurfaces) {
   const LeafletQuality cut = quality(R.anterior, 0.1 * la);
   EXPECT_GT(cut.length_ratio, 1.5);
   EXPECT_TRUE(stops(cut, "over its central length"));
+  // A surface lying on the other leaflet's (here: on itself).
+  const LeafletQuality on =
+      leaflet_quality(g, 2, 1, R.anterior, plane, 0.45 * value(R, "annulus_circumference"), la,
+                      R.anterior.mesh, thick);
+  EXPECT_GT(on.near_other_fraction, 0.99);
+  EXPECT_LT(good.near_other_fraction, 0.10);
+  EXPECT_TRUE(stops(on, "lie on the other leaflet's mid-surface"));
   // An island of anterior label, away from the annulus, holding 30 % of the anterior's voxels.
   LabelGrid big = g;
   const size_t na = big.count_label(2);
