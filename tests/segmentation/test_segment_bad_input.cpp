@@ -172,3 +172,33 @@ TEST(SegmentBadInput, InputsGiveExactlyOneSource) {
                   {"inputs", {{"phantom", "mitral"}, {"unknown_key", 1}}}},
                  "unknown_key", "unknown_key");
 }
+
+// A leaflet label a fifth off its mid-surface (an island of anterior label, far from the
+// valve, holding 30 % of the anterior's voxels): the stage stops with the number; with
+// segmentation.mitral_quality warn it goes on and the manifest summary holds the number.
+TEST(SegmentBadInput, NoisyLeafletLabelStopsUnlessWarned) {
+  auto ph = vsph::phantom::make_mitral(vsph::phantom::mitral_schema()->load(json::object(), "p"));
+  auto& v = ph.volume;
+  int kmin = v.size.z();  // lowest slab with any label
+  for (size_t q = 0; q < v.labels.size(); ++q)
+    if (v.labels[q]) kmin = std::min<int>(kmin, static_cast<int>(q / (v.size.x() * v.size.y())));
+  const size_t want = static_cast<size_t>(0.3 * v.count(2));
+  size_t added = 0;
+  for (int k = 0; k + 4 < kmin && added < want; ++k)  // 2 mm clear of any label
+    for (int j = 0; j < v.size.y() && added < want; ++j)
+      for (int i = 0; i < v.size.x() && added < want; ++i, ++added) v.labels[v.index(i, j, k)] = 2;
+  ASSERT_EQ(added, want) << "the phantom's grid has no room below the valve";
+  fs::path d = tmp_dir("noisy_src");
+  vsph::phantom::write_nifti(v, d / "valve.nii.gz");
+  json kase = mitral_case(d / "valve.nii.gz");
+  expect_failure(kase, "noisy", "anterior leaflet mid-surface: 0.2");
+  kase["segmentation"] = {{"mitral_quality", "warn"}};
+  fs::path w = tmp_dir("noisy_warn");
+  auto r = run_segment(kase, w);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const double unused =
+      read_json(w / "out" /
+                "manifest.json")["summary"]["mid_surface_quality"]["anterior"]["unused_fraction"]
+          .get<double>();
+  EXPECT_NEAR(unused, 0.3 / 1.3, 0.02);
+}
