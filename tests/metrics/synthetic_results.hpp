@@ -39,7 +39,8 @@ struct Aortic {
   // two vertical plates at y = +-1.5 mm over |x| <= 3 mm, 5 particles high), and the step
   // scalar valve_angle_deg = 30 + 55 Q/Qp for both leaflets.
   bool mechanical = false;
-  double buffer_depth = 0;  // fluid below this z is written as body inlet_buffer
+  double buffer_depth = 0;          // fluid below this z is written as body inlet_buffer
+  bool openings_in_results = true;  // false: the results carry no openings attribute
   // > 0: a second outlet "outlet_b" on the outlet plane, this opening radius about the axis.
   double second_outlet_radius = 0;
 };

@@ -10,6 +10,7 @@
 
 #include "synthetic_results.hpp"
 #include "valvesph/core/config.hpp"
+#include "valvesph/core/manifest.hpp"
 #include "valvesph/core/results.hpp"
 #include "valvesph/core/units.hpp"
 #include "valvesph/metrics/metrics_stage.hpp"
@@ -21,10 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int run_metrics_stage(const fs::path& case_file, const fs::path& in, const fs::path& out) {
+int run_metrics_stage(const fs::path& case_file, const fs::path& in, const fs::path& out,
+                      const fs::path& in2 = {}) {
   std::vector<std::string> args{
       "valvesph-metrics", "--case", case_file.string(), "--in", in.string(), "--out", out.string(),
       "--log-level",      "error"};
+  if (!in2.empty()) args.insert(args.begin() + 5, {"--in", in2.string()});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   return vsph::run_stage(static_cast<int>(argv.size()), argv.data(),
@@ -59,10 +62,10 @@ struct Sheet {
 };
 
 Sheet run_case(const std::string& name, const std::string& case_json, const fs::path& solver,
-               int expect_rc = 0) {
+               int expect_rc = 0, const fs::path& segmentation = {}) {
   fs::path d = synth::fresh_dir(name);
   std::ofstream(d / "case.json") << case_json;
-  int rc = run_metrics_stage(d / "case.json", solver, d / "metrics");
+  int rc = run_metrics_stage(d / "case.json", solver, d / "metrics", segmentation);
   EXPECT_EQ(rc, expect_rc);
   Sheet s;
   s.dir = d / "metrics";
@@ -289,6 +292,28 @@ TEST(MetricsStage, AorticPlanesPlacedFromTheInlet) {
   EXPECT_NEAR(planes["planes"][1]["radius_mm"].get<double>(), 4.4, 1e-9);
   EXPECT_EQ(vsph::read_json_file((e.dir / "manifest.json").string())["summary"]["planes"]["source"],
             "metrics.planes");
+  // Results without openings, the segmentation stage's folder beside them: its landmarks'
+  // inlet (mm, outward normal, diameter) places the same planes.
+  fs::path bare = synth::fresh_dir("aortic_bare_solver"), seg = synth::fresh_dir("aortic_seg");
+  synth::Aortic no_openings;
+  no_openings.openings_in_results = false;
+  synth::write_aortic(bare, no_openings);
+  std::ofstream(seg / "landmarks.json") << R"({"units": "mm", "frame": "LPS", "openings": [
+      {"name": "inlet", "kind": "inlet", "centre": [0, 0, 0], "normal": [0, 0, -1],
+       "diameter_mm": 8}]})";
+  vsph::Manifest sm;
+  sm.stage = "segmentation";
+  sm.tool_version = "synthetic";
+  sm.status = "ok";
+  sm.start = sm.end = vsph::now_iso8601();
+  sm.outputs = vsph::hash_outputs(seg);
+  sm.write(seg);
+  Sheet l = run_case("aortic_auto_landmarks", R"({"id": "l", "scenario": "aortic_fsi",
+      "metrics": {)" + dist + "}}",
+                     bare, 0, seg);
+  EXPECT_NEAR(l.value("pressure_drop_peak"), e.value("pressure_drop_peak"), 1e-9);
+  EXPECT_NEAR(l.value("eoa_continuity"), e.value("eoa_continuity"), 1e-12);
+  EXPECT_NEAR(l.value("flow_rate_peak_lvot"), e.value("flow_rate_peak_lvot"), 1e-9);
   run_case("aortic_auto_order",
            R"({"id": "o", "scenario": "aortic_fsi", "metrics": {"lvot_distance": 10,
                "vena_contracta_distance": 8}})",
