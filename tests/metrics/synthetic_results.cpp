@@ -44,9 +44,9 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-void write_solver_manifest(const fs::path& dir) {
+void write_solver_manifest(const fs::path& dir, const std::string& stage) {
   vsph::Manifest m;
-  m.stage = "solver";
+  m.stage = stage;
   m.tool_version = "synthetic";
   m.status = "ok";
   m.start = m.end = vsph::now_iso8601();

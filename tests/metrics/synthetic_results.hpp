@@ -54,7 +54,7 @@ void write_aortic(const fs::path& solver_dir, const Aortic& a = {});
 /// Triangle waveform Q(t) / Qp of the aortic case.
 double triangle(double t);
 
-/// A manifest.json saying a solver stage finished in `dir`.
-void write_solver_manifest(const fs::path& dir);
+/// A manifest.json saying stage `stage` finished in `dir`.
+void write_solver_manifest(const fs::path& dir, const std::string& stage = "solver");
 
 }  // namespace synth

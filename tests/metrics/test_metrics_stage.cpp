@@ -10,7 +10,6 @@
 
 #include "synthetic_results.hpp"
 #include "valvesph/core/config.hpp"
-#include "valvesph/core/manifest.hpp"
 #include "valvesph/core/results.hpp"
 #include "valvesph/core/units.hpp"
 #include "valvesph/metrics/metrics_stage.hpp"
@@ -301,13 +300,7 @@ TEST(MetricsStage, AorticPlanesPlacedFromTheInlet) {
   std::ofstream(seg / "landmarks.json") << R"({"units": "mm", "frame": "LPS", "openings": [
       {"name": "inlet", "kind": "inlet", "centre": [0, 0, 0], "normal": [0, 0, -1],
        "diameter_mm": 8}]})";
-  vsph::Manifest sm;
-  sm.stage = "segmentation";
-  sm.tool_version = "synthetic";
-  sm.status = "ok";
-  sm.start = sm.end = vsph::now_iso8601();
-  sm.outputs = vsph::hash_outputs(seg);
-  sm.write(seg);
+  synth::write_solver_manifest(seg, "segmentation");
   Sheet l = run_case("aortic_auto_landmarks", R"({"id": "l", "scenario": "aortic_fsi",
       "metrics": {)" + dist + "}}",
                      bare, 0, seg);
