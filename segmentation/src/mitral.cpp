@@ -300,9 +300,9 @@ MitralResult analyse_mitral(const LabelGrid& g, const MitralLabels& lab, const M
   const int32_t ann_label = ex.annulus_points.empty() ? lab.annulus : -1;
   R.quality = check_mitral_quality(
       f,
-      leaflet_quality(g, lab.anterior, ann_label, R.anterior, frame, arc_a,
+      leaflet_quality(g, lab.anterior, ann_label, R.annulus, R.anterior, frame, arc_a,
                       M["anterior_leaflet_length"]["value"], R.posterior.mesh, near_mm),
-      leaflet_quality(g, lab.posterior, ann_label, R.posterior, frame, arc_p,
+      leaflet_quality(g, lab.posterior, ann_label, R.annulus, R.posterior, frame, arc_p,
                       M["posterior_leaflet_length"]["value"], R.anterior.mesh, near_mm),
       near_mm, o.quality_stop);
 

@@ -57,8 +57,9 @@ const Limit kLimits[] = {
 }  // namespace
 
 LeafletQuality leaflet_quality(const LabelGrid& g, int32_t label, int32_t annulus_label,
-                               const LeafletSurface& L, const PlaneFrame& plane, double arc_mm,
-                               double central_mm, const TriMesh& other, double near_mm) {
+                               const Polyline& annulus, const LeafletSurface& L,
+                               const PlaneFrame& plane, double arc_mm, double central_mm,
+                               const TriMesh& other, double near_mm) {
   LeafletQuality q;
   const double h = g.spacing.maxCoeff();
   std::set<Cell> lab, surf;
@@ -67,6 +68,12 @@ LeafletQuality leaflet_quality(const LabelGrid& g, int32_t label, int32_t annulu
     if (g.labels[i] == label || g.labels[i] == annulus_label)
       lab.insert(cell_of(plane, g.world(i), h));
     n_label += g.labels[i] == label;
+  }
+  const auto& a = annulus.points;  // the curve too (an annulus from a landmark file)
+  for (size_t i = 0; i < a.size(); ++i) {
+    const Vector3d &p = a[i], &q = a[(i + 1) % a.size()];
+    const int n = std::max(1, static_cast<int>(std::ceil(2 * (q - p).norm() / h)));
+    for (int k = 0; k < n; ++k) lab.insert(cell_of(plane, p + (q - p) * (double(k) / n), h));
   }
   const TriMesh& m = L.mesh;
   for (const auto& t : m.tris) {  // sample each triangle at under half a cell

@@ -163,8 +163,8 @@ TEST(MitralNoisyLabels, QualityChecksStopBadSurfaces) {
   const PlaneFrame plane = fit_plane(voxels_of(g, 1));
   const double thick = 1.0, la = value(R, "anterior_leaflet_length");
   auto quality = [&](const LeafletSurface& L, double central) {
-    return leaflet_quality(g, 2, 1, L, plane, 0.45 * value(R, "annulus_circumference"), central,
-                           R.posterior.mesh, thick);
+    return leaflet_quality(g, 2, 1, R.annulus, L, plane, 0.45 * value(R, "annulus_circumference"),
+                           central, R.posterior.mesh, thick);
   };
   const LeafletQuality good = quality(R.anterior, la);
   LeafletSurface fan = R.anterior;  // a disc over the whole orifice
@@ -192,8 +192,8 @@ TEST(MitralNoisyLabels, QualityChecksStopBadSurfaces) {
   EXPECT_TRUE(stops(cut, "over its central length"));
   // A surface lying on the other leaflet's (here: on itself).
   const LeafletQuality on =
-      leaflet_quality(g, 2, 1, R.anterior, plane, 0.45 * value(R, "annulus_circumference"), la,
-                      R.anterior.mesh, thick);
+      leaflet_quality(g, 2, 1, R.annulus, R.anterior, plane,
+                      0.45 * value(R, "annulus_circumference"), la, R.anterior.mesh, thick);
   EXPECT_GT(on.near_other_fraction, 0.99);
   EXPECT_LT(good.near_other_fraction, 0.10);
   EXPECT_TRUE(stops(on, "lie on the other leaflet's mid-surface"));

@@ -12,7 +12,7 @@
 namespace vsph::seg {
 
 struct LeafletQuality {
-  double label_footprint_mm2 = 0;    // label and annulus voxels projected on the annulus plane
+  double label_footprint_mm2 = 0;    // label, annulus voxels and curve projected on its plane
   double surface_footprint_mm2 = 0;  // mid-surface projected on the annulus plane
   double outside_fraction = 0;       // of the surface's projection, outside the label's
   double unused_fraction = 0;        // label voxels not in the surface (islands, off its arc)
@@ -21,13 +21,15 @@ struct LeafletQuality {
   double near_other_fraction = 0;    // surface nodes within near_mm of the other leaflet's
 };
 
-/// `annulus_label`: < 0 when the annulus is not in the label map; `plane`: the annulus plane;
+/// `annulus_label`: < 0 when the annulus is not in the label map; `annulus`: the fitted
+/// annulus curve (its cells count as the label's too); `plane`: the annulus plane;
 /// `arc_mm`: length of the leaflet's attachment arc (commissure to commissure); `central_mm`: the
 /// leaflet length at its middle; `near_mm`: the distance under which a node counts as lying on the
 /// other leaflet.
 LeafletQuality leaflet_quality(const LabelGrid& g, int32_t label, int32_t annulus_label,
-                               const LeafletSurface& L, const PlaneFrame& plane, double arc_mm,
-                               double central_mm, const TriMesh& other, double near_mm);
+                               const Polyline& annulus, const LeafletSurface& L,
+                               const PlaneFrame& plane, double arc_mm, double central_mm,
+                               const TriMesh& other, double near_mm);
 
 /// The numbers as JSON, after checking them against the thresholds (mitral_quality.cpp):
 /// past a stop threshold it throws (one line: file, leaflet, number, limit, what to do) when
