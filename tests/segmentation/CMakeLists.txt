@@ -27,3 +27,5 @@ valvesph_add_test(NAME test_aorta_labels LABEL integration SOURCES test_aorta_la
                   LIBS valvesph_segmentation TIMEOUT 120)
 valvesph_add_test(NAME test_simvascular_model LABEL integration SOURCES test_simvascular_model.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
+valvesph_add_test(NAME test_mitral_noisy_labels LABEL validation SOURCES test_mitral_noisy_labels.cpp
+                  LIBS valvesph_segmentation TIMEOUT 120)
