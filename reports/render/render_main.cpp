@@ -2,25 +2,37 @@
 // writes PNGs plus render_result.json ({picture stem: "" or why it failed}) beside the job.
 // Debian's VTK renders through X: valvesph-report runs this under xvfb-run without a display.
 #include <vtkActor.h>
+#include <vtkAppendPolyData.h>
 #include <vtkCamera.h>
+#include <vtkCell.h>
+#include <vtkCellArray.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkDelaunay2D.h>
+#include <vtkDoubleArray.h>
+#include <vtkGaussianKernel.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
+#include <vtkPointInterpolator.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkPolyDataReader.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <cmath>
@@ -66,13 +78,97 @@ bool has_content(vtkImageData* img) {
   return false;
 }
 
+vtkSmartPointer<vtkPolyData> read_legacy(const std::string& file) {
+  vtkNew<vtkPolyDataReader> r;
+  r->SetFileName(file.c_str());
+  r->ReadAllVectorsOn();
+  r->ReadAllScalarsOn();
+  r->Update();
+  return r->GetOutput();
+}
+
+// One leaflet sheet: Delaunay triangles of its chart, placed at the deformed positions; a
+// triangle with a reference edge longer than max_edge spans a gap of the leaflet: dropped.
+vtkSmartPointer<vtkPolyData> sheet(const std::string& file, double max_edge) {
+  auto chart = read_legacy(file);
+  vtkNew<vtkDelaunay2D> del;
+  del->SetInputData(chart);
+  del->Update();
+  vtkPolyData* tri = del->GetOutput();
+  auto* def = chart->GetPointData()->GetArray("deformed");
+  auto* ref = chart->GetPointData()->GetArray("reference");
+  auto* val = chart->GetPointData()->GetArray("value");
+  if (!def || !ref || !val) throw std::runtime_error(file + ": no deformed, reference or value");
+  vtkNew<vtkPoints> pts;
+  for (vtkIdType i = 0; i < chart->GetNumberOfPoints(); ++i)
+    pts->InsertNextPoint(def->GetTuple3(i));
+  vtkNew<vtkCellArray> polys;
+  auto dist = [&](vtkIdType a, vtkIdType b) {
+    double pa[3], pb[3];
+    ref->GetTuple(a, pa);
+    ref->GetTuple(b, pb);
+    return std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb));
+  };
+  for (vtkIdType c = 0; c < tri->GetNumberOfCells(); ++c) {
+    vtkCell* cell = tri->GetCell(c);
+    if (cell->GetNumberOfPoints() != 3) continue;
+    vtkIdType a = cell->GetPointId(0), b = cell->GetPointId(1), d = cell->GetPointId(2);
+    if (dist(a, b) > max_edge || dist(b, d) > max_edge || dist(a, d) > max_edge) continue;
+    vtkIdType ids[3] = {a, b, d};
+    polys->InsertNextCell(3, ids);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(pts);
+  out->SetPolys(polys);
+  vtkNew<vtkDoubleArray> v;
+  v->DeepCopy(val);
+  v->SetName("value");
+  out->GetPointData()->SetScalars(v);
+  return out;
+}
+
+// The picture's geometry: points, leaflet sheets, or a surface carrying the points' values.
+vtkSmartPointer<vtkPolyData> geometry(const json& p, bool& surface) {
+  const std::string kind = p.value("kind", "points");
+  const auto& inputs = p.at("inputs");
+  surface = kind != "points";
+  if (kind == "sheets") {
+    vtkNew<vtkAppendPolyData> all;
+    for (const auto& f : inputs) all->AddInputData(sheet(f.get<std::string>(), p.at("max_edge")));
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputConnection(all->GetOutputPort());
+    normals->SplittingOff();
+    normals->Update();
+    return normals->GetOutput();
+  }
+  auto points = read_legacy(inputs.at(0).get<std::string>());
+  if (kind == "points") return points;
+  vtkNew<vtkXMLPolyDataReader> sr;
+  sr->SetFileName(p.at("surface").get<std::string>().c_str());
+  sr->Update();
+  if (sr->GetOutput()->GetNumberOfPoints() == 0)
+    throw std::runtime_error("no surface in " + p.at("surface").get<std::string>());
+  vtkNew<vtkGaussianKernel> kernel;
+  kernel->SetRadius(p.at("radius").get<double>());
+  kernel->SetSharpness(2.0);
+  vtkNew<vtkPointInterpolator> interp;
+  interp->SetInputData(sr->GetOutput());
+  interp->SetSourceData(points);
+  interp->SetKernel(kernel);
+  interp->SetNullPointsStrategyToClosestPoint();
+  interp->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(interp->GetOutput());
+  out->GetPointData()->SetActiveScalars("value");
+  return out;
+}
+
 std::string render_one(const json& p, vtkRenderWindow* win, int width, int height) {
-  vtkNew<vtkPolyDataReader> reader;
-  reader->SetFileName(p.at("input").get<std::string>().c_str());
-  reader->Update();
-  vtkPolyData* data = reader->GetOutput();
-  if (!data || data->GetNumberOfPoints() == 0)
-    return "no points in " + p.at("input").get<std::string>();
+  bool surface = false;
+  vtkSmartPointer<vtkPolyData> data = geometry(p, surface);
+  if (!data || data->GetNumberOfPoints() == 0 || !data->GetPointData()->GetScalars())
+    return "nothing to draw in " + p.at("inputs").dump();
+  if (surface && data->GetNumberOfPolys() == 0) return "the surface has no triangles";
   double range[2];
   data->GetPointData()->GetScalars()->GetRange(range);
   auto r = p.at("range");
@@ -97,8 +193,15 @@ std::string render_one(const json& p, vtkRenderWindow* win, int width, int heigh
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   double diag = data->GetLength();
-  actor->GetProperty()->SetRenderPointsAsSpheres(true);
-  actor->GetProperty()->SetPointSize(data->GetNumberOfPoints() > 20000 ? 3.0f : 6.0f);
+  if (surface) {
+    mapper->InterpolateScalarsBeforeMappingOn();
+    actor->GetProperty()->SetInterpolationToGouraud();
+    actor->GetProperty()->SetAmbient(0.25);
+    actor->GetProperty()->SetDiffuse(0.8);
+  } else {
+    actor->GetProperty()->SetRenderPointsAsSpheres(true);
+    actor->GetProperty()->SetPointSize(data->GetNumberOfPoints() > 20000 ? 3.0f : 6.0f);
+  }
 
   vtkNew<vtkRenderer> ren;
   ren->SetBackground(1.0, 1.0, 1.0);

@@ -86,6 +86,7 @@ std::string html_page(const std::string& title, const std::string& body) {
          "table{border-collapse:collapse;margin:8px 0;width:100%}"
          "th,td{border:1px solid #bbb;padding:3px 6px;text-align:left;vertical-align:top}"
          "th{background:#eef3f8}td.num{text-align:right;font-variant-numeric:tabular-nums}"
+         "table.findings td:first-child{width:22%}.window-note{font-size:15px}"
          "tr.flag td{background:#fde8e4}.flagmark{color:#b00020;font-weight:bold}"
          ".missing{color:#8a5a00}.note{color:#555;font-size:12px}"
          ".header td{border:none;padding:1px 12px 1px 0}.figs{display:flex;flex-wrap:wrap;gap:12px}"
@@ -97,7 +98,10 @@ std::string html_page(const std::string& title, const std::string& body) {
          "@media print{body{margin:0;max-width:none;font-size:11px}h2{page-break-after:avoid}"
          "table,figure,svg,img{page-break-inside:avoid;break-inside:avoid}"
          "details{display:block}details>summary{list-style:none}"
-         "a{color:inherit;text-decoration:none}@page{size:A4;margin:14mm}}"
+         "a{color:inherit;text-decoration:none}@page{size:A4;margin:12mm}"
+         ".details{break-before:page}.findings img{max-height:85mm;width:auto}"
+         ".findings figcaption{font-size:9px}"
+         "table.findings td,table.findings th{padding:2px 4px}}"
          "</style></head><body>\n" +
          body + "\n</body></html>\n";
 }
@@ -119,6 +123,57 @@ json redact_paths(const json& j) {
       return "[path withheld]";
   }
   return j;
+}
+
+namespace {
+
+bool path_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '\\' || c == '.' ||
+         c == '_' || c == '-' || c == '+' || c == '~' || c == '%' || c == '@';
+}
+
+bool path_start(const std::string& t, size_t i) {
+  const bool after = i == 0 || std::string(" \t\n\"'([=:,;>").find(t[i - 1]) != std::string::npos;
+  if (!after) return false;
+  if (t[i] == '/')  // "/x...": not "/ ", "/>" nor the "//" of a URL
+    return i + 1 < t.size() && path_char(t[i + 1]) && t[i + 1] != '/';
+  return i + 2 < t.size() && std::isalpha(static_cast<unsigned char>(t[i])) && t[i + 1] == ':' &&
+         t[i + 2] == '\\';
+}
+
+}  // namespace
+
+std::string withhold_paths(
+    const std::string& text,
+    const std::vector<std::pair<std::filesystem::path, std::string>>& names) {
+  std::vector<std::pair<std::string, std::string>> roots;
+  for (const auto& [dir, name] : names)
+    if (!dir.empty() && dir.is_absolute()) roots.push_back({dir.lexically_normal().string(), name});
+  std::sort(roots.begin(), roots.end(),
+            [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size();) {
+    if (!path_start(text, i)) {
+      out += text[i++];
+      continue;
+    }
+    size_t j = i;
+    while (j < text.size() && path_char(text[j])) ++j;
+    std::string p = text.substr(i, j - i);
+    // Trailing punctuation of a sentence is not part of the path.
+    while (!p.empty() && (p.back() == '.' || p.back() == ',')) p.pop_back(), --j;
+    std::string shown = "[path withheld]";
+    for (const auto& [root, name] : roots)
+      if (p == root || (p.size() > root.size() && p.compare(0, root.size(), root) == 0 &&
+                        p[root.size()] == '/')) {
+        shown = name + p.substr(root.size());
+        break;
+      }
+    out += shown;
+    i = j;
+  }
+  return out;
 }
 
 }  // namespace vsph::reports

@@ -73,7 +73,8 @@ std::vector<View> anatomical_views(const std::string& scenario,
   if (dot(up, up) < 1e-6) up = superior;
   up = normalised(up);
   return {{"atrial (surgical) view, anterior up", to_cam, up},
-          {"side view, atrium up", normalised(cross(up, axis)), to_cam}};
+          {"side view, atrium up", normalised(cross(up, axis)), to_cam},
+          {"ventricular view, anterior up", axis, up}};
 }
 
 void write_legacy_points(const fs::path& file, const std::vector<double>& pts,
@@ -94,6 +95,26 @@ void write_legacy_points(const fs::path& file, const std::vector<double>& pts,
   write_file_atomic(file, o.str());
 }
 
+void write_legacy_sheet(const fs::path& file, const SheetPart& p) {
+  const size_t n = p.value.size();
+  VSPH_CHECK(
+      p.chart.size() == 2 * n && p.points_mm.size() == 3 * n && p.reference_mm.size() == 3 * n,
+      file.string() << ": sheet arrays of different lengths");
+  std::ostringstream o;
+  o.precision(9);
+  o << "# vtk DataFile Version 3.0\nvalvesph report leaflet sheet\nASCII\nDATASET POLYDATA\n"
+    << "POINTS " << n << " double\n";
+  for (size_t i = 0; i < n; ++i) o << p.chart[2 * i] << " " << p.chart[2 * i + 1] << " 0\n";
+  o << "POINT_DATA " << n << "\nSCALARS value double 1\nLOOKUP_TABLE default\n";
+  for (double v : p.value) o << (std::isfinite(v) ? v : 0.0) << "\n";
+  for (const auto* a : {&p.points_mm, &p.reference_mm}) {
+    o << "VECTORS " << (a == &p.points_mm ? "deformed" : "reference") << " double\n";
+    for (size_t i = 0; i < n; ++i)
+      o << (*a)[3 * i] << " " << (*a)[3 * i + 1] << " " << (*a)[3 * i + 2] << "\n";
+  }
+  write_file_atomic(file, o.str());
+}
+
 std::vector<Picture> render_pictures(const std::vector<PictureSpec>& specs,
                                      const fs::path& renderer, const fs::path& work_dir, int width,
                                      int height, int timeout_s) {
@@ -110,7 +131,7 @@ std::vector<Picture> render_pictures(const std::vector<PictureSpec>& specs,
   fs::create_directories(work_dir);
   std::vector<size_t> todo;
   for (size_t i = 0; i < specs.size(); ++i) {
-    if (specs[i].scalars.empty())
+    if (specs[i].scalars.empty() && specs[i].sheets.empty())
       out[i].error = "no data to draw";
     else
       todo.push_back(i);
@@ -127,9 +148,24 @@ std::vector<Picture> render_pictures(const std::vector<PictureSpec>& specs,
     json job{{"width", width}, {"height", height}, {"pictures", json::array()}};
     for (size_t i : todo) {
       const auto& s = specs[i];
-      fs::path data = work_dir / (s.name + ".vtk");
-      if (!fs::exists(data)) write_legacy_points(data, s.points_mm, s.scalars);
-      job["pictures"].push_back({{"input", data.string()},
+      json inputs = json::array();
+      if (s.sheets.empty()) {
+        fs::path data = work_dir / (s.name + ".vtk");
+        if (!fs::exists(data)) write_legacy_points(data, s.points_mm, s.scalars);
+        inputs.push_back(data.string());
+      }
+      for (size_t k = 0; k < s.sheets.size(); ++k) {
+        fs::path data = work_dir / (s.name + "_part" + std::to_string(k) + ".vtk");
+        if (!fs::exists(data)) write_legacy_sheet(data, s.sheets[k]);
+        inputs.push_back(data.string());
+      }
+      job["pictures"].push_back({{"inputs", inputs},
+                                 {"kind", !s.sheets.empty()       ? "sheets"
+                                          : s.surface_vtp.empty() ? "points"
+                                                                  : "surface"},
+                                 {"max_edge", s.max_edge_mm},
+                                 {"surface", s.surface_vtp.string()},
+                                 {"radius", s.surface_radius_mm},
                                  {"output", (work_dir / (s.name + ".png")).string()},
                                  {"title", s.title},
                                  {"scalar_title", s.scalar_title},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <regex>
 #include <sstream>
@@ -28,7 +29,8 @@ std::vector<ReferenceRange> make_ranges(const std::string& mr) {
                 {1.5, 3.0, "mild reduction (1.5-3.0 cm^2)", true},
                 {3.0, 4.0 + 1e-12, "normal (3-4 cm^2)", false},
                 {4.0 + 1e-12, kInf, "above the normal native range (> 4 cm^2)", true}},
-               acc + "; ESC/EACTS 2021"});
+               acc + "; ESC/EACTS 2021",
+               true});
   r.push_back({"aortic mean pressure gradient",
                "aortic_fsi",
                "mean.*(gradient|pressure_drop)|(gradient|pressure_drop).*mean",
@@ -37,7 +39,8 @@ std::vector<ReferenceRange> make_ranges(const std::string& mr) {
                 {5, 20, "elevated, mild stenosis range (5-20 mmHg)", true},
                 {20, 40, "moderate stenosis (20-39 mmHg)", true},
                 {40, kInf, "severe stenosis (>= 40 mmHg)", true}},
-               acc});
+               acc,
+               true});
   r.push_back({"aortic peak jet velocity",
                "aortic_fsi",
                "(jet.*velocity|velocity.*jet|(^|_)vmax(_|$)|peak_velocity|velocity_peak)",
@@ -46,7 +49,8 @@ std::vector<ReferenceRange> make_ranges(const std::string& mr) {
                 {2.0, 3.0, "mild stenosis (2.0-2.9 m/s)", true},
                 {3.0, 4.0, "moderate stenosis (3.0-3.9 m/s)", true},
                 {4.0, kInf, "severe stenosis (>= 4 m/s)", true}},
-               acc});
+               acc,
+               true});
   const double severe = mr == "secondary" ? 0.30 : 0.40;
   std::ostringstream sev, mod;
   sev << "severe " << mr << " MR (>= " << severe << " cm^2)";
@@ -110,9 +114,9 @@ std::string describe_range(const ReferenceRange& r) {
   return s;
 }
 
-std::optional<Grade> grade_metric(const Metric& m, const std::string& scenario,
-                                  const std::string& mr_etiology) {
-  if (m.status != "ok" || !m.value.is_number()) return std::nullopt;
+const ReferenceRange* matching_range(const Metric& m, const std::string& scenario,
+                                     const std::string& mr_etiology) {
+  if (m.status != "ok" || !m.value.is_number()) return nullptr;
   std::string name = m.name;
   std::transform(name.begin(), name.end(), name.begin(), ::tolower);
   for (const auto& r : reference_ranges(mr_etiology)) {
@@ -121,11 +125,45 @@ std::optional<Grade> grade_metric(const Metric& m, const std::string& scenario,
     if (shear && std::regex_search(name, kNotAMean)) continue;
     auto v = in_unit(m.value.get<double>(), m.unit, r.unit);
     if (!v || !std::isfinite(*v)) continue;
-    for (const auto& b : r.bands)
-      if (*v >= b.lo && *v < b.hi) return Grade{&r, b.label, b.flagged, describe_range(r)};
-    return Grade{&r, "outside the range the guideline defines", true, describe_range(r)};
+    return &r;
   }
-  return std::nullopt;
+  return nullptr;
+}
+
+std::string why_not_graded(const Metric& m, const std::string& scenario,
+                           const std::string& mr_etiology, const Applicability& a) {
+  const ReferenceRange* r = matching_range(m, scenario, mr_etiology);
+  if (!r) return "";
+  if (r->needs_valve && !a.valve) return "no valve in this case: a stenosis grade needs a valve";
+  if (!a.whole_cycle)
+    return "the simulated window is shorter than a cardiac cycle: the guideline grades values "
+           "of a whole cycle";
+  return "";
+}
+
+std::optional<Grade> grade_metric(const Metric& m, const std::string& scenario,
+                                  const std::string& mr_etiology, const Applicability& a) {
+  const ReferenceRange* r = matching_range(m, scenario, mr_etiology);
+  if (!r || !why_not_graded(m, scenario, mr_etiology, a).empty()) return std::nullopt;
+  const double v = *in_unit(m.value.get<double>(), m.unit, r->unit);
+  for (const auto& b : r->bands)
+    if (v >= b.lo && v < b.hi) return Grade{r, b.label, b.flagged, describe_range(*r), &b};
+  return Grade{r, "outside the range the guideline defines", true, describe_range(*r), nullptr};
+}
+
+std::string band_limits(const ReferenceRange& r, const Band& b, const std::string& unit) {
+  auto shown = [&](double x) {
+    double y = in_unit(x, r.unit, unit).value_or(x);
+    // The bands' 1e-12 nudges (closed upper limits) do not show.
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", y);
+    return std::string(buf);
+  };
+  const std::string u = in_unit(1.0, r.unit, unit) ? unit : r.unit;
+  const std::string us = u == "1" ? "" : " " + u;
+  if (!std::isfinite(b.lo) || b.lo <= 0) return "< " + shown(b.hi) + us;
+  if (!std::isfinite(b.hi)) return ">= " + shown(b.lo) + us;
+  return shown(b.lo) + "-" + shown(b.hi) + us;
 }
 
 }  // namespace vsph::reports

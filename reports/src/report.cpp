@@ -65,29 +65,38 @@ std::string header(const ReportBuild& b) {
   for (const auto& [stage, f] : b.main.folders)
     if (f.manifest.tool_version != mm.tool_version)
       versions = " (stages ran with different versions: see Provenance)";
-  std::string s =
-      "<h1>valvesph report: " + html_escape(mf.case_id) + "</h1><table class=\"header\">";
-  auto row = [&](const std::string& k, const std::string& v) {
-    s += "<tr><td><b>" + k + "</b></td><td>" + v + "</td></tr>";
-  };
-  row("case (pseudonymous id)", "<span id=\"case-id\">" + html_escape(mf.case_id) + "</span>");
-  row("scenario", html_escape(mf.scenario));
-  row("report date (UTC)", html_escape(now_iso8601()));
-  row("metrics computed (UTC)", html_escape(mm.end));
-  row("valvesph version", html_escape(mm.tool_version) + versions);
-  row("commit", "<code>" + html_escape(mm.git_commit) + "</code>");
+  std::string s = "<h1>valvesph report: <span id=\"case-id\">" + html_escape(mf.case_id) +
+                  "</span></h1><p class=\"meta\">Scenario <b>" + html_escape(mf.scenario) +
+                  "</b> &middot; report " + html_escape(now_iso8601()) + " UTC &middot; metrics " +
+                  html_escape(mm.end) + " &middot; valvesph " + html_escape(mm.tool_version) +
+                  versions + " (<code>" + html_escape(mm.git_commit.substr(0, 12)) + "</code>)";
   if (mf.scenario == "mitral_structural")
-    row("EROA grading",
-        html_escape(b.opt.mr_etiology) + " mitral regurgitation (report.mitral_regurgitation)");
-  s += "</table><p class=\"note\">No identifying data: only the pseudonymous case id; input file "
-       "paths are withheld.</p>";
-  s += "<p class=\"note\">Contents: <a href=\"#metrics\">metrics</a> &middot; <a href=\"#missing\">"
-       "missing</a> &middot; <a href=\"#curves\">curves</a> &middot; <a href=\"#stress\">stress</a>"
-       " &middot; <a href=\"#pictures\">pictures</a>" +
-       std::string(b.compared.empty() ? "" : " &middot; <a href=\"#comparison\">comparison</a>") +
-       " &middot; <a href=\"#provenance\">provenance</a> &middot; <a "
-       "href=\"#warnings\">warnings</a></p>";
+    s += " &middot; EROA graded as " + html_escape(b.opt.mr_etiology) + " MR";
+  s += "<br><span class=\"note\">Pseudonymous case id only; no file path of the machine "
+       "appears in this report.</span></p>";
   return s;
+}
+
+std::string contents(const std::vector<std::pair<std::string, std::string>>& sections) {
+  std::string s = "<p class=\"note contents\">Contents: ";
+  for (size_t i = 0; i < sections.size(); ++i)
+    s += (i ? " &middot; " : "") + std::string("<a href=\"#") + sections[i].first + "\">" +
+         sections[i].second + "</a>";
+  return s + "</p>";
+}
+
+// The folders whose absolute paths the report replaces by names: each case folder.
+std::vector<std::pair<fs::path, std::string>> path_names(const ReportBuild& b) {
+  std::vector<std::pair<fs::path, std::string>> n;
+  auto add = [&](const CaseData& c, const std::string& prefix) {
+    for (const auto& [stage, f] : c.folders) n.push_back({f.dir, prefix + stage});
+    if (!c.folders.empty())
+      n.push_back({c.folders.begin()->second.dir.parent_path(), prefix + "[case folder]"});
+  };
+  add(b.main, "");
+  for (const auto& c : b.compared) add(c, c.metrics.case_id + ": ");
+  n.push_back({b.opt.work_dir, "[scratch]"});
+  return n;
 }
 
 }  // namespace
@@ -95,21 +104,43 @@ std::string header(const ReportBuild& b) {
 ReportOutput build_report(const CaseData& main, const std::vector<CaseData>& compared,
                           const ReportOptions& opt) {
   ReportBuild b{main, compared, opt};
+  b.ctx = case_context(main);
   read_leaflets_state(b);
+  if (b.leaflets) b.ctx.valve = true;  // a leaflets body is a valve
+  render_report_pictures(b);
+  // Page one: the findings (they take their picture); then the details; then the appendix.
+  std::string findings = findings_section(b);
   std::string metrics = metrics_section(b);
-  std::string missing = missing_section(b);
   std::string curves = curves_section(b);
   std::string stress = stress_section(b);
   std::string pictures = pictures_section(b);
   std::string comparison = comparison_section(b);
   std::string provenance = provenance_section(b);
+  std::string appendix = appendix_section(b);
   std::string warnings = warnings_section(b);
-  std::string body = header(b) + metrics + missing + curves + stress + pictures + comparison +
-                     provenance + warnings;
-  b.out.html = html_page("valvesph report " + main.metrics.case_id, body);
+  std::vector<std::pair<std::string, std::string>> toc{{"findings", "findings"},
+                                                       {"metrics", "metrics"}};
+  if (!curves.empty()) toc.push_back({"curves", "curves"});
+  if (!stress.empty()) toc.push_back({"stress", "stress"});
+  if (!pictures.empty()) toc.push_back({"pictures", "pictures"});
+  if (!comparison.empty()) toc.push_back({"comparison", "comparison"});
+  toc.push_back({"provenance", "provenance"});
+  toc.push_back({"appendix", "appendix"});
+  if (!warnings.empty()) toc.push_back({"warnings", "warnings"});
+  std::string body = header(b) + findings + "<div class=\"details\">" + contents(toc) + metrics +
+                     curves + stress + pictures + comparison + provenance + appendix + warnings +
+                     "</div>";
+  const auto names = path_names(b);
+  b.out.html = withhold_paths(html_page("valvesph report " + main.metrics.case_id, body), names);
+  for (auto& [name, content] : b.out.figures)
+    if (name.size() > 4 && name.substr(name.size() - 4) == ".svg")
+      content = withhold_paths(content, names);
+  if (!b.colour_ranges.empty()) b.out.figures["pictures.json"] = b.colour_ranges.dump(2) + "\n";
   b.out.summary["figures"] = b.out.figures.size();
   b.out.summary["compared_cases"] = compared.size();
   if (b.peak) b.out.summary["peak_systole_time_s"] = b.peak->time;
+  b.out.summary["whole_cycle"] = b.ctx.whole_cycle;
+  b.out.summary["valve"] = b.ctx.valve;
   return std::move(b.out);
 }
 

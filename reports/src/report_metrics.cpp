@@ -1,4 +1,4 @@
-// Metric tables with units, guideline ranges and flags; the list of what is missing and why.
+// Metric tables (computed metrics) with units, guideline ranges where they apply, and flags.
 #include <algorithm>
 #include <regex>
 #include <set>
@@ -27,14 +27,16 @@ std::string time_cell(const Metric& m) {
 
 std::string metrics_section(ReportBuild& b) {
   const auto& mf = b.main.metrics;
+  const Applicability a = b.ctx.applicability();
   std::vector<std::string> groups;
   for (const auto& m : mf.metrics)
-    if (std::find(groups.begin(), groups.end(), m.group) == groups.end()) groups.push_back(m.group);
+    if (m.status == "ok" && std::find(groups.begin(), groups.end(), m.group) == groups.end())
+      groups.push_back(m.group);
   std::string s =
-      "<h2 id=\"metrics\">Metrics</h2><p class=\"note\">Every entry of metrics.json, "
-      "grouped as the metrics stage grouped them. Reference ranges are shown where a "
-      "guideline gives one; <span class=\"flagmark\">&#9873;</span> marks a value "
-      "outside the normal range.</p>";
+      "<h2 id=\"metrics\">Details: computed metrics</h2><p class=\"note\">Every computed entry "
+      "of metrics.json, grouped as the metrics stage grouped them (what was not computed is in "
+      "the appendix). A grade is shown where a guideline gives one and the case offers what it "
+      "needs; <span class=\"flagmark\">&#9873;</span> marks a value outside the normal range.</p>";
   int flagged = 0, graded = 0;
   for (const auto& g : groups) {
     s += "<h3>" + html_escape(g.empty() ? "ungrouped" : g) + "</h3>";
@@ -42,27 +44,26 @@ std::string metrics_section(ReportBuild& b) {
          "<th>at t [s]</th><th>reference range</th><th>grade</th><th>definition</th></tr></thead>"
          "<tbody>";
     for (const auto& m : mf.metrics) {
-      if (m.group != g) continue;
-      auto grade = grade_metric(m, mf.scenario, b.opt.mr_etiology);
+      if (m.group != g || m.status != "ok") continue;
+      auto grade = grade_metric(m, mf.scenario, b.opt.mr_etiology, a);
       graded += grade.has_value();
       bool flag = grade && grade->flagged;
       flagged += flag;
-      std::string value =
-          m.status == "ok" ? format_value(m.value) : "<span class=\"missing\">not computed</span>";
-      std::string ref = grade ? html_escape(grade->range_text) + "<br><span class=\"note\">" +
-                                    html_escape(grade->range->source) + "</span>"
-                              : "<span class=\"note\">no guideline range</span>";
-      std::string gr =
-          grade
-              ? (flag ? "<span class=\"flagmark\">&#9873; " : "<span>") + html_escape(grade->band) +
-                    "</span>"
-              : (m.status == "ok" ? ""
-                                  : html_escape(m.reason.empty() ? "reason not given" : m.reason));
+      std::string ref, gr;
+      if (grade) {
+        ref = html_escape(grade->range_text) + "<br><span class=\"note\">" +
+              html_escape(grade->range->source) + "</span>";
+        gr = (flag ? "<span class=\"flagmark\">&#9873; " : "<span>") + html_escape(grade->band) +
+             "</span>";
+      } else if (std::string w = why_not_graded(m, mf.scenario, b.opt.mr_etiology, a); !w.empty()) {
+        gr = "<span class=\"note\">not graded: " + html_escape(w) + "</span>";
+      }
       s += "<tr class=\"metric" + std::string(flag ? " flag" : "") + "\" data-metric=\"" +
            html_escape(m.name) + "\" data-unit=\"" + html_escape(m.unit) + "\" data-status=\"" +
            m.status + "\"><td><code>" + html_escape(m.name) + "</code></td><td class=\"num\">" +
-           value + "</td><td>" + unit_cell(m.unit) + "</td><td class=\"num\">" + time_cell(m) +
-           "</td><td>" + ref + "</td><td>" + gr + "</td><td>" + html_escape(m.definition) +
+           format_value(m.value) + "</td><td>" + unit_cell(m.unit) + "</td><td class=\"num\">" +
+           time_cell(m) + "</td><td>" + ref + "</td><td>" + gr + "</td><td>" +
+           html_escape(m.definition) +
            (m.region.empty()
                 ? ""
                 : " <span class=\"note\">(in region " + html_escape(m.region) + ")</span>") +
@@ -70,53 +71,30 @@ std::string metrics_section(ReportBuild& b) {
     }
     s += "</tbody></table>";
   }
-  if (mf.metrics.empty()) s += "<p class=\"missing\">metrics.json holds no metrics.</p>";
+  if (groups.empty()) s += "<p class=\"missing\">metrics.json holds no computed metric.</p>";
   b.out.summary["metrics"] = mf.metrics.size();
   b.out.summary["metrics_graded"] = graded;
   b.out.summary["metrics_flagged"] = flagged;
   if (flagged)
     b.warnings.push_back(std::to_string(flagged) +
                          " metric(s) outside the guideline's normal range (flagged in the tables)");
-  return s;
-}
-
-std::string missing_section(ReportBuild& b) {
-  const auto& mf = b.main.metrics;
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& m : mf.metrics)
-    if (m.status == "not_computed")
-      rows.push_back(
-          {"<code>" + html_escape(m.name) + "</code>", html_escape(m.group),
-           html_escape(m.reason.empty() ? "the metrics stage gave no reason" : m.reason)});
   // Guideline quantities of this scenario that no metric in metrics.json provides.
   std::vector<std::string> absent;
   for (const auto& r : reference_ranges(b.opt.mr_etiology)) {
-    if (r.scenario != mf.scenario) continue;
+    if (r.scenario != mf.scenario || (r.needs_valve && !b.ctx.valve)) continue;
     bool found = false;
     for (const auto& m : mf.metrics) {
       std::string n = m.name;
       std::transform(n.begin(), n.end(), n.begin(), ::tolower);
       found = found || std::regex_search(n, std::regex(r.name_regex));
     }
-    if (!found) absent.push_back(r.quantity);
+    if (!found) {
+      absent.push_back(r.quantity);
+      b.appendix.push_back({"guideline quantity " + r.quantity,
+                            "no metric in metrics.json provides it, so no grade can be given"});
+    }
   }
-  b.out.summary["metrics_not_computed"] = rows.size();
   b.out.summary["guideline_quantities_absent"] = absent;
-  std::string s = "<h2 id=\"missing\">Missing metrics</h2>";
-  if (rows.empty() && absent.empty()) return s + "<p>None: every metric was computed.</p>";
-  if (!rows.empty()) {
-    s += "<p class=\"missing\">" + std::to_string(rows.size()) +
-         " metric(s) were not computed; the metrics stage says why:</p>" +
-         html_table({"metric", "group", "why not computed"}, rows, "missing-table");
-    b.warnings.push_back(std::to_string(rows.size()) +
-                         " metric(s) not computed (see Missing metrics)");
-  }
-  if (!absent.empty()) {
-    s += "<p class=\"missing\">Guideline-graded quantities for this scenario that metrics.json "
-         "does not contain (no metric matched, so no grade can be given): ";
-    for (size_t i = 0; i < absent.size(); ++i) s += (i ? "; " : "") + html_escape(absent[i]);
-    s += ".</p>";
-  }
   return s;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "report_sections.hpp"
 #include "valvesph/core/units.hpp"
@@ -59,8 +60,18 @@ void add_curves(std::map<std::pair<std::string, std::string>, Panel>& panels, co
 
 }  // namespace
 
+// Peak systole for the plots' marker: the leaflet state's, else the metrics stage's.
+static std::optional<double> peak_time(const ReportBuild& b) {
+  if (b.peak) return b.peak->time;
+  const Metric* m = b.main.metrics.find("peak_systole_time");
+  if (m && m->status == "ok" && m->is_number() && b.ctx.whole_cycle) return m->value.get<double>();
+  return std::nullopt;
+}
+
 std::string curves_section(ReportBuild& b) {
-  std::string s = "<h2 id=\"curves\">Curves over the cycle</h2>";
+  std::string s = "<h2 id=\"curves\">Curves over " +
+                  std::string(b.ctx.whole_cycle ? "the cycle" : "the simulated window") + "</h2>";
+  const auto peak = peak_time(b);
   std::map<std::pair<std::string, std::string>, Panel> panels;
   if (b.main.curves) {
     add_curves(panels, *b.main.curves, "", 0);
@@ -68,7 +79,7 @@ std::string curves_section(ReportBuild& b) {
       if (b.compared[k].curves)
         add_curves(panels, *b.compared[k].curves, b.compared[k].metrics.case_id + ": ", 1 + k % 2);
   } else {
-    s += "<p class=\"missing\">No curves: " + html_escape(b.main.curves_note) + ".</p>";
+    b.appendix.push_back({"curves of the metrics stage", b.main.curves_note});
   }
   size_t plotted = 0;
   for (auto& [key, p] : panels) {
@@ -76,7 +87,7 @@ std::string curves_section(ReportBuild& b) {
     p.plot.title = p.title;
     p.plot.x_label = "time [s]";
     p.plot.y_label = p.unit.empty() ? "value" : "[" + p.unit + "]";
-    if (b.peak) p.plot.markers.push_back({b.peak->time, "peak systole"});
+    if (peak) p.plot.markers.push_back({*peak, "peak systole"});
     std::string cap = p.title + " (" + (p.unit.empty() ? "dimensionless" : p.unit) + "): ";
     for (size_t i = 0; i < p.series.size(); ++i) cap += (i ? ", " : "") + p.series[i];
     if (!b.compared.empty()) cap += "; dashed and dotted lines: compared scenarios";
@@ -86,6 +97,7 @@ std::string curves_section(ReportBuild& b) {
   b.out.summary["curves_plotted"] = plotted;
 
   // The loading the solver applied, from its per-step scalars.
+  int solver_plots = 0;
   const StageFolder* solver = b.main.stage("solver");
   if (solver && fs::exists(solver->dir / "results.h5")) {
     std::vector<double> t;
@@ -111,13 +123,16 @@ std::string curves_section(ReportBuild& b) {
                   {},
                   {}};
       for (auto& [n, v] : *group) lp.lines.push_back({n, t, v, 0});
-      if (b.peak) lp.markers.push_back({b.peak->time, "peak systole"});
-      s += b.svg_figure(
-          is_p ? "solver_loading" : "solver_flow", svg_line_plot(lp),
-          std::string(is_p ? "Pressures" : "Flows") +
-              " recorded by the solver at each output step (results.h5 step scalars).");
+      if (peak) lp.markers.push_back({*peak, "peak systole"});
+      s +=
+          b.svg_figure(is_p ? "solver_loading" : "solver_flow", svg_line_plot(lp),
+                       std::string(is_p ? "Pressures" : "Flows") +
+                           " recorded by the solver at each output step (results.h5 step scalars)" +
+                           (peak ? "; dashed line: peak systole." : "."));
+      ++solver_plots;
     }
   }
+  if (plotted == 0 && solver_plots == 0) return "";
   return s;
 }
 
@@ -166,12 +181,14 @@ std::string stress_statistics(ReportBuild& b, const std::string& quantity,
 }
 
 std::string stress_section(ReportBuild& b) {
-  std::string s = "<h2 id=\"stress\">Leaflet stress at peak systole</h2>";
-  s += stress_statistics(b, "max_principal_stress", "Max principal stress");
-  s += stress_statistics(b, "von_mises_stress", "Von Mises stress");
-  if (!b.leaflets)
-    return s + "<p class=\"missing\">Per-particle distributions not shown: " +
-           html_escape(b.solver_note) + ".</p>";
+  std::string stats = stress_statistics(b, "max_principal_stress", "Max principal stress") +
+                      stress_statistics(b, "von_mises_stress", "Von Mises stress");
+  if (!b.leaflets && stats.empty()) return "";  // no leaflet data: no section
+  std::string s = "<h2 id=\"stress\">Leaflet stress at peak systole</h2>" + stats;
+  if (!b.leaflets) {
+    b.appendix.push_back({"per-particle stress distributions", b.solver_note});
+    return s;
+  }
   const LeafletState& L = *b.leaflets;
   s += "<p>Distributions over the leaflet particles of the maximum principal Cauchy stress at "
        "t = " +

@@ -5,6 +5,7 @@
 #include "valvesph/core/log.hpp"
 #include "valvesph/core/process.hpp"
 #include "valvesph/core/version.hpp"
+#include "valvesph/reports/pdf.hpp"
 #include "valvesph/reports/report.hpp"
 
 namespace vsph::reports {
@@ -22,6 +23,9 @@ std::shared_ptr<Schema> report_schema() {
             "secondary (severe >= 0.30 cm^2)",
             {"primary", "secondary"});
   s->boolean("pictures", true, "render the VTK pictures (valve stress, coaptation, wall maps)");
+  s->boolean("pdf", true,
+             "also print the report to report.pdf with headless Chromium (Debian package "
+             "chromium; the stage fails with one line when it is absent)");
   s->integer("picture_width", 800, 200, 4000, "width of each picture in pixels");
   s->integer("picture_height", 600, 200, 4000, "height of each picture in pixels");
   s->number("render_timeout", "s", 120, 5, 3600, "longest time the renderer may take");
@@ -72,6 +76,9 @@ void run(StageContext& ctx) {
   for (const auto& [name, content] : out.figures)
     write_file_atomic(ctx.out / "figures" / name, content);
   write_file_atomic(ctx.out / "report.html", out.html);
+  if (cfg.boolean("pdf"))
+    print_pdf(ctx.out / "report.html", ctx.out / "report.pdf", ctx.scratch / "pdf",
+              opt.render_timeout_s);
   ctx.summary = out.summary;
   log::info() << "valvesph-report: " << out.summary.value("metrics", 0) << " metrics, "
               << out.figures.size() << " figures, " << out.summary.value("warnings", 0)

@@ -15,6 +15,8 @@ const char* kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                           "#E69F00", "#56B4E9", "#000000", "#F0E442"};
 const char* kDash[] = {"", " stroke-dasharray=\"6 4\"", " stroke-dasharray=\"2 3\""};
 
+constexpr int kLegendWidth = 200;  // px right of a line plot's frame
+
 struct Frame {
   int w, h, left = 70, right = 20, top = 34, bottom = 46;
   double x0, x1, y0, y1;
@@ -158,7 +160,11 @@ std::string svg_line_plot(const LinePlot& p, int width, int height) {
       f.y0 = std::min(f.y0, l.y[i]), f.y1 = std::max(f.y1, l.y[i]);
     }
   widen(f.x0, f.x1);
+  // One baseline everywhere: the value axis starts at zero (pressures at 0 mmHg, not 70).
+  if (std::isfinite(f.y0)) f.y0 = std::min(f.y0, 0.0), f.y1 = std::max(f.y1, 0.0);
   widen(f.y0, f.y1);
+  // The legend sits right of the frame, outside the data.
+  f.right = kLegendWidth;
   auto yt = nice_ticks(f.y0, f.y1);
   f.y0 = std::min(f.y0, yt.front()), f.y1 = std::max(f.y1, yt.back());
   std::ostringstream o;
@@ -189,11 +195,12 @@ std::string svg_line_plot(const LinePlot& p, int width, int height) {
       pts += (pts.empty() ? "" : " ") + num(f.px(l.x[i])) + "," + num(f.py(l.y[i]));
     }
     flush();
-    int ly = f.top + 14 + static_cast<int>(k) * 14;
-    o << "<line x1=\"" << f.w - f.right - 150 << "\" x2=\"" << f.w - f.right - 130 << "\" y1=\""
-      << ly - 4 << "\" y2=\"" << ly - 4 << "\" stroke=\"" << colour << "\" stroke-width=\"2\""
-      << kDash[l.style % 3] << "/><text x=\"" << f.w - f.right - 126 << "\" y=\"" << ly
-      << "\" font-size=\"10\">" << xml_escape(l.label) << "</text>";
+    const int ly = f.top + 10 + static_cast<int>(k) * 14, lx = f.w - f.right + 8;
+    std::string label = l.label.size() > 34 ? l.label.substr(0, 33) + "\u2026" : l.label;
+    o << "<g class=\"legend\"><line x1=\"" << lx << "\" x2=\"" << lx + 18 << "\" y1=\"" << ly - 4
+      << "\" y2=\"" << ly - 4 << "\" stroke=\"" << colour << "\" stroke-width=\"2\""
+      << kDash[l.style % 3] << "/><text x=\"" << lx + 22 << "\" y=\"" << ly
+      << "\" font-size=\"10\">" << xml_escape(label) << "</text></g>";
   }
   o << "</svg>";
   return o.str();

@@ -45,12 +45,13 @@ void remove_output(const fs::path& dir) {
 
 namespace {
 
-void write_manifest(const fs::path& dir, const std::string& stage, const json& summary) {
+void write_manifest(const fs::path& dir, const std::string& stage, const json& summary,
+                    const json& section = {{"example", 1}}) {
   Manifest m;
   m.stage = stage;
   m.tool_version = "0.1.0+gtest";
   m.git_commit = "0123456789abcdef0123456789abcdef01234567";
-  m.config = {{"id", "fixture"}, {stage, {{"example", 1}}}};
+  m.config = {{"id", "fixture"}, {stage, section}};
   m.config_hash = config_hash(m.config);
   m.start = m.end = now_iso8601();
   m.wall_s = 1.5;
@@ -171,7 +172,35 @@ fs::path make_case_tree(const fs::path& out, const TreeOptions& o) {
     fs::copy_file(where(o.curves_fixture), c / "metrics" / "curves.csv");
   if (o.wall_fields || o.leaflet_fields)
     write_fields(c / "metrics" / "fields.h5", o.wall_fields, o.leaflet_fields);
-  write_manifest(c / "metrics", "metrics", json::object());
+  json cycle{{"example", 1}};
+  double period = o.cycle_period;
+  if (period <= 0 && !o.curves_fixture.empty()) {
+    std::ifstream in(where(o.curves_fixture));
+    std::string line, last;
+    while (std::getline(in, line))
+      if (!line.empty()) last = line;
+    period = std::stod(last.substr(0, last.find(',')));
+  }
+  if (period > 0) cycle = {{"cycle_start", 0.0}, {"cycle_period", period}};
+  write_manifest(c / "metrics", "metrics", json::object(), cycle);
+  if (o.particles) {
+    // The particles stage's layout of the fixture leaflets: one layer, reference = peak shape.
+    fs::create_directories(c / "particles");
+    ParticleSet step = leaflet_step(1.0);
+    const Body& src = step.body("leaflets");
+    ParticleSet ps;
+    ps.attributes = {{"valve_axis", {0.0, 0.0, -1.0}}, {"spacing", 0.002}};
+    Body& b = ps.add_body("leaflets", "elastic_solid", src.count);
+    b.attributes = {{"layers", 1}};
+    b.add("position", 3, "m");
+    b.add("reference_position", 3, "m");
+    b.add("layer", 1, "1", true);
+    b.add("leaflet_id", 1, "1", true);
+    b.at("position").real = b.at("reference_position").real = src.at("position").real;
+    b.at("leaflet_id").ints = src.at("leaflet_id").ints;
+    write_particles_file(c / "particles" / "particles.h5", ps);
+    write_manifest(c / "particles", "particles", json::object());
+  }
   if (o.solver) {
     fs::create_directories(c / "solver");
     write_results(c / "solver" / "results.h5");
@@ -188,6 +217,8 @@ fs::path write_case_file(const fs::path& case_dir, const std::string& report_jso
          {"scenario", mj["scenario"]},
          {"inputs", {{"phantom", "aorta"}}},
          {"report", json::parse(report_json)}};
+  // report.pdf only where a test asks for it (Chromium takes a second or two).
+  if (!c["report"].contains("pdf")) c["report"]["pdf"] = false;
   fs::path f = case_dir.parent_path() / (mj["case_id"].get<std::string>() + ".json");
   std::ofstream(f) << c.dump(2);
   return f;

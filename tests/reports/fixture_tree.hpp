@@ -15,6 +15,10 @@ struct TreeOptions {
   bool solver = false;          // write solver/results.h5 (leaflets)
   bool wall_fields = false;     // write metrics/fields.h5 (wall with tawss, osi, ecap)
   bool leaflet_fields = false;  // write metrics/fields.h5 leaflets (stress, contact pressure)
+  bool particles = false;       // write particles/particles.h5 (the leaflets' column layout)
+  // The metrics stage's cycle (metrics.cycle_start 0, cycle_period): 0 takes the curves'
+  // last time (a whole cycle simulated); none without curves.
+  double cycle_period = 0;
 };
 
 /// The fixtures folder (metrics.json examples; the metrics stage's own when it exists).

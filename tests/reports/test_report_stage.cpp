@@ -3,6 +3,8 @@
 // pictures or an explicit reason, scenario comparison, cohort CSV round trip, bad inputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -32,6 +34,80 @@ std::map<std::string, std::string> shown_metrics(const std::string& html) {
   return out;
 }
 
+// Page one: the findings block comes before every other section.
+void expect_findings_first(const std::string& html) {
+  const size_t f = html.find("<h2>Findings</h2>");
+  ASSERT_NE(f, std::string::npos) << "no findings block";
+  EXPECT_EQ(html.find("<h2"), f) << "a section comes before the findings";
+}
+
+// Each finding of the scenario's set is a row of the findings table or named, with its reason
+// in the appendix, as not available.
+void expect_findings_complete(const std::string& html,
+                              const std::vector<std::pair<std::string, std::string>>& set) {
+  const size_t end = html.find("</section>", html.find("id=\"findings\""));
+  const std::string block = html.substr(0, end);
+  const size_t absent = block.find("id=\"findings-absent\"");
+  for (const auto& [id, title] : set) {
+    const bool row = block.find("data-finding=\"" + id + "\"") != std::string::npos;
+    const bool named =
+        absent != std::string::npos && block.find(title, absent) != std::string::npos;
+    EXPECT_TRUE(row || named) << id << " (" << title << ") is neither a finding nor named absent";
+    if (named)
+      EXPECT_NE(html.find("<li class=\"not-computed\">finding: " + title), std::string::npos)
+          << title << ": no reason in the appendix";
+  }
+}
+
+// Main tables hold computed values only; no absolute path of the machine anywhere.
+void expect_clean(const std::string& html, const fs::path& out) {
+  EXPECT_EQ(html.find("data-status=\"not_computed\""), std::string::npos);
+  for (size_t t = html.find("<table"); t != std::string::npos; t = html.find("<table", t + 1)) {
+    const std::string table = html.substr(t, html.find("</table>", t) - t);
+    EXPECT_EQ(table.find("not computed"), std::string::npos) << table.substr(0, 300);
+  }
+  EXPECT_EQ(html.find(out.string()), std::string::npos) << "the output folder's path is shown";
+  std::smatch m;
+  EXPECT_FALSE(std::regex_search(html, m, std::regex("[\\s\"'(>=:]/(tmp|home|root|work|usr)/")))
+      << "absolute path: " << m.str();
+}
+
+// Quantile by linear interpolation between order statistics (Hyndman & Fan type 7).
+double quantile7(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double h = (v.size() - 1) * q;
+  const size_t i = static_cast<size_t>(h);
+  return i + 1 < v.size() ? v[i] + (h - i) * (v[i + 1] - v[i]) : v[i];
+}
+
+// A picture's colour range (figures/pictures.json) is the 2nd-98th percentile of its field,
+// inside the field's extremes, with the outliers counted.
+void expect_colour_range(const fs::path& c, const std::string& picture,
+                         const std::vector<double>& field) {
+  json r = vsph::read_json_file((c / "report" / "figures" / "pictures.json").string())[picture];
+  const double lo = quantile7(field, 0.02), hi = quantile7(field, 0.98);
+  EXPECT_NEAR(r["lo"].get<double>(), lo, 1e-9 * std::abs(hi)) << picture;
+  EXPECT_NEAR(r["hi"].get<double>(), hi, 1e-9 * std::abs(hi)) << picture;
+  const auto [mn, mx] = std::minmax_element(field.begin(), field.end());
+  EXPECT_GE(r["lo"].get<double>(), *mn) << picture;
+  EXPECT_LE(r["hi"].get<double>(), *mx) << picture;
+  EXPECT_LT(r["lo"].get<double>(), r["hi"].get<double>()) << picture;
+  EXPECT_EQ(r["below"].get<size_t>(),
+            std::count_if(field.begin(), field.end(), [&](double v) { return v < lo; }));
+  EXPECT_EQ(r["above"].get<size_t>(),
+            std::count_if(field.begin(), field.end(), [&](double v) { return v > hi; }));
+}
+
+// Runs the report on the case folder's stage folders `ins`; returns report.html.
+std::string report_html(const fs::path& out, const fs::path& c, const fs::path& cf,
+                        const std::vector<std::string>& ins) {
+  std::string cmd = kReport + " --case " + cf.string();
+  for (const auto& i : ins) cmd += " --in " + (c / i).string();
+  const int rc = run(cmd + " --out " + (c / "report").string(), out / "log.txt");
+  EXPECT_EQ(rc, 0) << read_text(out / "log.txt");
+  return read_text(c / "report" / "report.html");
+}
+
 bool rendering_possible() {
   const char* d = std::getenv("DISPLAY");
   return (d && *d) || !vsph::find_in_path("xvfb-run").empty();
@@ -51,12 +127,44 @@ TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
   std::string html = read_text(c / "report" / "report.html");
   json mj = vsph::read_json_file((c / "metrics" / "metrics.json").string());
   auto shown = shown_metrics(html);
-  EXPECT_EQ(shown.size(), mj["metrics"].size());
+  size_t computed = 0;
   for (const auto& m : mj["metrics"]) {
-    auto it = shown.find(m["name"].get<std::string>());
-    ASSERT_NE(it, shown.end()) << m["name"] << " missing from the report";
+    const std::string name = m["name"];
+    auto it = shown.find(name);
+    if (m["status"] != "ok") {
+      // Not in the tables: one line of the appendix with the metrics stage's reason.
+      EXPECT_EQ(it, shown.end()) << name;
+      EXPECT_NE(html.find("<li class=\"not-computed\">metric <code>" + name +
+                          "</code>: " + m["reason"].get<std::string>()),
+                std::string::npos)
+          << name;
+      continue;
+    }
+    ++computed;
+    ASSERT_NE(it, shown.end()) << name << " missing from the report";
     EXPECT_EQ(it->second, vsph::reports::html_escape(m["unit"].get<std::string>()));
   }
+  EXPECT_EQ(shown.size(), computed);
+  expect_findings_first(html);
+  expect_clean(html, out);
+  // A valve (the leaflets of results.h5) and a whole cycle: the aortic valve set, graded.
+  expect_findings_complete(html, {{"eoa", "Effective orifice area"},
+                                  {"mean_gradient", "Mean transvalvular gradient"},
+                                  {"peak_gradient", "Peak transvalvular gradient"},
+                                  {"peak_velocity", "Peak jet velocity"},
+                                  {"dvi", "Doppler velocity index"},
+                                  {"regurgitant_fraction", "Regurgitant fraction"},
+                                  {"timing", "Valve closing and opening"},
+                                  {"outflow", "Outflow split"},
+                                  {"tawss_low_area", "Wall area at risk: low TAWSS"},
+                                  {"ecap_area", "Wall area at risk: high ECAP"}});
+  EXPECT_NE(html.find("data-finding=\"mean_gradient\"><td><b>Mean transvalvular gradient</b></td>"
+                      "<td>mean 9.27 mmHg (5-20 mmHg)</td><td><span class=\"flagmark\">&#9873; "
+                      "elevated, mild stenosis range</span>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>EOA 3.43 cm^2 (3-4 cm^2)</td><td><span>normal</span>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("id=\"window-note\""), std::string::npos);
   // Guideline flags: mean gradient 9.27 mmHg and OSI 0.34 are outside normal; EOA 3.43 is not.
   EXPECT_NE(html.find("class=\"metric flag\" data-metric=\"pressure_drop_mean\""),
             std::string::npos);
@@ -80,10 +188,16 @@ TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
     EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos) << "no picture rendered";
     EXPECT_EQ(html.find("picture-missing"), std::string::npos) << "a picture failed";
     EXPECT_TRUE(fs::exists(c / "report" / "figures" / "wall_tawss_1.png"));
+    EXPECT_TRUE(fs::exists(c / "report" / "figures" / "wall_ecap_2.png"));
     EXPECT_TRUE(fs::exists(c / "report" / "figures" / "coaptation_zone.png"));
   } else {
     EXPECT_NE(html.find("not rendered: no X display"), std::string::npos);
   }
+  // The wall maps' range: percentiles of the fixture's TAWSS (0.3 + 2 i / 30 Pa, 30 x 16).
+  std::vector<double> tawss;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 16; ++j) tawss.push_back(0.3 + 2.0 * i / 30);
+  expect_colour_range(c, "wall_tawss_1", tawss);
   // Identical inputs: the stage is skipped.
   rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() + " --in " +
                (c / "solver").string() + " --out " + (c / "report").string(),
@@ -101,20 +215,31 @@ TEST(ReportStage, MetricsStageExampleIsReportedCompletely) {
   fs::path out = fresh_dir("metrics_example");
   TreeOptions o{(mdir / "metrics_example.json").string(), (mdir / "curves_example.csv").string()};
   o.leaflet_fields = true;
+  o.particles = true;
   fs::path c = make_case_tree(out, o);
   fs::path cf = write_case_file(c, R"({"picture_width": 400, "picture_height": 300})");
-  int rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() +
-                   " --out " + (c / "report").string(),
+  int rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() + " --in " +
+                   (c / "particles").string() + " --out " + (c / "report").string(),
                out / "log.txt");
   ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
   std::string html = read_text(c / "report" / "report.html");
   json mj = vsph::read_json_file((c / "metrics" / "metrics.json").string());
   auto shown = shown_metrics(html);
-  EXPECT_EQ(shown.size(), mj["metrics"].size());
   for (const auto& m : mj["metrics"])
-    EXPECT_EQ(shown[m["name"].get<std::string>()],
-              vsph::reports::html_escape(m["unit"].get<std::string>()))
-        << m["name"];
+    if (m["status"] == "ok")
+      EXPECT_EQ(shown[m["name"].get<std::string>()],
+                vsph::reports::html_escape(m["unit"].get<std::string>()))
+          << m["name"];
+  expect_findings_first(html);
+  expect_clean(html, out);
+  expect_findings_complete(html, {{"mr_grade", "Mitral regurgitation"},
+                                  {"coaptation", "Coaptation length and height"},
+                                  {"prolapse", "Prolapse by scallop"},
+                                  {"stress_anterior", "Max principal stress, anterior leaflet"},
+                                  {"stress_posterior", "Max principal stress, posterior leaflet"},
+                                  {"timing", "Valve closing and opening"}});
+  EXPECT_NE(html.find("<td>EROA 10.2 mm^2 (&lt; 20 mm^2)</td><td><span>none or mild MR</span>"),
+            std::string::npos);
   // 10.2 mm^2 = 0.102 cm^2: below the 0.20 cm^2 moderate grade.
   EXPECT_NE(html.find("class=\"metric\" data-metric=\"regurgitant_orifice_area\""),
             std::string::npos);
@@ -124,8 +249,20 @@ TEST(ReportStage, MetricsStageExampleIsReportedCompletely) {
   EXPECT_TRUE(fs::exists(c / "report" / "figures" / "metrics_max_principal_stress_regions.svg"));
   if (rendering_possible()) {
     EXPECT_TRUE(fs::exists(c / "report" / "figures" / "coaptation_zone.png"));
-    EXPECT_TRUE(fs::exists(c / "report" / "figures" / "valve_stress_1.png"));
+    EXPECT_TRUE(fs::exists(c / "report" / "figures" / "valve_stress_3.png"));
+    // The findings show the atrial view of the stress.
+    const size_t f = html.find("data-picture=\"valve_stress_1\"");
+    EXPECT_LT(f, html.find("id=\"metrics\""));
   }
+  // The leaflets are drawn as surfaces; the colour range is the field's 2nd-98th percentile
+  // (the fixture's stress: 2 x (50 + 10 j + 2 i) kPa on the 20 x 10 sheet, one layer), with
+  // the values outside it counted in the caption.
+  EXPECT_NE(html.find("Leaflet mid-surfaces (200 particle columns of 1 layers)"),
+            std::string::npos);
+  std::vector<double> field;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 10; ++j) field.push_back(2 * (50 + 10 * j + 2 * i));
+  expect_colour_range(c, "valve_stress_1", field);
   remove_output(out);
 }
 
@@ -138,14 +275,22 @@ TEST(ReportStage, MissingMetricsAreNamedWithTheirReason) {
                out / "log.txt");
   ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
   std::string html = read_text(c / "report" / "report.html");
-  EXPECT_NE(html.find("2 metric(s) were not computed"), std::string::npos);
+  size_t listed = 0;
+  for (size_t p = html.find("<li class=\"not-computed\">metric "); p != std::string::npos;
+       p = html.find("<li class=\"not-computed\">metric ", p + 1))
+    ++listed;
+  EXPECT_EQ(listed, 2u);
+  expect_clean(html, out);
   EXPECT_NE(html.find("no coaptation at peak systole: the leaflets do not touch"),
             std::string::npos);
   EXPECT_NE(html.find("the solver folder has no contact field"), std::string::npos);
   EXPECT_NE(html.find("the metrics stage wrote no curves.csv"), std::string::npos);
   EXPECT_NE(html.find("no solver folder was given to the report"), std::string::npos);
   EXPECT_NE(html.find("Solver health</h3><p class=\"missing\">Not reported"), std::string::npos);
-  EXPECT_EQ(shown_metrics(html).size(), 4u);
+  EXPECT_EQ(shown_metrics(html).size(), 2u);
+  // No simulated span known (no curves, no solver): the top says so and nothing is graded.
+  EXPECT_NE(html.find("id=\"window-note\""), std::string::npos);
+  EXPECT_EQ(html.find("none or mild MR"), std::string::npos);
   remove_output(out);
 }
 
@@ -195,6 +340,53 @@ TEST(ReportStage, ComparesScenariosSideBySide) {
   EXPECT_NE(html.find("17.64"), std::string::npos);
   EXPECT_NE(html.find("p01_mechanical: orifice_area"), std::string::npos);  // overlaid curve
   EXPECT_NE(html.find("switched off by report.pictures = false"), std::string::npos);
+  remove_output(out);
+}
+
+// An aorta without a valve, simulated for half its cycle: the top says so, nothing is graded
+// (no stenosis grade without a valve, no grade without a whole cycle), no valve or leaflet
+// section appears.
+TEST(ReportStage, ShortWindowWithoutValveGradesNothing) {
+  fs::path out = fresh_dir("short");
+  TreeOptions o{"metrics_aortic.json", "curves_aortic.csv"};
+  o.cycle_period = 0.8;  // the curves end at 0.4 s
+  fs::path c = make_case_tree(out, o);
+  const std::string html =
+      report_html(out, c, write_case_file(c, R"({"pictures": false})"), {"metrics"});
+  expect_findings_first(html);
+  expect_clean(html, out);
+  const size_t note =
+      html.find("id=\"window-note\">Simulated window 0&ndash;0.4 s (50 % of the 0.8 s");
+  EXPECT_NE(note, std::string::npos);
+  EXPECT_LT(note, html.find("<table"));
+  for (const char* grade : {"stenosis (", "normal (", "disturbed flow", "&#9873; "})
+    EXPECT_EQ(html.find(grade), std::string::npos) << grade << " graded";
+  EXPECT_NE(html.find("not graded: no valve in this case"), std::string::npos);
+  EXPECT_NE(html.find("not graded: the simulated window is shorter than a cardiac cycle"),
+            std::string::npos);
+  expect_findings_complete(html, {{"pressure_drop", "Pressure drop"},
+                                  {"outflow", "Outflow split"},
+                                  {"osi_area", "Wall area at risk: high OSI"}});
+  EXPECT_EQ(html.find("data-finding=\"eoa\""), std::string::npos);
+  EXPECT_EQ(html.find("Leaflet stress"), std::string::npos);
+  EXPECT_EQ(html.find("id=\"pictures\""), std::string::npos);
+  remove_output(out);
+}
+
+// Messages holding a path (here results.h5 without a step at the metrics stage's peak systole)
+// show it relative to the case folder; no absolute path of the machine is left.
+TEST(ReportStage, AbsolutePathsAreWithheld) {
+  fs::path out = fresh_dir("paths");
+  fs::path mdir = fs::path(VALVESPH_SOURCE_DIR) / "tests/metrics/fixtures";
+  fs::path c = make_case_tree(out, {(mdir / "metrics_example.json").string(),
+                                    (mdir / "curves_example.csv").string(), true});
+  const std::string html =
+      report_html(out, c, write_case_file(c, R"({"pictures": false})"), {"metrics", "solver"});
+  // The fixture's results.h5 has steps every 0.1 s; the metrics' peak systole is at 0.36 s.
+  EXPECT_NE(html.find("(solver/results.h5: no output step at t = 0.36 s"), std::string::npos);
+  expect_clean(html, out);
+  for (const auto& e : fs::directory_iterator(c / "report" / "figures"))
+    EXPECT_EQ(read_text(e.path()).find(out.string()), std::string::npos) << e.path();
   remove_output(out);
 }
 

@@ -176,11 +176,25 @@ TEST(ReportHtml, Base64AndRedaction) {
   EXPECT_EQ(r["n"], 3);
 }
 
+TEST(ReportHtml, WithholdsAbsolutePaths) {
+  std::vector<std::pair<fs::path, std::string>> names{{"/data/out/p01/solver", "solver"},
+                                                      {"/data/out/p01", "[case folder]"}};
+  EXPECT_EQ(withhold_paths("(/data/out/p01/solver/results.h5: no step).", names),
+            "(solver/results.h5: no step).");
+  EXPECT_EQ(withhold_paths("in /data/out/p01/x.json and /home/jane/ct.nii.gz.", names),
+            "in [case folder]/x.json and [path withheld].");
+  // Not paths: units, fractions, closing tags, URLs, base64 data.
+  const std::string keep =
+      "<td>mL/s</td> 1/Pa a / b <br/> http://x.org/a data:image/png;base64,iVB/+9w=\"";
+  EXPECT_EQ(withhold_paths(keep, names), keep);
+}
+
 TEST(ReportViews, MitralViewsFollowTheValveAxis) {
   auto v = anatomical_views("mitral_structural", std::array<double, 3>{0, 0, -2});
-  ASSERT_EQ(v.size(), 2u);
-  EXPECT_NEAR(v[0].direction[2], 1.0, 1e-12);  // camera on the atrial side
-  EXPECT_NEAR(v[0].up[1], -1.0, 1e-12);        // anterior (LPS -y) up
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_NEAR(v[2].direction[2], -1.0, 1e-12);  // ventricular view: camera on the apex side
+  EXPECT_NEAR(v[0].direction[2], 1.0, 1e-12);   // camera on the atrial side
+  EXPECT_NEAR(v[0].up[1], -1.0, 1e-12);         // anterior (LPS -y) up
   EXPECT_NE(v[0].name.find("atrial"), std::string::npos);
   auto f = anatomical_views("mitral_structural", std::nullopt);
   EXPECT_NE(f[0].name.find("no valve axis"), std::string::npos);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "valvesph/core/config.hpp"
+#include "valvesph/reports/leaflet_surface.hpp"
 
 namespace vsph::reports {
 
@@ -26,6 +27,14 @@ struct PictureSpec {
   std::array<double, 2> range{0, 0};          // colour range (lo == hi: the data range)
   std::array<double, 3> direction{0, -1, 0};  // from the focal point to the camera
   std::array<double, 3> up{0, 0, 1};
+  // Leaflet surfaces instead of points: triangulated by the renderer in each part's chart,
+  // triangles with a reference edge over max_edge_mm dropped, coloured by interpolated value.
+  std::vector<SheetPart> sheets;
+  double max_edge_mm = 0;
+  // A surface (VTK XML PolyData in mm) coloured by the points' scalars interpolated onto it
+  // (Gaussian kernel of this radius); empty: the points themselves are drawn.
+  fs::path surface_vtp;
+  double surface_radius_mm = 0;
 };
 
 struct Picture {
@@ -53,6 +62,9 @@ std::vector<Picture> render_pictures(const std::vector<PictureSpec>& specs,
 /// Writes points and scalars as a legacy ASCII VTK polydata file (vertices).
 void write_legacy_points(const fs::path& file, const std::vector<double>& points,
                          const std::vector<double>& scalars);
+
+/// Writes a sheet part: POINTS are its chart (u, v, 0); point data value, deformed, reference.
+void write_legacy_sheet(const fs::path& file, const SheetPart& part);
 
 /// The q-th quantile (0..1) of the finite values (NaN when none).
 double quantile(std::vector<double> v, double q);

@@ -48,7 +48,8 @@ Box summarise(const std::string& label, std::vector<double> values);
 /// "Nice" tick positions covering [lo, hi] (about `target` of them).
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 
-std::string svg_line_plot(const LinePlot& p, int width = 640, int height = 320);
+/// Value axis from zero (one baseline for every plot); legend right of the frame.
+std::string svg_line_plot(const LinePlot& p, int width = 760, int height = 320);
 std::string svg_box_plot(const BoxPlot& p, int width = 640, int height = 320);
 std::string svg_dot_plot(const DotPlot& p, int width = 640, int height = 320);
 
