@@ -65,7 +65,10 @@ BatchResult run_batch(const fs::path& csv, const fs::path& out_root, const Batch
     else
       ++res.skipped;
   }
-  if (opt.cohort_tables && opt.run.to == stages().size() - 1) {
+  if (opt.cohort_tables && opt.run.to < stages().size() - 1)
+    res.cohort = {"not made: the cohort tables need finished reports and this batch stopped at " +
+                  stages()[opt.run.to].name + " (run it to report, then `valvesph cohort`)"};
+  else if (opt.cohort_tables) {
     try {
       res.cohort = cohort_tables(opt.run.bin_dir, out_root, res.cases, report);
     } catch (const std::exception& e) {  // the cases' summary is printed all the same

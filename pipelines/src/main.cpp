@@ -193,6 +193,11 @@ int main(int argc, char** argv) {
         print_where(c);
         failed = failed || c.failed();
       }
+      // Last: each report, the file a reader opens.
+      for (const auto& c : cases)
+        for (const char* f : {"report.html", "report.pdf"})
+          if (fs::path p = c.case_dir / "report" / f; !c.case_dir.empty() && fs::exists(p))
+            std::cout << "report of " << c.case_id << ": " << p.string() << "\n";
       return failed ? 1 : 0;
     }
     if (*batch) {

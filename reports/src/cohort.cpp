@@ -1,6 +1,7 @@
 #include "valvesph/reports/cohort.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "valvesph/core/atomic.hpp"
@@ -10,6 +11,7 @@
 #include "valvesph/reports/case_data.hpp"
 #include "valvesph/reports/html.hpp"
 #include "valvesph/reports/reference_ranges.hpp"
+#include "valvesph/reports/svg_plot.hpp"
 
 namespace vsph::reports {
 
@@ -90,6 +92,91 @@ std::vector<Column> wide_columns(const std::vector<CohortCase>& cases,
 
 std::string cell(const json& v) { return v.is_number() ? csv_number(v.get<double>()) : ""; }
 
+// The per-patient findings (report_findings.cpp) that are single numbers, per scenario; the
+// outflow shares are added by prefix.
+const std::vector<std::string>& finding_metrics(const std::string& scenario) {
+  static const std::vector<std::string> mitral{"regurgitant_orifice_area",
+                                               "coaptation_length",
+                                               "coaptation_height",
+                                               "max_principal_stress_mean_anterior",
+                                               "max_principal_stress_p95_anterior",
+                                               "max_principal_stress_mean_posterior",
+                                               "max_principal_stress_p95_posterior",
+                                               "valve_closing_time",
+                                               "valve_opening_time"};
+  static const std::vector<std::string> aortic{"eoa_continuity",
+                                               "pressure_drop_mean",
+                                               "pressure_drop_peak",
+                                               "peak_jet_velocity",
+                                               "area_fraction_low_tawss_all",
+                                               "area_fraction_high_tawss_all",
+                                               "area_fraction_high_ecap_all",
+                                               "tawss_mean",
+                                               "osi_mean",
+                                               "ecap_mean"};
+  static const std::vector<std::string> none;
+  return scenario == "mitral_structural" ? mitral : scenario == "aortic_fsi" ? aortic : none;
+}
+
+// One plot per finding across the cases of each scenario, with the guideline's bands.
+std::string cohort_plots(const std::vector<CohortCase>& cases, const std::string& mr) {
+  std::string s;
+  std::vector<std::string> scenarios;
+  for (const auto& c : cases)
+    if (c.metrics &&
+        std::find(scenarios.begin(), scenarios.end(), c.metrics->scenario) == scenarios.end())
+      scenarios.push_back(c.metrics->scenario);
+  int plots = 0;
+  for (const auto& sc : scenarios) {
+    std::vector<const CohortCase*> of;
+    for (const auto& c : cases)
+      if (c.metrics && c.metrics->scenario == sc) of.push_back(&c);
+    std::vector<std::string> names = finding_metrics(sc);
+    for (const auto* c : of)
+      for (const auto& m : c->metrics->metrics)
+        if (m.name.rfind("outflow_share_", 0) == 0 &&
+            std::find(names.begin(), names.end(), m.name) == names.end())
+          names.push_back(m.name);
+    for (const auto& name : names) {
+      const Metric* first = nullptr;
+      for (const auto* c : of)
+        if (const Metric* m = c->metrics->find(name); m && m->status == "ok" && m->is_number()) {
+          first = m;
+          break;
+        }
+      if (!first) continue;
+      DotPlot dp{name, "[" + (first->unit.empty() ? std::string("1") : first->unit) + "]", {}, {}};
+      DotSeries values{"case value", {}};
+      for (const auto* c : of) {
+        dp.categories.push_back(c->case_id);
+        const Metric* m = c->metrics->find(name);
+        std::optional<double> v;
+        if (m && m->status == "ok" && m->is_number())
+          v = convert_unit(m->value.get<double>(), m->unit, first->unit);
+        values.values.push_back(v.value_or(std::nan("")));
+      }
+      dp.series.push_back(values);
+      std::string source;
+      if (const ReferenceRange* r = matching_range(*first, sc, mr)) {
+        for (const auto& b : r->bands) {
+          auto lo = convert_unit(b.lo, r->unit, first->unit);
+          auto hi = convert_unit(b.hi, r->unit, first->unit);
+          if (lo && hi) dp.bands.push_back({*lo, *hi, b.label, b.flagged});
+        }
+        source = "; bands: " + r->quantity + " (" + r->source + ")";
+      }
+      s += "<figure class=\"plot\" data-cohort-plot=\"" + html_escape(name) + "\">" +
+           svg_dot_plot(dp) + "<figcaption>" +
+           html_escape(sc + ": " + name + ", " + first->definition) +
+           html_escape(source.empty() ? "; no guideline band" : source) +
+           ". A case without a dot has no computed value.</figcaption></figure>";
+      ++plots;
+    }
+  }
+  if (plots == 0) return "";
+  return "<h2>Findings across patients</h2><div class=\"figs\">" + s + "</div>";
+}
+
 }  // namespace
 
 void write_cohort(const std::vector<CohortCase>& cases, const fs::path& out_dir,
@@ -167,7 +254,7 @@ void write_cohort(const std::vector<CohortCase>& cases, const fs::path& out_dir,
       "<table class=\"cohort\"><thead><tr><th>case</th><th>scenario</th><th>metrics computed</th>"
       "<th>not computed</th><th>outside guideline range</th><th>report</th><th>note</th></tr>"
       "</thead><tbody>" +
-      rows + "</tbody></table>";
+      rows + "</tbody></table>" + cohort_plots(cases, mr);
   write_file_atomic(staging.dir() / "cohort_long.csv", longt);
   write_file_atomic(staging.dir() / "cohort_wide.csv", wide);
   write_file_atomic(staging.dir() / "cohort_units.csv", unitst);

@@ -102,6 +102,10 @@ std::optional<double> in_unit(double v, const std::string& from, const std::stri
 
 }  // namespace
 
+std::optional<double> convert_unit(double v, const std::string& from, const std::string& to) {
+  return in_unit(v, from, to);
+}
+
 const std::vector<ReferenceRange>& reference_ranges(const std::string& mr_etiology) {
   static const std::vector<ReferenceRange> primary = make_ranges("primary");
   static const std::vector<ReferenceRange> secondary = make_ranges("secondary");

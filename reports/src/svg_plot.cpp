@@ -242,23 +242,39 @@ std::string svg_box_plot(const BoxPlot& p, int width, int height) {
 
 std::string svg_dot_plot(const DotPlot& p, int width, int height) {
   Frame f{width, height};
+  f.right = kLegendWidth;
   f.x0 = 0, f.x1 = std::max<size_t>(1, p.categories.size());
   f.y0 = std::numeric_limits<double>::infinity(), f.y1 = -f.y0;
   for (const auto& s : p.series)
     for (double v : s.values)
       if (std::isfinite(v)) f.y0 = std::min(f.y0, v), f.y1 = std::max(f.y1, v);
   if (f.y0 > 0) f.y0 = 0;  // magnitudes: show the zero line
+  // The band limits near the data show (a grade's edge within twice the largest value).
+  const double reach = std::isfinite(f.y1) ? 2 * std::max(std::fabs(f.y1), std::fabs(f.y0)) : 0;
+  for (const auto& b : p.bands)
+    for (double e : {b.lo, b.hi})
+      if (std::isfinite(e) && std::fabs(e) <= reach)
+        f.y0 = std::min(f.y0, e), f.y1 = std::max(f.y1, e);
   widen(f.y0, f.y1);
   auto yt = nice_ticks(f.y0, f.y1);
   f.y0 = std::min(f.y0, yt.front()), f.y1 = std::max(f.y1, yt.back());
   std::ostringstream o;
   o << header(width, height, p.title);
+  for (const auto& b : p.bands) {
+    const double lo = std::max(b.lo, f.y0), hi = std::min(b.hi, f.y1);
+    if (!(hi > lo)) continue;
+    o << "<rect class=\"band\" x=\"" << f.left << "\" y=\"" << num(f.py(hi)) << "\" width=\""
+      << f.w - f.left - f.right << "\" height=\"" << num(f.py(lo) - f.py(hi)) << "\" fill=\""
+      << (b.flagged ? "#D55E00\" fill-opacity=\"0.10" : "#009E73\" fill-opacity=\"0.16") << "\"/>";
+  }
   axes(o, f, "", p.y_label, false);
   double step = f.px(1) - f.px(0);
   for (size_t k = 0; k < p.categories.size(); ++k)
     o << "<text x=\"" << num(f.px(k + 0.5)) << "\" y=\"" << f.h - f.bottom + 16
       << "\" text-anchor=\"middle\" font-size=\"11\">" << xml_escape(p.categories[k]) << "</text>";
-  for (size_t j = 0; j < p.series.size(); ++j) {
+  const int lx = f.w - f.right + 8;
+  int ly = f.top + 10;
+  for (size_t j = 0; j < p.series.size(); ++j, ly += 14) {
     const char* c = kColours[j % 8];
     double dx = p.series.size() > 1 ? (j / (p.series.size() - 1.0) - 0.5) * step * 0.5 : 0.0;
     for (size_t k = 0; k < p.categories.size() && k < p.series[j].values.size(); ++k) {
@@ -267,10 +283,18 @@ std::string svg_dot_plot(const DotPlot& p, int width, int height) {
       o << "<circle cx=\"" << num(f.px(k + 0.5) + dx) << "\" cy=\"" << num(f.py(v))
         << "\" r=\"4\" fill=\"" << c << "\"/>";
     }
-    int lx = f.left + 8 + static_cast<int>(j) * 90;
-    o << "<circle cx=\"" << lx << "\" cy=\"" << f.top + 10 << "\" r=\"4\" fill=\"" << c
-      << "\"/><text x=\"" << lx + 8 << "\" y=\"" << f.top + 14 << "\" font-size=\"10\">"
-      << xml_escape(p.series[j].label) << "</text>";
+    o << "<g class=\"legend\"><circle cx=\"" << lx + 4 << "\" cy=\"" << ly - 4
+      << "\" r=\"4\" fill=\"" << c << "\"/><text x=\"" << lx + 14 << "\" y=\"" << ly
+      << "\" font-size=\"10\">" << xml_escape(p.series[j].label) << "</text></g>";
+  }
+  for (const auto& b : p.bands) {
+    std::string label = b.label.size() > 34 ? b.label.substr(0, 33) + "\u2026" : b.label;
+    o << "<g class=\"legend\"><rect x=\"" << lx << "\" y=\"" << ly - 9
+      << "\" width=\"10\" height=\"10\" fill=\""
+      << (b.flagged ? "#D55E00\" fill-opacity=\"0.3" : "#009E73\" fill-opacity=\"0.4")
+      << "\"/><text x=\"" << lx + 14 << "\" y=\"" << ly << "\" font-size=\"10\">"
+      << xml_escape(label) << "</text></g>";
+    ly += 14;
   }
   o << "</svg>";
   return o.str();

@@ -157,10 +157,14 @@ TEST(PipeCli, BatchSummaryAndExitCode) {
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("2 cases: 1 done, 1 skipped, 0 failed"), std::string::npos) << r.out;
   EXPECT_NE(read_text(cli.dir / "out/cohort/cohort_long.csv").find("p02,"), std::string::npos);
-  // Without the report stage's cohort mode the batch says so.
-  r = cli("batch " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out") + " --to metrics");
+  // A batch that stops before the report says that the cohort tables need finished reports.
+  r = cli("batch " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out") + " --to particles");
   EXPECT_EQ(r.rc, 0) << r.out;
-  EXPECT_EQ(r.out.find("cohort tables"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cohort tables: not made: the cohort tables need finished reports and "
+                       "this batch stopped at particles (run it to report, then `valvesph "
+                       "cohort`)\n"),
+            std::string::npos)
+      << r.out;
   r = cli("cohort " + q(cli.dir / "c.csv") + " --out " + q(cli.dir / "out"));
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("(2 of this cohort's cases have a report)"), std::string::npos) << r.out;

@@ -486,6 +486,47 @@ TEST(ReportCohort, CsvTablesParseBackToTheSameValues) {
   remove_output(out);
 }
 
+// cohort.html plots each finding per patient over the guideline's bands: a severe and a normal
+// effective orifice area each sit in their band.
+TEST(ReportCohort, FindingsPlottedPerPatientInTheirBands) {
+  fs::path out = fresh_dir("cohort_plots");
+  make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv"});
+  json mj = vsph::read_json_file((fixtures_dir() / "metrics_aortic.json").string());
+  mj["case_id"] = "p05_severe";
+  for (auto& m : mj["metrics"])
+    if (m["name"] == "eoa_continuity") m["value"] = 0.8;  // cm^2: severe stenosis (< 1.0)
+  std::ofstream(out / "p05.json") << mj.dump(1);
+  make_case_tree(out, {(out / "p05.json").string(), "curves_aortic.csv"});
+  int rc = run(kReport + " --cohort " + out.string() + " --out " + (out / "cohort").string(),
+               out / "log.txt");
+  ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
+  const std::string html = read_text(out / "cohort" / "cohort.html");
+  const size_t at = html.find("data-cohort-plot=\"eoa_continuity\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string svg = html.substr(at, html.find("</svg>", at) - at);
+  std::vector<std::pair<double, double>> bands;  // y, height in order: severe, moderate, ...
+  std::regex band(
+      "class=\"band\" x=\"[^\"]*\" y=\"([^\"]*)\" width=\"[^\"]*\" height=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), band); it != std::sregex_iterator();
+       ++it)
+    bands.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+  std::vector<double> dots;  // cy of the case dots (not the legend's), cases by folder name
+  std::regex dot("<circle cx=\"[^\"]*\" cy=\"([^\"]*)\" r=\"4\"");
+  const std::string data = svg.substr(0, svg.find("class=\"legend\""));
+  for (auto it = std::sregex_iterator(data.begin(), data.end(), dot); it != std::sregex_iterator();
+       ++it)
+    dots.push_back(std::stod((*it)[1]));
+  ASSERT_GE(bands.size(), 4u);
+  ASSERT_EQ(dots.size(), 2u);
+  auto inside = [&](double y, size_t b) {
+    return y >= bands[b].first && y <= bands[b].first + bands[b].second;
+  };
+  EXPECT_TRUE(inside(dots[0], 3)) << "p01 (3.43 cm^2) not in the normal 3-4 band";
+  EXPECT_TRUE(inside(dots[1], 0)) << "p05 (0.8 cm^2) not in the severe band";
+  EXPECT_NE(html.find("data-cohort-plot=\"pressure_drop_mean\""), std::string::npos);
+  remove_output(out);
+}
+
 TEST(ReportCohort, AnUnreadableManifestLeavesOnlyItsCaseWithoutMetrics) {
   fs::path out = fresh_dir("cohort_corrupt");
   make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv", false, false});

@@ -62,6 +62,9 @@ std::string why_not_graded(const Metric& m, const std::string& scenario,
 /// A band's limits in `unit` as a report reads them: "< 20 mm^2", "20-40 mm^2", ">= 40 mm^2".
 std::string band_limits(const ReferenceRange& r, const Band& b, const std::string& unit);
 
+/// `v` in unit `from` converted to `to` (nullopt when not convertible).
+std::optional<double> convert_unit(double v, const std::string& from, const std::string& to);
+
 /// A compact text of a range's bands in its unit.
 std::string describe_range(const ReferenceRange& r);
 

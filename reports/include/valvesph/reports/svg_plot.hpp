@@ -36,10 +36,18 @@ struct DotSeries {
   std::vector<double> values;  // one per category, NaN where absent
 };
 
+/// A reference band behind a dot plot (a guideline grade): [lo, hi) in the plot's unit.
+struct RefBand {
+  double lo, hi;
+  std::string label;
+  bool flagged;  // outside the normal range (shaded orange; normal: green)
+};
+
 struct DotPlot {
   std::string title, y_label;
   std::vector<std::string> categories;
   std::vector<DotSeries> series;
+  std::vector<RefBand> bands = {};
 };
 
 /// Five-number summary of `values` (sorted copy; NaN ignored); n = 0 when none are finite.
@@ -51,7 +59,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 /// Value axis from zero (one baseline for every plot); legend right of the frame.
 std::string svg_line_plot(const LinePlot& p, int width = 760, int height = 320);
 std::string svg_box_plot(const BoxPlot& p, int width = 640, int height = 320);
-std::string svg_dot_plot(const DotPlot& p, int width = 640, int height = 320);
+/// Legend (series, then bands) right of the frame.
+std::string svg_dot_plot(const DotPlot& p, int width = 760, int height = 320);
 
 /// Escapes &, <, >, " and ' for XML text and attributes.
 std::string xml_escape(const std::string& s);
