@@ -158,6 +158,36 @@ void write_fields(const fs::path& file, bool wall, bool leaflets) {
   write_particles_file(file, s);
 }
 
+// The lumen surface of the fixture wall (write_fields): the 12 mm cylinder, 0-87 mm, in mm as
+// the segmentation writes structures (VTK XML PolyData, ASCII).
+void write_lumen(const fs::path& file) {
+  const int n = 30, m = 16;
+  std::ostringstream pts, conn, off;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      double a = 2 * M_PI * j / m;
+      pts << 12 * std::cos(a) << " " << 12 * std::sin(a) << " " << 3.0 * i << " ";
+    }
+  int tris = 0;
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      int a = i * m + j, b = i * m + (j + 1) % m, c = a + m, d = b + m;
+      conn << a << " " << b << " " << d << " " << a << " " << d << " " << c << " ";
+      off << 3 * (++tris) << " " << 3 * (++tris) << " ";
+    }
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+                         "byte_order=\"LittleEndian\"><PolyData><Piece NumberOfPoints=\""
+                      << n * m << "\" NumberOfPolys=\"" << tris
+                      << "\"><Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                         "format=\"ascii\">"
+                      << pts.str()
+                      << "</DataArray></Points><Polys><DataArray type=\"Int64\" "
+                         "Name=\"connectivity\" format=\"ascii\">"
+                      << conn.str()
+                      << "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">"
+                      << off.str() << "</DataArray></Polys></Piece></PolyData></VTKFile>\n";
+}
+
 }  // namespace
 
 fs::path make_case_tree(const fs::path& out, const TreeOptions& o) {
@@ -183,6 +213,11 @@ fs::path make_case_tree(const fs::path& out, const TreeOptions& o) {
   }
   if (period > 0) cycle = {{"cycle_start", 0.0}, {"cycle_period", period}};
   write_manifest(c / "metrics", "metrics", json::object(), cycle);
+  if (o.lumen) {
+    fs::create_directories(c / "segmentation" / "structures");
+    write_lumen(c / "segmentation" / "structures" / "lumen.vtp");
+    write_manifest(c / "segmentation", "segmentation", json::object());
+  }
   if (o.particles) {
     // The particles stage's layout of the fixture leaflets: one layer, reference = peak shape.
     fs::create_directories(c / "particles");

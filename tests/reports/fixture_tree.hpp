@@ -16,6 +16,7 @@ struct TreeOptions {
   bool wall_fields = false;     // write metrics/fields.h5 (wall with tawss, osi, ecap)
   bool leaflet_fields = false;  // write metrics/fields.h5 leaflets (stress, contact pressure)
   bool particles = false;       // write particles/particles.h5 (the leaflets' column layout)
+  bool lumen = false;           // write segmentation/structures/lumen.vtp (the wall's cylinder)
   // The metrics stage's cycle (metrics.cycle_start 0, cycle_period): 0 takes the curves'
   // last time (a whole cycle simulated); none without curves.
   double cycle_period = 0;

@@ -117,11 +117,14 @@ bool rendering_possible() {
 
 TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
   fs::path out = fresh_dir("structure");
-  fs::path c = make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv", true, true});
+  TreeOptions o{"metrics_aortic.json", "curves_aortic.csv", true, true};
+  o.lumen = true;
+  fs::path c = make_case_tree(out, o);
   fs::path cf =
       write_case_file(c, R"({"pictures": true, "picture_width": 400, "picture_height": 300})");
   int rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() + " --in " +
-                   (c / "solver").string() + " --out " + (c / "report").string(),
+                   (c / "solver").string() + " --in " + (c / "segmentation").string() + " --out " +
+                   (c / "report").string(),
                out / "log.txt");
   ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
   std::string html = read_text(c / "report" / "report.html");
@@ -189,6 +192,9 @@ TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
     EXPECT_EQ(html.find("picture-missing"), std::string::npos) << "a picture failed";
     EXPECT_TRUE(fs::exists(c / "report" / "figures" / "wall_tawss_1.png"));
     EXPECT_TRUE(fs::exists(c / "report" / "figures" / "wall_ecap_2.png"));
+    // TAWSS, OSI and ECAP on the lumen surface, front and back.
+    EXPECT_NE(html.find("Aortic wall OSI (back (posterior) view), on the lumen surface"),
+              std::string::npos);
     EXPECT_TRUE(fs::exists(c / "report" / "figures" / "coaptation_zone.png"));
   } else {
     EXPECT_NE(html.find("not rendered: no X display"), std::string::npos);
@@ -200,7 +206,8 @@ TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
   expect_colour_range(c, "wall_tawss_1", tawss);
   // Identical inputs: the stage is skipped.
   rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() + " --in " +
-               (c / "solver").string() + " --out " + (c / "report").string(),
+               (c / "solver").string() + " --in " + (c / "segmentation").string() + " --out " +
+               (c / "report").string(),
            out / "log2.txt");
   EXPECT_EQ(rc, 0);
   EXPECT_NE(read_text(out / "log2.txt").find("up to date"), std::string::npos);
