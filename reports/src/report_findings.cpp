@@ -99,7 +99,7 @@ struct Findings {
     std::string result, beyond;
     for (const char* s : {"A1", "A2", "A3", "P1", "P2", "P3"})
       if (const Metric* m = ok(std::string("prolapse_height_") + s)) {
-        double mm = m->unit == "mm" ? m->value.get<double>() : std::nan("");
+        double mm = convert_unit(m->value.get<double>(), m->unit, "mm").value_or(std::nan(""));
         result += (result.empty() ? "" : ", ") + std::string(s) + " " + value(*m);
         if (mm > 2.0) beyond += (beyond.empty() ? "" : ", ") + std::string(s);
       }
