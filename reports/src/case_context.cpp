@@ -60,6 +60,10 @@ CaseContext case_context(const CaseData& c) {
   x.cycle_start = config_number(m, "metrics", "cycle_start");
   x.cycle_period = config_number(m, "metrics", "cycle_period");
   x.valve = has_valve(c);
+  if (const StageFolder* p = c.stage("particles"))
+    if (auto sp = p->manifest.config.value("particles", json::object()).value("spacing_mm", json());
+        sp.is_number() && sp.get<double>() > 0)
+      x.spacing_mm = sp.get<double>();
   if (!x.simulated) {
     x.window_note =
         "The simulated time span is not known (no curves.csv and no solver results): "

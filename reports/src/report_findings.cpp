@@ -225,8 +225,14 @@ std::string findings_section(ReportBuild& b) {
     s += ".</p>";
   }
   for (const auto& [what, why] : f.absent) b.appendix.push_back({"finding: " + what, why});
-  // The one picture: the valve's stress (atrial view) where there is a valve, else the wall.
-  for (const char* name : {"valve_stress_1", "wall_tawss_1", "wall_ecap_1", "wall_osi_1"}) {
+  // The one picture: the mitral valve's stress (atrial view), the aortic valve's jet, else the
+  // wall's TAWSS.
+  const std::vector<std::string> key =
+      sc == "mitral_structural" ? std::vector<std::string>{"valve_stress_1"}
+      : b.ctx.valve
+          ? std::vector<std::string>{"flow_velocity_plane", "valve_stress_1", "wall_tawss_1"}
+          : std::vector<std::string>{"wall_tawss_1", "flow_velocity_plane"};
+  for (const auto& name : key) {
     auto it = std::find_if(b.pictures.begin(), b.pictures.end(),
                            [&](const Picture& p) { return p.name == name && !p.png.empty(); });
     if (it == b.pictures.end()) continue;

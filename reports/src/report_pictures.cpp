@@ -200,18 +200,26 @@ void render_report_pictures(ReportBuild& b) {
   }
   if (scenario == "aortic_fsi") {
     std::string why;
+    try {
+      if (auto jet = jet_picture(b, why)) {
+        b.colour_ranges[jet->name] = robust_range(jet->scalars, "m/s").summary;
+        specs.push_back(std::move(*jet));
+      } else {
+        notes.push_back({"flow picture (velocity on the valve's mid-plane)", why});
+      }
+    } catch (const Error& e) {
+      notes.push_back({"flow picture (velocity on the valve's mid-plane)", e.what()});
+    }
+  }
+  if (scenario == "aortic_fsi") {
+    std::string why;
     auto wall = wall_fields(b.main, why);
     const auto wall_views = front_back_views();
     fs::path lumen;
     if (const StageFolder* seg = b.main.stage("segmentation"))
       if (fs::exists(seg->dir / "structures" / "lumen.vtp"))
         lumen = seg->dir / "structures" / "lumen.vtp";
-    double spacing_mm = 1.0;
-    if (const StageFolder* pf = b.main.stage("particles"))
-      if (auto sp =
-              pf->manifest.config.value("particles", json::object()).value("spacing_mm", json());
-          sp.is_number())
-        spacing_mm = sp.get<double>();
+    const double spacing_mm = b.ctx.spacing_mm;
     for (const char* key : {"tawss", "osi", "ecap"}) {
       const Field* f = wall ? find_field(*wall, key) : nullptr;
       if (!f || !wall->has("position")) {

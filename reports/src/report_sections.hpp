@@ -24,8 +24,8 @@ struct ReportBuild {
   CaseContext ctx = {};  // simulated window against the cycle, valve present
   /// What was not computed or not shown, and why (the report's one appendix): {what, why}.
   std::vector<std::pair<std::string, std::string>> appendix = {};
-  std::vector<Picture> pictures = {};  // rendered pictures (the findings take one)
-  std::string key_picture = {};        // name of the picture shown with the findings
+  std::vector<Picture> pictures = {};   // rendered pictures (the findings take one)
+  std::string key_picture = {};         // name of the picture shown with the findings
   json colour_ranges = json::object();  // picture -> its colour range and field statistics
   ReportOutput out = {};
   int figure_count = 0;
@@ -54,6 +54,9 @@ struct ColourRange {
   json summary;
 };
 ColourRange robust_range(const std::vector<double>& field, const std::string& unit = "kPa");
+
+/// The jet picture (aortic): velocity magnitude on the valve's mid-plane, or why not.
+std::optional<PictureSpec> jet_picture(const ReportBuild& b, std::string& why);
 
 /// A rendered picture as an HTML figure.
 std::string picture_figure(const ReportBuild& b, const Picture& p);

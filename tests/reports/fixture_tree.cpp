@@ -96,10 +96,32 @@ ParticleSet leaflet_step(double load) {
   return s;
 }
 
-void write_results(const fs::path& file) {
+// Fluid in a 12 mm tube on a 2 mm grid (z 0-30 mm), axial Poiseuille speed scaled by `load`.
+void add_fluid(ParticleSet& s, double load) {
+  std::vector<double> pos, vel;
+  for (int iz = 0; iz <= 15; ++iz)
+    for (int ix = -6; ix <= 6; ++ix)
+      for (int iy = -6; iy <= 6; ++iy) {
+        const double x = 2.0 * ix, y = 2.0 * iy, r2 = x * x + y * y;
+        if (r2 > 144) continue;
+        pos.insert(pos.end(), {x * 1e-3, y * 1e-3, 2.0 * iz * 1e-3});
+        vel.insert(vel.end(), {0.0, 0.0, 1.5 * (1 - r2 / 144) * load});
+      }
+  Body& b = s.add_body("fluid", "fluid", pos.size() / 3);
+  b.add("position", 3, "m");
+  b.add("velocity", 3, "m/s");
+  b.at("position").real = pos;
+  b.at("velocity").real = vel;
+}
+
+void write_results(const fs::path& file, bool fluid) {
   {
     auto w = ResultsWriter::create(file);
-    for (int k = 0; k < 5; ++k) w.append(0.1 * k, leaflet_step(1.0 + std::sin(M_PI * k / 4.0)));
+    for (int k = 0; k < 5; ++k) {
+      ParticleSet s = leaflet_step(1.0 + std::sin(M_PI * k / 4.0));
+      if (fluid) add_fluid(s, std::sin(M_PI * k / 4.0));
+      w.append(0.1 * k, s);
+    }
   }
   h5::Handle f = h5::open_file(file, true);
   for (int k = 0; k < 5; ++k) {
@@ -212,6 +234,12 @@ fs::path make_case_tree(const fs::path& out, const TreeOptions& o) {
     period = std::stod(last.substr(0, last.find(',')));
   }
   if (period > 0) cycle = {{"cycle_start", 0.0}, {"cycle_period", period}};
+  if (o.fluid)
+    cycle["planes"] = {{{"name", "vena_contracta"},
+                        {"role", "vena_contracta"},
+                        {"centre", {0.0, 0.0, 10.0}},
+                        {"normal", {0.0, 0.0, 1.0}},
+                        {"radius", 12.0}}};
   write_manifest(c / "metrics", "metrics", json::object(), cycle);
   if (o.lumen) {
     fs::create_directories(c / "segmentation" / "structures");
@@ -238,7 +266,7 @@ fs::path make_case_tree(const fs::path& out, const TreeOptions& o) {
   }
   if (o.solver) {
     fs::create_directories(c / "solver");
-    write_results(c / "solver" / "results.h5");
+    write_results(c / "solver" / "results.h5", o.fluid);
     std::ofstream(c / "solver" / "log.txt") << "12:00:00 [warn] time step reduced 3 times\n";
     write_manifest(c / "solver", "solver",
                    {{"steps", 5000}, {"mass_balance_error", 1.2e-4}, {"max_penetration_m", 2e-5}});

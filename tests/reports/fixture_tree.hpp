@@ -17,6 +17,10 @@ struct TreeOptions {
   bool leaflet_fields = false;  // write metrics/fields.h5 leaflets (stress, contact pressure)
   bool particles = false;       // write particles/particles.h5 (the leaflets' column layout)
   bool lumen = false;           // write segmentation/structures/lumen.vtp (the wall's cylinder)
+  // With `solver`: a fluid body in results.h5 (a 12 mm tube, 2 mm grid, axial speed
+  // 1.5 (1 - r^2 / R^2) sin(pi k / 4) m/s at step k) and the metrics stage's vena_contracta
+  // plane at z = 10 mm.
+  bool fluid = false;
   // The metrics stage's cycle (metrics.cycle_start 0, cycle_period): 0 takes the curves'
   // last time (a whole cycle simulated); none without curves.
   double cycle_period = 0;

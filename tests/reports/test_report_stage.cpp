@@ -119,6 +119,7 @@ TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
   fs::path out = fresh_dir("structure");
   TreeOptions o{"metrics_aortic.json", "curves_aortic.csv", true, true};
   o.lumen = true;
+  o.fluid = true;
   fs::path c = make_case_tree(out, o);
   fs::path cf =
       write_case_file(c, R"({"pictures": true, "picture_width": 400, "picture_height": 300})");
@@ -204,6 +205,18 @@ TEST(ReportStage, EveryMetricWithItsUnitAndNothingElse) {
   for (int i = 0; i < 30; ++i)
     for (int j = 0; j < 16; ++j) tawss.push_back(0.3 + 2.0 * i / 30);
   expect_colour_range(c, "wall_tawss_1", tawss);
+  // The jet at peak systole (0.2 s, step 2: full speed) on the vena contracta plane (z = 10 mm,
+  // the fixture's grid layer there): 1.5 (1 - r^2 / 144) m/s, r <= 12 mm.
+  std::vector<double> jet;
+  for (int ix = -6; ix <= 6; ++ix)
+    for (int iy = -6; iy <= 6; ++iy)
+      if (double r2 = 4.0 * (ix * ix + iy * iy); r2 <= 144) jet.push_back(1.5 * (1 - r2 / 144));
+  expect_colour_range(c, "flow_velocity_plane", jet);
+  if (rendering_possible()) {
+    EXPECT_TRUE(fs::exists(c / "report" / "figures" / "flow_velocity_plane.png"));
+    // A valve: the findings show the jet.
+    EXPECT_LT(html.find("data-picture=\"flow_velocity_plane\""), html.find("id=\"metrics\""));
+  }
   // Identical inputs: the stage is skipped.
   rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() + " --in " +
                (c / "solver").string() + " --in " + (c / "segmentation").string() + " --out " +

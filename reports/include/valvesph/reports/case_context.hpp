@@ -17,11 +17,12 @@ struct CaseContext {
   bool whole_cycle = false;                            // the simulated span holds the whole cycle
   bool valve = false;                                  // mitral leaflets, or an aortic valve body
   std::string window_note;  // one line for the top of the report when !whole_cycle
+  double spacing_mm = 1.0;  // the particles stage's spacing (1 mm when not known)
   Applicability applicability() const { return {whole_cycle, valve}; }
 };
 
 /// From curves.csv (else solver/results.h5) times, the metrics manifest's cycle_start and
-/// cycle_period, and the particles manifest or the valve metrics.
+/// cycle_period, and the particles manifest (spacing, valve) or the valve metrics.
 CaseContext case_context(const CaseData& c);
 
 }  // namespace vsph::reports
