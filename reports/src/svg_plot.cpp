@@ -212,6 +212,7 @@ std::string svg_box_plot(const BoxPlot& p, int width, int height) {
   f.y0 = std::numeric_limits<double>::infinity(), f.y1 = -f.y0;
   for (const auto& b : p.boxes)
     if (b.n) f.y0 = std::min(f.y0, b.min), f.y1 = std::max(f.y1, b.max);
+  if (std::isfinite(f.y0)) f.y0 = std::min(f.y0, 0.0), f.y1 = std::max(f.y1, 0.0);  // baseline
   widen(f.y0, f.y1);
   auto yt = nice_ticks(f.y0, f.y1);
   f.y0 = std::min(f.y0, yt.front()), f.y1 = std::max(f.y1, yt.back());
