@@ -45,12 +45,13 @@ void remove_output(const fs::path& dir) {
 
 namespace {
 
-void write_manifest(const fs::path& dir, const std::string& stage, const json& summary) {
+void write_manifest(const fs::path& dir, const std::string& stage, const json& summary,
+                    const json& section = {{"example", 1}}) {
   Manifest m;
   m.stage = stage;
   m.tool_version = "0.1.0+gtest";
   m.git_commit = "0123456789abcdef0123456789abcdef01234567";
-  m.config = {{"id", "fixture"}, {stage, {{"example", 1}}}};
+  m.config = {{"id", "fixture"}, {stage, section}};
   m.config_hash = config_hash(m.config);
   m.start = m.end = now_iso8601();
   m.wall_s = 1.5;
@@ -95,10 +96,32 @@ ParticleSet leaflet_step(double load) {
   return s;
 }
 
-void write_results(const fs::path& file) {
+// Fluid in a 12 mm tube on a 2 mm grid (z 0-30 mm), axial Poiseuille speed scaled by `load`.
+void add_fluid(ParticleSet& s, double load) {
+  std::vector<double> pos, vel;
+  for (int iz = 0; iz <= 15; ++iz)
+    for (int ix = -6; ix <= 6; ++ix)
+      for (int iy = -6; iy <= 6; ++iy) {
+        const double x = 2.0 * ix, y = 2.0 * iy, r2 = x * x + y * y;
+        if (r2 > 144) continue;
+        pos.insert(pos.end(), {x * 1e-3, y * 1e-3, 2.0 * iz * 1e-3});
+        vel.insert(vel.end(), {0.0, 0.0, 1.5 * (1 - r2 / 144) * load});
+      }
+  Body& b = s.add_body("fluid", "fluid", pos.size() / 3);
+  b.add("position", 3, "m");
+  b.add("velocity", 3, "m/s");
+  b.at("position").real = pos;
+  b.at("velocity").real = vel;
+}
+
+void write_results(const fs::path& file, bool fluid) {
   {
     auto w = ResultsWriter::create(file);
-    for (int k = 0; k < 5; ++k) w.append(0.1 * k, leaflet_step(1.0 + std::sin(M_PI * k / 4.0)));
+    for (int k = 0; k < 5; ++k) {
+      ParticleSet s = leaflet_step(1.0 + std::sin(M_PI * k / 4.0));
+      if (fluid) add_fluid(s, std::sin(M_PI * k / 4.0));
+      w.append(0.1 * k, s);
+    }
   }
   h5::Handle f = h5::open_file(file, true);
   for (int k = 0; k < 5; ++k) {
@@ -157,6 +180,36 @@ void write_fields(const fs::path& file, bool wall, bool leaflets) {
   write_particles_file(file, s);
 }
 
+// The lumen surface of the fixture wall (write_fields): the 12 mm cylinder, 0-87 mm, in mm as
+// the segmentation writes structures (VTK XML PolyData, ASCII).
+void write_lumen(const fs::path& file) {
+  const int n = 30, m = 16;
+  std::ostringstream pts, conn, off;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      double a = 2 * M_PI * j / m;
+      pts << 12 * std::cos(a) << " " << 12 * std::sin(a) << " " << 3.0 * i << " ";
+    }
+  int tris = 0;
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      int a = i * m + j, b = i * m + (j + 1) % m, c = a + m, d = b + m;
+      conn << a << " " << b << " " << d << " " << a << " " << d << " " << c << " ";
+      off << 3 * (++tris) << " " << 3 * (++tris) << " ";
+    }
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+                         "byte_order=\"LittleEndian\"><PolyData><Piece NumberOfPoints=\""
+                      << n * m << "\" NumberOfPolys=\"" << tris
+                      << "\"><Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                         "format=\"ascii\">"
+                      << pts.str()
+                      << "</DataArray></Points><Polys><DataArray type=\"Int64\" "
+                         "Name=\"connectivity\" format=\"ascii\">"
+                      << conn.str()
+                      << "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">"
+                      << off.str() << "</DataArray></Polys></Piece></PolyData></VTKFile>\n";
+}
+
 }  // namespace
 
 fs::path make_case_tree(const fs::path& out, const TreeOptions& o) {
@@ -171,10 +224,49 @@ fs::path make_case_tree(const fs::path& out, const TreeOptions& o) {
     fs::copy_file(where(o.curves_fixture), c / "metrics" / "curves.csv");
   if (o.wall_fields || o.leaflet_fields)
     write_fields(c / "metrics" / "fields.h5", o.wall_fields, o.leaflet_fields);
-  write_manifest(c / "metrics", "metrics", json::object());
+  json cycle{{"example", 1}};
+  double period = o.cycle_period;
+  if (period <= 0 && !o.curves_fixture.empty()) {
+    std::ifstream in(where(o.curves_fixture));
+    std::string line, last;
+    while (std::getline(in, line))
+      if (!line.empty()) last = line;
+    period = std::stod(last.substr(0, last.find(',')));
+  }
+  if (period > 0) cycle = {{"cycle_start", 0.0}, {"cycle_period", period}};
+  if (o.fluid)
+    cycle["planes"] = {{{"name", "vena_contracta"},
+                        {"role", "vena_contracta"},
+                        {"centre", {0.0, 0.0, 10.0}},
+                        {"normal", {0.0, 0.0, 1.0}},
+                        {"radius", 12.0}}};
+  write_manifest(c / "metrics", "metrics", json::object(), cycle);
+  if (o.lumen) {
+    fs::create_directories(c / "segmentation" / "structures");
+    write_lumen(c / "segmentation" / "structures" / "lumen.vtp");
+    write_manifest(c / "segmentation", "segmentation", json::object());
+  }
+  if (o.particles) {
+    // The particles stage's layout of the fixture leaflets: one layer, reference = peak shape.
+    fs::create_directories(c / "particles");
+    ParticleSet step = leaflet_step(1.0);
+    const Body& src = step.body("leaflets");
+    ParticleSet ps;
+    ps.attributes = {{"valve_axis", {0.0, 0.0, -1.0}}, {"spacing", 0.002}};
+    Body& b = ps.add_body("leaflets", "elastic_solid", src.count);
+    b.attributes = {{"layers", 1}};
+    b.add("position", 3, "m");
+    b.add("reference_position", 3, "m");
+    b.add("layer", 1, "1", true);
+    b.add("leaflet_id", 1, "1", true);
+    b.at("position").real = b.at("reference_position").real = src.at("position").real;
+    b.at("leaflet_id").ints = src.at("leaflet_id").ints;
+    write_particles_file(c / "particles" / "particles.h5", ps);
+    write_manifest(c / "particles", "particles", json::object());
+  }
   if (o.solver) {
     fs::create_directories(c / "solver");
-    write_results(c / "solver" / "results.h5");
+    write_results(c / "solver" / "results.h5", o.fluid);
     std::ofstream(c / "solver" / "log.txt") << "12:00:00 [warn] time step reduced 3 times\n";
     write_manifest(c / "solver", "solver",
                    {{"steps", 5000}, {"mass_balance_error", 1.2e-4}, {"max_penetration_m", 2e-5}});
@@ -188,6 +280,8 @@ fs::path write_case_file(const fs::path& case_dir, const std::string& report_jso
          {"scenario", mj["scenario"]},
          {"inputs", {{"phantom", "aorta"}}},
          {"report", json::parse(report_json)}};
+  // report.pdf only where a test asks for it (Chromium takes a second or two).
+  if (!c["report"].contains("pdf")) c["report"]["pdf"] = false;
   fs::path f = case_dir.parent_path() / (mj["case_id"].get<std::string>() + ".json");
   std::ofstream(f) << c.dump(2);
   return f;
