@@ -450,11 +450,12 @@ void coaptation_metrics(Run& run) {
   for (int r = kRegionA1; r <= kRegionP3; ++r) {
     prolapse.push_back(declare("prolapse_height_" + region_name(r), "prolapse", "mm",
                                "largest distance of region " + region_name(r) +
-                                   " beyond the annulus plane into the atrium at peak systole"));
+                                   " beyond the saddle-shaped annulus into the atrium at peak "
+                                   "systole"));
     prolapse.push_back(declare("prolapse_volume_" + region_name(r), "prolapse", "mm^3",
                                "volume between region " + region_name(r) +
-                                   " and the annulus plane on the atrial side, over the annulus "
-                                   "interior, at peak systole"));
+                                   " and the saddle-shaped annulus on the atrial side, over the "
+                                   "annulus interior, at peak systole"));
   }
   run.sheet.attempt(prolapse, [&] {
     size_t k = require_peak(run);
@@ -475,15 +476,18 @@ void coaptation_metrics(Run& run) {
     // Annulus plane: least-squares fit of the annulus ring, normal atrium -> ventricle.
     PlaneFrame f = fit_plane(ring, *run.geometry.valve_axis);
     PlaneRaster raster(f, ordered_ring(f, ring), run.settings.raster_cell.value_or(spacing / 4));
+    const AnnulusSaddle saddle(f, ring);
     std::vector<Metric> out;
     for (size_t m = 0; m < prolapse.size(); m += 2) {
       int r = kRegionA1 + static_cast<int>(m / 2);
       std::vector<Vec3> pts;
+      std::vector<double> beyond;  // atrial of the annulus at the particle's azimuth (> 0)
       double h = 0;
       for (size_t i = 0; i < b.count; ++i)
-        if (region[i] == r) {
+        if (region[i] == r && !(flags[i] & kFlagAnnulus)) {
           pts.push_back(x[i]);
-          h = std::max(h, -f.height(x[i]));
+          beyond.push_back(saddle.height_at(x[i]) - f.height(x[i]));
+          h = std::max(h, beyond.back());
         }
       if (pts.empty()) {
         Metric a = prolapse[m], v = prolapse[m + 1];
@@ -496,7 +500,8 @@ void coaptation_metrics(Run& run) {
       }
       out.push_back(at(prolapse[m], h * 1e3, t));
       out.push_back(at(prolapse[m + 1],
-                       raster.volume_beyond(pts, run.settings.footprint_factor * spacing) * 1e9,
+                       raster.volume_beyond(pts, beyond, run.settings.footprint_factor * spacing) *
+                           1e9,
                        t));
     }
     return out;

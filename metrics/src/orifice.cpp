@@ -51,6 +51,33 @@ std::vector<Vec2> ordered_ring(const PlaneFrame& f, const std::vector<Vec3>& rin
   return p;
 }
 
+AnnulusSaddle::AnnulusSaddle(const PlaneFrame& frame, const std::vector<Vec3>& ring)
+    : frame_(frame), centre_(Vec2::Zero()) {
+  VSPH_CHECK(ring.size() >= 3, "annulus saddle: fewer than 3 ring points");
+  for (const Vec3& q : ring) centre_ += frame.project(q);
+  centre_ /= static_cast<double>(ring.size());
+  for (const Vec3& q : ring) {
+    const Vec2 d = frame.project(q) - centre_;
+    ring_.emplace_back(std::atan2(d.y(), d.x()), frame.height(q));
+  }
+  std::sort(ring_.begin(), ring_.end());
+}
+
+double AnnulusSaddle::height_at(const Vec3& p) const {
+  const Vec2 d = frame_.project(p) - centre_;
+  const double a = std::atan2(d.y(), d.x());
+  // The ring's neighbours in angle, wrapping at +-pi.
+  auto hi =
+      std::lower_bound(ring_.begin(), ring_.end(), a,
+                       [](const std::pair<double, double>& e, double v) { return e.first < v; });
+  const auto& b = hi == ring_.end() ? ring_.front() : *hi;
+  const auto& l = hi == ring_.begin() ? ring_.back() : *(hi - 1);
+  double span = b.first - l.first, off = a - l.first;
+  if (span <= 0.0) span += 2.0 * M_PI;
+  if (off < 0.0) off += 2.0 * M_PI;
+  return span > 0.0 ? l.second + (b.second - l.second) * off / span : l.second;
+}
+
 namespace {
 
 // Crossing-number point-in-polygon test (Shimrat 1962, even-odd rule).
@@ -125,11 +152,18 @@ double PlaneRaster::open_area(const std::vector<Vec3>& points, double r) const {
 }
 
 double PlaneRaster::volume_beyond(const std::vector<Vec3>& points, double r) const {
+  std::vector<double> beyond;
+  for (const Vec3& p : points) beyond.push_back(-frame_.height(p));
+  return volume_beyond(points, beyond, r);
+}
+
+double PlaneRaster::volume_beyond(const std::vector<Vec3>& points,
+                                  const std::vector<double>& beyond, double r) const {
   std::vector<double> h(inside_.size(), 0.0);
-  for (const Vec3& p : points) {
-    double beyond = -frame_.height(p);
-    if (beyond <= 0.0) continue;
-    for_cells_within(frame_.project(p), r, [&](size_t k) { h[k] = std::max(h[k], beyond); });
+  for (size_t i = 0; i < points.size(); ++i) {
+    const double b = beyond[i];
+    if (b <= 0.0) continue;
+    for_cells_within(frame_.project(points[i]), r, [&](size_t k) { h[k] = std::max(h[k], b); });
   }
   double v = 0.0;
   for (size_t k = 0; k < inside_.size(); ++k)

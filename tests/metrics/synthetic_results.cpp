@@ -132,8 +132,11 @@ void write_mitral(const fs::path& dir, const Mitral& m) {
           py = Ra * std::sin(phi);
           pz = Ra - rho;
         }
-        if (closed && p.region == vsph::kRegionP2 && std::abs(p.y) >= 2e-3 - 1e-12)
+        if (closed && p.region == vsph::kRegionP2 && std::abs(p.y) >= 2e-3 - 1e-12 &&
+            !(p.flags & vsph::kFlagAnnulus))  // the annulus stays on its ring
           pz = -m.prolapse;
+        if (closed || (p.flags & vsph::kFlagAnnulus))
+          pz -= m.saddle * std::cos(2.0 * std::atan2(p.y, p.x));
         double X[3] = {px, py, pz}, R[3] = {p.x, p.y, p.z};
         for (int c = 0; c < 3; ++c) {
           x[3 * i + c] = X[c];

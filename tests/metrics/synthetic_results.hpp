@@ -19,6 +19,7 @@ struct Mitral {
   double gap = 2e-3;         // closed: strip |y| < gap / 2 stays open
   double prolapse = 1.5e-3;  // P2 (|y| >= 2 mm) rises this far to -z (atrium) when closed
   double contact_x = 5e-3;   // contact (80 kPa) on |x| <= this, |y| <= 1.5 mm, when closed
+  double saddle = 0.0;       // annulus (and the closed leaflets) raised saddle cos(2 phi) to -z
   bool with_contact = true;  // write contact_pressure
 };
 

@@ -170,6 +170,23 @@ TEST(MetricsStage, MitralSyntheticCycle) {
 // Leaflet separation: the closed free edges y = +-1 mm are 2 mm apart, 47 particles each
 // (x = -11.5 .. 11.5 mm). With a declared contact distance of 2.4 mm (search 4.8 mm) and every
 // particle closer than it counted inside, the 94 free-edge particles are inside while closed.
+TEST(MetricsStage, ProlapseIsMeasuredBeyondTheSaddleShapedAnnulus) {
+  // A saddle annulus whose high points lie 2 mm atrial of its plane, the closed leaflets on
+  // the saddle, P2 lifted 1.5 mm beyond it: only P2 prolapses, by 1.5 mm (beyond the plane
+  // the annulus row itself would read 2 mm everywhere near the saddle's high points).
+  fs::path solver = synth::fresh_dir("mitral_saddle_solver");
+  synth::Mitral m;
+  m.saddle = 2e-3;
+  synth::write_mitral(solver, m);
+  Sheet s = run_case("mitral_saddle", R"({"id": "synth_mitral", "scenario": "mitral_structural",
+    "metrics": {"closed_area_fraction": 0.15}})",
+                     solver);
+  // Linear interpolation between ring particles ~0.5 mm apart on the 2 mm cos(2 phi): 0.01 mm.
+  EXPECT_NEAR(s.value("prolapse_height_P2"), 1.5, 0.02);
+  for (const char* r : {"A1", "A2", "A3", "P1", "P3"})
+    EXPECT_LT(s.value(std::string("prolapse_height_") + r), 0.02) << r;
+}
+
 TEST(MetricsStage, MitralLeafletSeparation) {
   fs::path solver = synth::fresh_dir("mitral_separation_solver");
   synth::write_mitral(solver);

@@ -2,6 +2,7 @@
 // particles projected onto it as discs (footprints). Gives the open (uncovered) area of an
 // orifice and the volume of a surface lying beyond the plane.
 #pragma once
+#include <utility>
 #include <vector>
 
 #include "valvesph/metrics/stress.hpp"
@@ -25,6 +26,23 @@ PlaneFrame fit_plane(const std::vector<Vec3>& points, const Vec3& orient);
 /// Ring points ordered by angle about their centroid in the plane.
 std::vector<Eigen::Vector2d> ordered_ring(const PlaneFrame& f, const std::vector<Vec3>& ring);
 
+/// The saddle-shaped annulus as a height over the plane by azimuth: the ring's heights
+/// interpolated linearly in the angle about the ring's in-plane centroid. Leaflet prolapse is
+/// measured beyond this surface, not beyond the plane: the saddle's high points lie 1-3 mm
+/// atrial of its least-squares plane (annular height ~ 0.15-0.2 of the diameter, Salgo et al.
+/// 2002, Circulation 106:711), which would count as prolapse in a healthy valve.
+class AnnulusSaddle {
+ public:
+  AnnulusSaddle(const PlaneFrame& frame, const std::vector<Vec3>& ring);
+  /// Height (along the plane normal) of the annulus at the azimuth of p.
+  double height_at(const Vec3& p) const;
+
+ private:
+  PlaneFrame frame_;
+  Eigen::Vector2d centre_;
+  std::vector<std::pair<double, double>> ring_;  // (angle, height), sorted by angle
+};
+
 class PlaneRaster {
  public:
   /// Cells of size `cell` inside the polygon `ring` (in-plane coordinates).
@@ -38,6 +56,10 @@ class PlaneRaster {
   /// Volume between the plane and the points on the side of -normal, over the interior:
   /// per cell, the largest (-height) of the points whose footprint covers it.
   double volume_beyond(const std::vector<Vec3>& points, double r) const;
+  /// The same with each point's distance beyond a reference surface given (`beyond`, > 0:
+  /// on the side of -normal).
+  double volume_beyond(const std::vector<Vec3>& points, const std::vector<double>& beyond,
+                       double r) const;
 
  private:
   template <class F>
