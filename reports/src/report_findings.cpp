@@ -109,7 +109,7 @@ struct Findings {
       r.grade = beyond.empty() ? "no scallop beyond 2 mm" : "prolapse of " + beyond;
       r.flagged = !beyond.empty();
       r.guideline =
-          "leaflet beyond 2 mm of the annulus plane into the atrium at peak systole"
+          "leaflet more than 2 mm beyond the saddle-shaped annulus into the atrium at peak systole"
           "<br><span class=\"note\">echocardiographic prolapse criterion (Freed et al. "
           "1999, N Engl J Med 341)</span>";
     } else {
