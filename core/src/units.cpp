@@ -7,8 +7,8 @@
 namespace vsph::units {
 namespace {
 
-const std::array<Unit, 38>& table() {
-  static const std::array<Unit, 38> t{{
+const std::array<Unit, 40>& table() {
+  static const std::array<Unit, 40> t{{
       {"1", "dimensionless", 1.0},
       {"%", "dimensionless", 0.01},
       {"m", "length", 1.0},
@@ -43,6 +43,8 @@ const std::array<Unit, 38>& table() {
       {"Pa s", "dynamic viscosity", 1.0},
       {"mPa s", "dynamic viscosity", 1e-3},
       {"N/m", "stiffness", 1.0},
+      {"Pa s/m^3", "hydraulic resistance", 1.0},
+      {"m^3/Pa", "compliance", 1.0},
       {"N", "force", 1.0},
       {"rad", "angle", 1.0},
       {"deg", "angle", 3.14159265358979323846 / 180.0},

@@ -31,7 +31,7 @@ std::map<std::string, OpeningCondition> case_conditions(const Config& inlet, con
   std::vector<inflow::WindkesselRcr> split;
   if (!areas.empty()) {
     split = inflow::split_by_area(
-        areas, outlets.number("total_resistance"), outlets.number("total_compliance"),
+        areas, outlets.si("total_resistance"), outlets.si("total_compliance"),
         outlets.number("proximal_fraction"), outlets.si("initial_pressure"));
     for (auto& w : split) w.pv = outlets.si("venous_pressure");
   }
@@ -76,9 +76,9 @@ std::map<std::string, OpeningCondition> case_conditions(const Config& inlet, con
     if (p.string("model") == "pressure") c.type = OpeningCondition::Type::Pressure;
     if (p.string("model") == "windkessel") c.type = OpeningCondition::Type::Windkessel;
     if (p.has("pressure")) c.pressure = p.si("pressure");
-    if (p.number("proximal_resistance") > 0) c.windkessel.Rp = p.number("proximal_resistance");
-    if (p.number("distal_resistance") > 0) c.windkessel.Rd = p.number("distal_resistance");
-    if (p.number("compliance") > 0) c.windkessel.C = p.number("compliance");
+    if (p.si("proximal_resistance") > 0) c.windkessel.Rp = p.si("proximal_resistance");
+    if (p.si("distal_resistance") > 0) c.windkessel.Rd = p.si("distal_resistance");
+    if (p.si("compliance") > 0) c.windkessel.C = p.si("compliance");
   }
   return out;
 }

@@ -141,21 +141,21 @@ void declare_fluid(Schema& s) {
   wk->string("model", "", "pressure or windkessel (empty: outlets.model)",
              {"", "pressure", "windkessel"});
   wk->number("pressure", "mmHg", 0.0, -100.0, 300.0, "fixed pressure (model pressure)").optional();
-  wk->number("proximal_resistance", "1", 0.0, 0.0, 1e13, "Windkessel R_p, Pa s/m^3 (0: split)");
-  wk->number("distal_resistance", "1", 0.0, 0.0, 1e13, "Windkessel R_d, Pa s/m^3 (0: split)");
-  wk->number("compliance", "1", 0.0, 0.0, 1e-4, "Windkessel C, m^3/Pa (0: split)");
+  wk->number("proximal_resistance", "Pa s/m^3", 0.0, 0.0, 1e13, "Windkessel R_p (0: split)");
+  wk->number("distal_resistance", "Pa s/m^3", 0.0, 0.0, 1e13, "Windkessel R_d (0: split)");
+  wk->number("compliance", "m^3/Pa", 0.0, 0.0, 1e-4, "Windkessel C (0: split)");
 
   auto out = Schema::make("outlets: pressure imposed in the outlet buffers, velocity extrapolated");
   out->string("model", "pressure", "outlet condition: fixed pressure or RCR Windkessel",
               {"pressure", "windkessel"});
   out->number("pressure", "mmHg", 0.0, -100.0, 300.0, "fixed outlet pressure (model pressure)");
-  out->number("total_resistance", "1", 1.2e8, 0.0, 1e12,
-              "Windkessel: total peripheral resistance, Pa s/m^3 (about 0.9 mmHg s/mL), split "
+  out->number("total_resistance", "Pa s/m^3", 1.2e8, 0.0, 1e12,
+              "Windkessel: total peripheral resistance (1.2e8: about 0.9 mmHg s/mL), split "
               "over outlets in inverse proportion to their area");
   out->number("proximal_fraction", "1", 0.09, 0.0, 1.0,
               "Windkessel: proximal share Rp / (Rp + Rd) (Stergiopulos et al. 1999)");
-  out->number("total_compliance", "1", 1.0e-8, 0.0, 1e-4,
-              "Windkessel: total compliance, m^3/Pa (about 1.3 mL/mmHg), split in proportion to "
+  out->number("total_compliance", "m^3/Pa", 1.0e-8, 0.0, 1e-4,
+              "Windkessel: total compliance (1e-8: about 1.3 mL/mmHg), split in proportion to "
               "outlet area");
   out->number("initial_pressure", "mmHg", 80.0, 0.0, 200.0, "Windkessel: initial distal pressure");
   out->number("venous_pressure", "mmHg", 0.0, 0.0, 100.0, "Windkessel: pressure behind R_d");
