@@ -18,10 +18,11 @@ std::shared_ptr<Schema> report_schema() {
                "other scenario, relative to the case file")
       .required();
   auto s = Schema::make("per-patient report");
-  s->string("mitral_regurgitation", "primary",
+  s->string("mitral_regurgitation", "",
             "which EROA grading applies to a mitral case: primary (severe >= 0.40 cm^2) or "
-            "secondary (severe >= 0.30 cm^2)",
-            {"primary", "secondary"});
+            "secondary (severe >= 0.30 cm^2); empty: from the simulated pathology "
+            "(solver.structure.pathology secondary_mr: secondary, else primary)",
+            {"", "primary", "secondary"});
   s->boolean("pictures", true, "render the VTK pictures (valve stress, coaptation, wall maps)");
   s->boolean("pdf", true,
              "also print the report to report.pdf with headless Chromium (Debian package "
@@ -35,6 +36,16 @@ std::shared_ptr<Schema> report_schema() {
 }
 
 namespace {
+
+// The MR etiology the solver simulated (its resolved solver.structure.pathology): one
+// declaration, not asked again here.
+std::string simulated_mr_etiology(const CaseData& c) {
+  const StageFolder* solver = c.stage("solver");
+  if (!solver) return "primary";
+  const json pathology =
+      solver->manifest.config.value("/solver/structure/pathology"_json_pointer, json("healthy"));
+  return pathology == "secondary_mr" ? "secondary" : "primary";
+}
 
 void run(StageContext& ctx) {
   const Config& cfg = ctx.section("report");
@@ -62,6 +73,7 @@ void run(StageContext& ctx) {
   }
   ReportOptions opt;
   opt.mr_etiology = cfg.string("mitral_regurgitation");
+  if (opt.mr_etiology.empty()) opt.mr_etiology = simulated_mr_etiology(main);
   opt.pictures = cfg.boolean("pictures");
   opt.picture_width = static_cast<int>(cfg.integer("picture_width"));
   opt.picture_height = static_cast<int>(cfg.integer("picture_height"));

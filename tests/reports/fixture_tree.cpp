@@ -268,8 +268,11 @@ fs::path make_case_tree(const fs::path& out, const TreeOptions& o) {
     fs::create_directories(c / "solver");
     write_results(c / "solver" / "results.h5", o.fluid);
     std::ofstream(c / "solver" / "log.txt") << "12:00:00 [warn] time step reduced 3 times\n";
+    const json section = o.pathology.empty() ? json{{"example", 1}}
+                                             : json{{"structure", {{"pathology", o.pathology}}}};
     write_manifest(c / "solver", "solver",
-                   {{"steps", 5000}, {"mass_balance_error", 1.2e-4}, {"max_penetration_m", 2e-5}});
+                   {{"steps", 5000}, {"mass_balance_error", 1.2e-4}, {"max_penetration_m", 2e-5}},
+                   section);
   }
   return c;
 }

@@ -24,6 +24,8 @@ struct TreeOptions {
   // The metrics stage's cycle (metrics.cycle_start 0, cycle_period): 0 takes the curves'
   // last time (a whole cycle simulated); none without curves.
   double cycle_period = 0;
+  // With `solver`: the solver manifest's solver.structure.pathology ("" leaves it out).
+  std::string pathology;
 };
 
 /// The fixtures folder (metrics.json examples; the metrics stage's own when it exists).

@@ -316,6 +316,29 @@ TEST(ReportStage, MissingMetricsAreNamedWithTheirReason) {
 
 // Peak systole is the metrics stage's: without its peak_systole_time the report picks no
 // results.h5 step of its own and says why.
+TEST(ReportStage, MrEtiologyFollowsTheSimulatedPathologyUnlessDeclared) {
+  // One declaration: the solver's secondary_mr grades EROA as secondary MR; the case may
+  // override it; without a solver folder (or a healthy valve) primary.
+  fs::path out = fresh_dir("etiology");
+  TreeOptions o{"metrics_mitral_missing.json", "", true, false};
+  o.pathology = "secondary_mr";
+  fs::path c = make_case_tree(out, o);
+  for (const auto& [report, graded] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"pictures": false})", "secondary"},
+           {R"({"pictures": false, "mitral_regurgitation": "primary"})", "primary"}}) {
+    fs::path cf = write_case_file(c, report);
+    fs::remove_all(c / "report");
+    const int rc = run(kReport + " --case " + cf.string() + " --in " + (c / "metrics").string() +
+                           " --in " + (c / "solver").string() + " --out " + (c / "report").string(),
+                       out / "log.txt");
+    ASSERT_EQ(rc, 0) << read_text(out / "log.txt");
+    EXPECT_NE(read_text(c / "report" / "report.html").find("EROA graded as " + graded + " MR"),
+              std::string::npos)
+        << report;
+  }
+  remove_output(out);
+}
+
 TEST(ReportStage, NoPeakSystoleFromMetricsNoStepOfItsOwn) {
   fs::path out = fresh_dir("nopeak");
   fs::path c = make_case_tree(out, {"metrics_mitral_missing.json", "", true, false});
