@@ -8,7 +8,8 @@ add_library(valvesph_solver
   src/inflow/bessel.cpp src/inflow/womersley.cpp
   src/boundary/opening.cpp src/boundary/ghost_extrapolation.cpp src/boundary/buffer_transfer.cpp
   src/boundary/buffer_columns.cpp
-  src/boundary/open_boundary_model.cpp src/boundary/case_conditions.cpp)
+  src/boundary/open_boundary_model.cpp src/boundary/case_conditions.cpp
+  src/rigid/rigid_body.cpp)
 target_include_directories(valvesph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(valvesph_solver PUBLIC valvesph_core OpenMP::OpenMP_CXX)
 target_compile_options(valvesph_solver PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -120,6 +120,7 @@ void TimeIntegrator::symplectic_step(System& s, double dt) {
       if (d.integrate_density) r[i] += 0.5 * dt * dr[i];
     });
   }
+  for (auto& m : s.models) m->integrate(s, Update::HalfStep, dt);
   s.eval_time = s.time + 0.5 * dt;
   evaluate(s);
   // Corrector: full step from t^n with the rates at t^{n+1/2}.
@@ -142,6 +143,7 @@ void TimeIntegrator::symplectic_step(System& s, double dt) {
       }
     });
   }
+  for (auto& m : s.models) m->integrate(s, Update::FullStep, dt);
 }
 
 // Verlet (Crespo et al. 2015, eqs. 22-24): v^{n+1} = v^{n-1} + 2 dt F^n, rho^{n+1} = rho^{n-1} +
@@ -171,6 +173,7 @@ void TimeIntegrator::verlet_step(System& s, double dt) {
     if (d.integrate_density) r[i] = euler ? rn + dt * dr[i] : r1[i] + 2.0 * dt * dr[i];
     r1[i] = rn;
   });
+  for (auto& m : s.models) m->integrate(s, Update::VerletStep, dt);
 }
 
 void TimeIntegrator::finish_step(System& s, double dt) {

@@ -29,3 +29,5 @@ valvesph_add_test(NAME solver_wall_mdbc_stage_tests LABEL integration
 add_dependencies(solver_wall_mdbc_stage_tests valvesph-solve)
 valvesph_add_test(NAME solver_validation_windkessel LABEL validation SOURCES test_windkessel_analytic.cpp LIBS valvesph_solver)
 valvesph_add_test(NAME solver_validation_sps LABEL validation SOURCES test_sps_analytic.cpp LIBS valvesph_solver)
+valvesph_add_test(NAME solver_rigid_body_tests LABEL unit
+  SOURCES test_rigid_body.cpp LIBS valvesph_solver)

@@ -14,3 +14,5 @@ valvesph_add_test(NAME solver_mdbc_impact_resume LABEL integration
   SOURCES test_mdbc.cpp LIBS valvesph_solver TIMEOUT 200)
 valvesph_add_test(NAME solver_validation_wss_pipe LABEL validation
   SOURCES test_wss_pipe.cpp LIBS valvesph_solver valvesph_particle_gen TIMEOUT 200)
+valvesph_add_test(NAME solver_validation_rigid_body LABEL validation
+  SOURCES test_rigid_body.cpp LIBS valvesph_solver TIMEOUT 200)

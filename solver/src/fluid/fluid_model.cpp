@@ -220,7 +220,7 @@ void FluidModel::interact(System& s) {
     if (!(all & bit)) continue;
     const BodyRange& br = st.body(static_cast<int>(b));
     const bool fluid_i = (fm & bit) != 0;
-    const bool moving = s.dynamics[b].motion == Motion::Free;
+    const bool moving = s.dynamics[b].motion != Motion::Fixed;  // Free or Driven
     // A fixed mDBC wall needs no pass: its density was set before the loop (mdbc_wall_density).
     if ((mdbc_mask_ & bit) && !moving) continue;
     // Fluid particles see everything; boundary particles see the fluid only.

@@ -15,9 +15,15 @@
 namespace vsph::solver {
 
 /// How the integrator moves a body: Free integrates position and velocity from "acceleration";
-/// Fixed leaves both to the models (walls, prescribed motion). Density is integrated from
-/// "density_rate" for every body whose `integrate_density` is set.
-enum class Motion { Free, Fixed };
+/// Fixed leaves both to the models (walls, prescribed motion); Driven leaves both to its
+/// model's integrate() (rigid bodies), while the other models add to its "acceleration" as for
+/// a Free body (the fluid's reaction). Density is integrated from "density_rate" for every body
+/// whose `integrate_density` is set.
+enum class Motion { Free, Fixed, Driven };
+
+/// The scheme's updates of the state, after each of which Model::integrate is called: the
+/// symplectic half step (rates at t^n) and full step (rates at t^{n+1/2}), or a Verlet step.
+enum class Update { HalfStep, FullStep, VerletStep };
 
 struct BodyDynamics {
   Motion motion = Motion::Fixed;
@@ -38,6 +44,9 @@ class Model {
   virtual void begin_step(System&) {}
   /// Each evaluation (twice per symplectic step): add to "acceleration" and "density_rate".
   virtual void compute(System&) = 0;
+  /// After the integrator's update `u` of the particles with step dt: moves the Driven bodies
+  /// this model owns (from its own state and the rates of the last evaluation).
+  virtual void integrate(System&, Update /*u*/, double /*dt*/) {}
   /// The largest step this model allows at the current state (after compute()), safety
   /// factors (CFL number) included.
   virtual double max_dt(const System&) const { return std::numeric_limits<double>::infinity(); }
