@@ -9,7 +9,7 @@ add_library(valvesph_solver
   src/boundary/opening.cpp src/boundary/ghost_extrapolation.cpp src/boundary/buffer_transfer.cpp
   src/boundary/buffer_columns.cpp
   src/boundary/open_boundary_model.cpp src/boundary/case_conditions.cpp
-  src/rigid/rigid_body.cpp)
+  src/rigid/rigid_body.cpp src/rigid/mechanical_valve.cpp)
 target_include_directories(valvesph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(valvesph_solver PUBLIC valvesph_core OpenMP::OpenMP_CXX)
 target_compile_options(valvesph_solver PRIVATE $<$<CONFIG:Release>:-O3>)

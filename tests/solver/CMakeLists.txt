@@ -31,3 +31,6 @@ valvesph_add_test(NAME solver_validation_windkessel LABEL validation SOURCES tes
 valvesph_add_test(NAME solver_validation_sps LABEL validation SOURCES test_sps_analytic.cpp LIBS valvesph_solver)
 valvesph_add_test(NAME solver_rigid_body_tests LABEL unit
   SOURCES test_rigid_body.cpp LIBS valvesph_solver)
+valvesph_add_test(NAME solver_mechanical_valve_stage_tests LABEL integration
+  SOURCES test_mechanical_valve_stage.cpp LIBS valvesph_core valvesph_particle_gen TIMEOUT 200)
+add_dependencies(solver_mechanical_valve_stage_tests valvesph-solve)

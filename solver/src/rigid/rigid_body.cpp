@@ -194,7 +194,13 @@ void RigidBodyModel::setup(System& s) {
                                                << " of body '" << br.name
                                                << "' belongs to no rigid body (its part)");
   }
-  for (const RigidBody& rb : bodies_) place(s, rb);
+  // A fixed body keeps its particles where they are (placing them again would move them by
+  // round-off), at rest.
+  for (const RigidBody& rb : bodies_)
+    if (rb.p.constraint != Constraint::Fixed)
+      place(s, rb);
+    else
+      for_each_member(st, rb, [&](size_t i) { std::fill_n(st.real("velocity") + 3 * i, 3, 0.0); });
 }
 
 void RigidBodyModel::compute(System& s) {

@@ -11,6 +11,7 @@
 #include "valvesph/solver/fluid/wall_leak.hpp"
 #include "valvesph/solver/fluid/wall_shear_stress.hpp"
 #include "valvesph/solver/integrator.hpp"
+#include "valvesph/solver/rigid/mechanical_valve.hpp"
 #include "valvesph/solver/run/run_loop.hpp"
 #include "valvesph/solver/run/scenario.hpp"
 
@@ -124,9 +125,9 @@ void run_fluid(StageContext& ctx) {
   VSPH_CHECK(s.spacing > 0.0, in.string() << ": spacing " << s.spacing << " must be positive");
   VSPH_CHECK(s.store.body_index("fluid") >= 0, in.string() << ": no body 'fluid'");
   for (const BodyRange& b : s.store.bodies())
-    VSPH_CHECK(b.kind != "elastic_solid" && b.kind != "rigid_body",
+    VSPH_CHECK(b.kind != "elastic_solid",
                in.string() << ": body " << b.name << " (" << b.kind
-                           << "): moving valves are not supported by the aortic_fsi solver yet");
+                           << "): flexible valves are not supported by the aortic_fsi solver yet");
   const bool open =
       s.store.body_index("inlet_buffer") >= 0 || s.store.body_index("outlet_buffer") >= 0;
   const double h = engine.number("h_factor") * s.spacing;
@@ -155,6 +156,10 @@ void run_fluid(StageContext& ctx) {
     s.add(std::make_unique<boundary::OpenBoundaryModel>(bp));
   }
   auto* fm = static_cast<fluid::FluidModel*>(&s.add(std::make_unique<fluid::FluidModel>(fp)));
+  // After the fluid model: the mechanical valve's leaflets sum the force it adds to them.
+  if (auto valve = rigid::mechanical_valve_model(s.store, cfg.section("mechanical_valve"),
+                                                 fp.eos.rho0, s.spacing, in.string()))
+    s.add(std::move(valve));
   // After the fluid model and before the wall collision, which puts back a shift into the wall.
   if (fcfg.string("shifting") == "fickian") {
     fluid::ShiftingParams sp;

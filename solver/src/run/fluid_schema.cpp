@@ -1,4 +1,5 @@
 #include "valvesph/solver/fluid/terms.hpp"
+#include "valvesph/solver/rigid/mechanical_valve.hpp"
 #include "valvesph/solver/run/scenario.hpp"
 
 namespace vsph::solver {
@@ -109,6 +110,7 @@ void declare_fluid(Schema& s) {
   s.section("outlets", out,
             "outlet boundaries (every opening of kind outlet; buffer particles "
             "of body outlet_buffer). The fluid starts at rest at the mean initial outlet pressure");
+  rigid::declare_mechanical_valve(s);
 }
 
 }  // namespace vsph::solver
