@@ -242,6 +242,27 @@ TEST(RigidBody, ResumedRunIsBitIdentical) {
   EXPECT_NE(a.block().now.x, a.block().x0);  // it moved
 }
 
+// Gravity presses a hinged block onto its upper stop from the start: it rests there, with no
+// impact counted, in both schemes (without the resting rule it bounced on in ever smaller
+// impacts, one counted every few steps).
+TEST(RigidBody, BodyRestingOnItsStopStaysWithoutImpacts) {
+  for (Scheme scheme : {Scheme::Symplectic, Scheme::Verlet}) {
+    VacuumBlock v;
+    v.integ = TimeIntegrator(StepControl{scheme, 40, 1e-4});
+    v.s.gravity = {0, -kG, 0};
+    rigid::RigidBodyParams p;
+    p.constraint = rigid::Constraint::Hinge;
+    p.hinge.point = {0.01, 0, 0};  // the block beside its hinge: gravity turns it up (+z)
+    p.hinge.angle0 = 0.1, p.hinge.angle_min = -1, p.hinge.angle_max = 0.1;
+    p.hinge.restitution = 0.5;
+    v.add(p);
+    for (int k = 0; k < 200; ++k) v.integ.step(v.s);
+    EXPECT_GT(v.body().torque.z(), 0.0);  // into the stop
+    EXPECT_EQ(v.body().now.angle, 0.1);
+    EXPECT_EQ(v.body().impacts, 0) << (scheme == Scheme::Verlet ? "verlet" : "symplectic");
+  }
+}
+
 TEST(RigidBody, BadBodiesAndHingesAreRefusedNamingThem) {
   rigid::RigidBodyParams p;
   p.name = "leaflet_1";

@@ -9,7 +9,9 @@
 //    theta_s - cos theta0).
 // 3. A block fixed in a 2-D hydrostatic tank: the fluid's summed force on its particles against
 //    Archimedes' buoyancy rho g V.
-// About 6 s of CPU on one core for the file (the tank 5 s).
+// 4. A cylinder denser than the water released at rest: its initial acceleration against
+//    (rho_s - rho_f) g / (rho_s + C_m rho_f), C_m = 1.
+// About 4 s of CPU on one core for the file (the two tanks 1.1 and 1.0 s).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -255,4 +257,55 @@ TEST(RigidBodyValidation, FixedBlockInHydrostaticTankFeelsArchimedesBuoyancy) {
   EXPECT_NEAR(fy / archimedes, 1.0, 0.02);
   EXPECT_LT(std::fabs(fx), 0.01 * archimedes);  // symmetric tank: no sideways force
   EXPECT_TRUE(model.bodies()[0].now.x.isApprox(model.bodies()[0].x0));  // fixed: not moved
+}
+
+TEST(RigidBodyValidation, CylinderReleasedInStillWaterAcceleratesWithItsAddedMass) {
+  // 2-D tank 80 x 80 dp of water (0.2 m), a free circular cylinder of 4 dp radius (52 lattice
+  // particles) and density 3000 kg/m^3 at its centre, from the hydrostatic density. Reference
+  // (potential flow): a = (rho_s - rho_f) g / (rho_s + C_m rho_f), C_m = 1 for a circle in 2-D
+  // (+2 % for the tank's confinement, W/D = 10). Measured: the mean acceleration v / t over the
+  // first 10 ms, one sound crossing of the tank (W / c0), at 0.05 m/s.
+  const double H = 0.2, dp = H / 80, R = 4 * dp, rho_s = 3000, t_end = 0.01;
+  System s;
+  testcase::add_tank_xy(s, H, H, 1.2 * H, dp, kRho0, false);
+  const int cyl = s.store.add_body("cylinder", "rigid_body");
+  {
+    int32_t* body = s.store.ints(ParticleStore::kBodyField);
+    const double* x = s.store.real("position");
+    for (size_t i = 0; i < s.store.size(); ++i)
+      if (body[i] == 0 && std::hypot(x[3 * i] - 0.5 * H, x[3 * i + 1] - 0.5 * H) < R) body[i] = cyl;
+    s.grid.sort(s.store);
+  }
+  s.gravity = {0, -kG, 0};
+  const fluid::FluidParams fp = still_water(H);
+  s.add(std::make_unique<fluid::FluidModel>(fp));
+  rigid::RigidBodyParams rp;
+  rp.body = "cylinder";
+  rp.density = rho_s;
+  auto& model = static_cast<rigid::RigidBodyModel&>(
+      s.add(std::make_unique<rigid::RigidBodyModel>(std::vector<rigid::RigidBodyParams>{rp})));
+  StepControl c;
+  c.dt_max = 1.0;
+  Symplectic integ(c);
+  integ.setup(s);
+  {
+    double* rho = s.store.real("density");
+    const double* x = s.store.real("position");
+    const BodyRange& f = s.store.body("fluid");
+    for (size_t i = f.begin; i < f.end; ++i)
+      rho[i] = fp.eos.density(kRho0 * kG * (H - x[3 * i + 1]));
+  }
+  while (s.time < t_end) integ.step(s);
+  const rigid::RigidBody& rb = model.bodies()[0];
+  const double a = rb.now.v.y() / s.time;
+  const double want = -(rho_s - kRho0) * kG / (rho_s + kRho0);
+  const double bare = -(rho_s - kRho0) * kG / rho_s;  // without added mass
+  std::printf(
+      "cylinder: mean acceleration over %.4f s %.4f m/s^2 vs (rho_s - rho_f) g / (rho_s "
+      "+ C_m rho_f) = %.4f (C_m = 1), %+.4f; without added mass %.4f; %ld steps\n",
+      s.time, a, want, a / want - 1, bare, s.step);
+  // Bound 5 %: the DBC body's surface lies about dp/2 outside its particles, R / dp = 4, so its
+  // effective radius (and C_m's reference) is uncertain by some 10 %; without added mass the
+  // answer would be 33 % off.
+  EXPECT_NEAR(a / want, 1.0, 0.05);
 }

@@ -231,7 +231,7 @@ void RigidBodyModel::integrate(System& s, Update u, double dt) {
   for (RigidBody& rb : bodies_) {
     if (rb.p.constraint == Constraint::Fixed) continue;
     BodyState& now = rb.now;
-    if (u == Update::HalfStep) rb.start = now;
+    if (u == Update::HalfStep) rb.start = now;  // the state at t^n
     const BodyState& n0 = rb.start;
     if (rb.p.constraint == Constraint::Free) {
       // Eq. 8, M dV/dt = F, and eq. 9 as dL/dt = T (L = I Omega: the gyroscopic term kept), in
@@ -275,23 +275,24 @@ void RigidBodyModel::integrate(System& s, Update u, double dt) {
         now.angle += dt * now.rate + 0.5 * dt * dt * alpha;
         now.rate += dt * alpha;
       }
-      // Stops: held at the stop; arriving, an inelastic impact reverses the rate times e.
+      // Stops: held at the stop; arriving, an inelastic impact reverses the rate times e. A
+      // rate into the stop no larger than the load builds in two steps is a body resting on it
+      // (pressed by its load: no rebound, no impact; else it would bounce on in ever smaller
+      // impacts); so is every mid-step state at the stop.
       const bool above = now.angle > h.angle_max, below = now.angle < h.angle_min;
       if (above || below) {
         const double stop = above ? h.angle_max : h.angle_min;
         const bool into = above ? now.rate > 0.0 : now.rate < 0.0;
         now.angle = stop;
-        if (into && u == Update::HalfStep) {
-          now.rate = 0.0;  // resting on the stop for the mid-step evaluation
+        if (into && (u == Update::HalfStep || std::fabs(now.rate) <= 2.0 * dt * std::fabs(alpha))) {
+          now.rate = 0.0;
         } else if (into) {
           const double before = now.rate;
           now.rate = -h.restitution * before;
-          if (n0.angle != stop || u == Update::VerletStep) {
-            ++rb.impacts;
-            rb.last_impact_rate = before;
-            rb.last_rebound_rate = now.rate;
-            rb.last_impact_time = s.time + dt;
-          }
+          ++rb.impacts;
+          rb.last_impact_rate = before;
+          rb.last_rebound_rate = now.rate;
+          rb.last_impact_time = s.time + dt;
         }
       }
       if (u != Update::HalfStep) {
