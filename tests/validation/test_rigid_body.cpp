@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -200,51 +201,60 @@ fluid::FluidParams still_water(double H) {
   return p;
 }
 
+// A 2-D tank H x H of water, the lattice particles where `in_body` holds turned into the rigid
+// body rp.body (kind rigid_body), gravity, the fluid and the rigid-body model, the water at its
+// hydrostatic density.
+struct BodyInTank {
+  System s;
+  Symplectic integ{StepControl{Scheme::Symplectic, 40, 0.0, 1.0}};
+  rigid::RigidBodyModel* model = nullptr;
+  BodyInTank(double H, double dp, double wall_top,
+             const std::function<bool(const double*)>& in_body, const rigid::RigidBodyParams& rp) {
+    testcase::add_tank_xy(s, H, H, wall_top, dp, kRho0, false);
+    const int b = s.store.add_body(rp.body, "rigid_body");
+    int32_t* body = s.store.ints(ParticleStore::kBodyField);
+    const double* x = s.store.real("position");
+    for (size_t i = 0; i < s.store.size(); ++i)
+      if (body[i] == 0 && in_body(x + 3 * i)) body[i] = b;
+    s.grid.sort(s.store);
+    s.gravity = {0, -kG, 0};
+    const fluid::FluidParams fp = still_water(H);
+    s.add(std::make_unique<fluid::FluidModel>(fp));
+    model = static_cast<rigid::RigidBodyModel*>(
+        &s.add(std::make_unique<rigid::RigidBodyModel>(std::vector<rigid::RigidBodyParams>{rp})));
+    integ.setup(s);
+    double* rho = s.store.real("density");
+    x = s.store.real("position");
+    const BodyRange& f = s.store.body("fluid");
+    for (size_t i = f.begin; i < f.end; ++i)
+      rho[i] = fp.eos.density(kRho0 * kG * (H - x[3 * i + 1]));
+  }
+  const rigid::RigidBody& body() const { return model->bodies()[0]; }
+};
+
 }  // namespace
 
 TEST(RigidBodyValidation, FixedBlockInHydrostaticTankFeelsArchimedesBuoyancy) {
   // 2-D tank 16 x 16 dp of water (H = 0.1 m), a 6 x 6 dp block fixed at its centre; from the
   // hydrostatic density; the force averaged over the last half of 0.5 s.
   const double H = 0.1, dp = H / 16, t_end = 0.5;
-  System s;
-  testcase::add_tank_xy(s, H, H, 1.3 * H, dp, kRho0, false);
   const double lo = 5 * dp, hi = 11 * dp;
-  auto in_block = [&](const double* x) { return x[0] > lo && x[0] < hi && x[1] > lo && x[1] < hi; };
-  const int block = s.store.add_body("block", "rigid_body");
-  {
-    int32_t* body = s.store.ints(ParticleStore::kBodyField);
-    const double* x = s.store.real("position");
-    for (size_t i = 0; i < s.store.size(); ++i)
-      if (body[i] == 0 && in_block(x + 3 * i)) body[i] = block;
-    s.grid.sort(s.store);
-  }
-  s.gravity = {0, -kG, 0};
-  const fluid::FluidParams fp = still_water(H);
-  s.add(std::make_unique<fluid::FluidModel>(fp));
   rigid::RigidBodyParams rp;
   rp.body = "block";
   rp.constraint = rigid::Constraint::Fixed;
   rp.density = 3000;
-  auto& model = static_cast<rigid::RigidBodyModel&>(
-      s.add(std::make_unique<rigid::RigidBodyModel>(std::vector<rigid::RigidBodyParams>{rp})));
-  StepControl c;
-  c.dt_max = 1.0;
-  Symplectic integ(c);
-  integ.setup(s);
-  {
-    double* rho = s.store.real("density");
-    const double* x = s.store.real("position");
-    const BodyRange& f = s.store.body("fluid");
-    for (size_t i = f.begin; i < f.end; ++i)
-      rho[i] = fp.eos.density(kRho0 * kG * (H - x[3 * i + 1]));
-  }
+  BodyInTank t(
+      H, dp, 1.3 * H,
+      [&](const double* x) { return x[0] > lo && x[0] < hi && x[1] > lo && x[1] < hi; }, rp);
+  System& s = t.s;
+  const rigid::RigidBody& rb = t.body();
   ASSERT_EQ(s.store.body("block").size(), 36u);
   double fx = 0, fy = 0;
   long n = 0;
   while (s.time < t_end) {
-    integ.step(s);
+    t.integ.step(s);
     if (s.time < 0.5 * t_end) continue;
-    fx += model.bodies()[0].fluid_force.x(), fy += model.bodies()[0].fluid_force.y(), ++n;
+    fx += rb.fluid_force.x(), fy += rb.fluid_force.y(), ++n;
   }
   fx /= n, fy /= n;
   const double archimedes = kRho0 * kG * 36 * dp * dp;  // per unit depth, N/m
@@ -256,7 +266,7 @@ TEST(RigidBodyValidation, FixedBlockInHydrostaticTankFeelsArchimedesBuoyancy) {
   // the block's top and bottom see the same offset, so 2 % on the net force is our bound.
   EXPECT_NEAR(fy / archimedes, 1.0, 0.02);
   EXPECT_LT(std::fabs(fx), 0.01 * archimedes);  // symmetric tank: no sideways force
-  EXPECT_TRUE(model.bodies()[0].now.x.isApprox(model.bodies()[0].x0));  // fixed: not moved
+  EXPECT_TRUE(rb.now.x.isApprox(rb.x0));        // fixed: not moved
 }
 
 TEST(RigidBodyValidation, CylinderReleasedInStillWaterAcceleratesWithItsAddedMass) {
@@ -266,37 +276,15 @@ TEST(RigidBodyValidation, CylinderReleasedInStillWaterAcceleratesWithItsAddedMas
   // (+2 % for the tank's confinement, W/D = 10). Measured: the mean acceleration v / t over the
   // first 10 ms, one sound crossing of the tank (W / c0), at 0.05 m/s.
   const double H = 0.2, dp = H / 80, R = 4 * dp, rho_s = 3000, t_end = 0.01;
-  System s;
-  testcase::add_tank_xy(s, H, H, 1.2 * H, dp, kRho0, false);
-  const int cyl = s.store.add_body("cylinder", "rigid_body");
-  {
-    int32_t* body = s.store.ints(ParticleStore::kBodyField);
-    const double* x = s.store.real("position");
-    for (size_t i = 0; i < s.store.size(); ++i)
-      if (body[i] == 0 && std::hypot(x[3 * i] - 0.5 * H, x[3 * i + 1] - 0.5 * H) < R) body[i] = cyl;
-    s.grid.sort(s.store);
-  }
-  s.gravity = {0, -kG, 0};
-  const fluid::FluidParams fp = still_water(H);
-  s.add(std::make_unique<fluid::FluidModel>(fp));
   rigid::RigidBodyParams rp;
   rp.body = "cylinder";
   rp.density = rho_s;
-  auto& model = static_cast<rigid::RigidBodyModel&>(
-      s.add(std::make_unique<rigid::RigidBodyModel>(std::vector<rigid::RigidBodyParams>{rp})));
-  StepControl c;
-  c.dt_max = 1.0;
-  Symplectic integ(c);
-  integ.setup(s);
-  {
-    double* rho = s.store.real("density");
-    const double* x = s.store.real("position");
-    const BodyRange& f = s.store.body("fluid");
-    for (size_t i = f.begin; i < f.end; ++i)
-      rho[i] = fp.eos.density(kRho0 * kG * (H - x[3 * i + 1]));
-  }
-  while (s.time < t_end) integ.step(s);
-  const rigid::RigidBody& rb = model.bodies()[0];
+  BodyInTank t(
+      H, dp, 1.2 * H,
+      [&](const double* x) { return std::hypot(x[0] - 0.5 * H, x[1] - 0.5 * H) < R; }, rp);
+  const System& s = t.s;
+  while (s.time < t_end) t.integ.step(t.s);
+  const rigid::RigidBody& rb = t.body();
   const double a = rb.now.v.y() / s.time;
   const double want = -(rho_s - kRho0) * kG / (rho_s + kRho0);
   const double bare = -(rho_s - kRho0) * kG / rho_s;  // without added mass
