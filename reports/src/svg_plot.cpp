@@ -15,6 +15,8 @@ const char* kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                           "#E69F00", "#56B4E9", "#000000", "#F0E442"};
 const char* kDash[] = {"", " stroke-dasharray=\"6 4\"", " stroke-dasharray=\"2 3\""};
 
+constexpr int kLegendWidth = 200;  // px right of a line plot's frame
+
 struct Frame {
   int w, h, left = 70, right = 20, top = 34, bottom = 46;
   double x0, x1, y0, y1;
@@ -158,7 +160,11 @@ std::string svg_line_plot(const LinePlot& p, int width, int height) {
       f.y0 = std::min(f.y0, l.y[i]), f.y1 = std::max(f.y1, l.y[i]);
     }
   widen(f.x0, f.x1);
+  // One baseline everywhere: the value axis starts at zero (pressures at 0 mmHg, not 70).
+  if (std::isfinite(f.y0)) f.y0 = std::min(f.y0, 0.0), f.y1 = std::max(f.y1, 0.0);
   widen(f.y0, f.y1);
+  // The legend sits right of the frame, outside the data.
+  f.right = kLegendWidth;
   auto yt = nice_ticks(f.y0, f.y1);
   f.y0 = std::min(f.y0, yt.front()), f.y1 = std::max(f.y1, yt.back());
   std::ostringstream o;
@@ -189,11 +195,12 @@ std::string svg_line_plot(const LinePlot& p, int width, int height) {
       pts += (pts.empty() ? "" : " ") + num(f.px(l.x[i])) + "," + num(f.py(l.y[i]));
     }
     flush();
-    int ly = f.top + 14 + static_cast<int>(k) * 14;
-    o << "<line x1=\"" << f.w - f.right - 150 << "\" x2=\"" << f.w - f.right - 130 << "\" y1=\""
-      << ly - 4 << "\" y2=\"" << ly - 4 << "\" stroke=\"" << colour << "\" stroke-width=\"2\""
-      << kDash[l.style % 3] << "/><text x=\"" << f.w - f.right - 126 << "\" y=\"" << ly
-      << "\" font-size=\"10\">" << xml_escape(l.label) << "</text>";
+    const int ly = f.top + 10 + static_cast<int>(k) * 14, lx = f.w - f.right + 8;
+    std::string label = l.label.size() > 34 ? l.label.substr(0, 33) + "\u2026" : l.label;
+    o << "<g class=\"legend\"><line x1=\"" << lx << "\" x2=\"" << lx + 18 << "\" y1=\"" << ly - 4
+      << "\" y2=\"" << ly - 4 << "\" stroke=\"" << colour << "\" stroke-width=\"2\""
+      << kDash[l.style % 3] << "/><text x=\"" << lx + 22 << "\" y=\"" << ly
+      << "\" font-size=\"10\">" << xml_escape(label) << "</text></g>";
   }
   o << "</svg>";
   return o.str();
@@ -205,6 +212,7 @@ std::string svg_box_plot(const BoxPlot& p, int width, int height) {
   f.y0 = std::numeric_limits<double>::infinity(), f.y1 = -f.y0;
   for (const auto& b : p.boxes)
     if (b.n) f.y0 = std::min(f.y0, b.min), f.y1 = std::max(f.y1, b.max);
+  if (std::isfinite(f.y0)) f.y0 = std::min(f.y0, 0.0), f.y1 = std::max(f.y1, 0.0);  // baseline
   widen(f.y0, f.y1);
   auto yt = nice_ticks(f.y0, f.y1);
   f.y0 = std::min(f.y0, yt.front()), f.y1 = std::max(f.y1, yt.back());
@@ -235,23 +243,39 @@ std::string svg_box_plot(const BoxPlot& p, int width, int height) {
 
 std::string svg_dot_plot(const DotPlot& p, int width, int height) {
   Frame f{width, height};
+  f.right = kLegendWidth;
   f.x0 = 0, f.x1 = std::max<size_t>(1, p.categories.size());
   f.y0 = std::numeric_limits<double>::infinity(), f.y1 = -f.y0;
   for (const auto& s : p.series)
     for (double v : s.values)
       if (std::isfinite(v)) f.y0 = std::min(f.y0, v), f.y1 = std::max(f.y1, v);
   if (f.y0 > 0) f.y0 = 0;  // magnitudes: show the zero line
+  // The band limits near the data show (a grade's edge within twice the largest value).
+  const double reach = std::isfinite(f.y1) ? 2 * std::max(std::fabs(f.y1), std::fabs(f.y0)) : 0;
+  for (const auto& b : p.bands)
+    for (double e : {b.lo, b.hi})
+      if (std::isfinite(e) && std::fabs(e) <= reach)
+        f.y0 = std::min(f.y0, e), f.y1 = std::max(f.y1, e);
   widen(f.y0, f.y1);
   auto yt = nice_ticks(f.y0, f.y1);
   f.y0 = std::min(f.y0, yt.front()), f.y1 = std::max(f.y1, yt.back());
   std::ostringstream o;
   o << header(width, height, p.title);
+  for (const auto& b : p.bands) {
+    const double lo = std::max(b.lo, f.y0), hi = std::min(b.hi, f.y1);
+    if (!(hi > lo)) continue;
+    o << "<rect class=\"band\" x=\"" << f.left << "\" y=\"" << num(f.py(hi)) << "\" width=\""
+      << f.w - f.left - f.right << "\" height=\"" << num(f.py(lo) - f.py(hi)) << "\" fill=\""
+      << (b.flagged ? "#D55E00\" fill-opacity=\"0.10" : "#009E73\" fill-opacity=\"0.16") << "\"/>";
+  }
   axes(o, f, "", p.y_label, false);
   double step = f.px(1) - f.px(0);
   for (size_t k = 0; k < p.categories.size(); ++k)
     o << "<text x=\"" << num(f.px(k + 0.5)) << "\" y=\"" << f.h - f.bottom + 16
       << "\" text-anchor=\"middle\" font-size=\"11\">" << xml_escape(p.categories[k]) << "</text>";
-  for (size_t j = 0; j < p.series.size(); ++j) {
+  const int lx = f.w - f.right + 8;
+  int ly = f.top + 10;
+  for (size_t j = 0; j < p.series.size(); ++j, ly += 14) {
     const char* c = kColours[j % 8];
     double dx = p.series.size() > 1 ? (j / (p.series.size() - 1.0) - 0.5) * step * 0.5 : 0.0;
     for (size_t k = 0; k < p.categories.size() && k < p.series[j].values.size(); ++k) {
@@ -260,10 +284,18 @@ std::string svg_dot_plot(const DotPlot& p, int width, int height) {
       o << "<circle cx=\"" << num(f.px(k + 0.5) + dx) << "\" cy=\"" << num(f.py(v))
         << "\" r=\"4\" fill=\"" << c << "\"/>";
     }
-    int lx = f.left + 8 + static_cast<int>(j) * 90;
-    o << "<circle cx=\"" << lx << "\" cy=\"" << f.top + 10 << "\" r=\"4\" fill=\"" << c
-      << "\"/><text x=\"" << lx + 8 << "\" y=\"" << f.top + 14 << "\" font-size=\"10\">"
-      << xml_escape(p.series[j].label) << "</text>";
+    o << "<g class=\"legend\"><circle cx=\"" << lx + 4 << "\" cy=\"" << ly - 4
+      << "\" r=\"4\" fill=\"" << c << "\"/><text x=\"" << lx + 14 << "\" y=\"" << ly
+      << "\" font-size=\"10\">" << xml_escape(p.series[j].label) << "</text></g>";
+  }
+  for (const auto& b : p.bands) {
+    std::string label = b.label.size() > 34 ? b.label.substr(0, 33) + "\u2026" : b.label;
+    o << "<g class=\"legend\"><rect x=\"" << lx << "\" y=\"" << ly - 9
+      << "\" width=\"10\" height=\"10\" fill=\""
+      << (b.flagged ? "#D55E00\" fill-opacity=\"0.3" : "#009E73\" fill-opacity=\"0.4")
+      << "\"/><text x=\"" << lx + 14 << "\" y=\"" << ly << "\" font-size=\"10\">"
+      << xml_escape(label) << "</text></g>";
+    ly += 14;
   }
   o << "</svg>";
   return o.str();

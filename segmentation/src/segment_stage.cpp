@@ -10,6 +10,7 @@
 #include "valvesph/phantom/phantoms.hpp"
 #include "valvesph/segmentation/leaflet_voxels.hpp"
 #include "valvesph/segmentation/mitral.hpp"
+#include "valvesph/segmentation/plausibility.hpp"
 #include "valvesph/segmentation/vtk_io.hpp"
 
 namespace vsph::seg {
@@ -87,8 +88,11 @@ void run_mitral(StageContext& ctx, const Config& in, const Config& sc) {
   o.anterolateral_direction = Vector3d(ald[0], ald[1], ald[2]);
   o.flip_axis = sc.boolean("flip_valve_axis");
   o.papillary = {sc.number("papillary_annulus_distance_mm")};
+  o.quality_stop = sc.string("mitral_quality") == "stop";
   log::info() << "segment: mitral label map " << g.size.transpose() << " voxels";
   MitralResult R = analyse_mitral(g, lab, o, ex);
+  check_mitral_sizes(R.measurements,
+                     {g.source.string(), in.has("label_map") ? "" : in.string("unit")});
 
   fs::create_directories(ctx.out / "structures");
   write_vtp(R.anterior.mesh, ctx.out / "structures" / "anterior_leaflet.vtp");
@@ -102,6 +106,7 @@ void run_mitral(StageContext& ctx, const Config& in, const Config& sc) {
   ctx.summary["mid_surface_inside_label_fraction"] = {R.inside_fraction_anterior,
                                                       R.inside_fraction_posterior};
   ctx.summary["papillary_source"] = R.landmarks["papillary_source"];
+  ctx.summary["mid_surface_quality"] = R.quality;
 }
 
 }  // namespace

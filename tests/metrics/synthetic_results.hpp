@@ -39,7 +39,8 @@ struct Aortic {
   // two vertical plates at y = +-1.5 mm over |x| <= 3 mm, 5 particles high), and the step
   // scalar valve_angle_deg = 30 + 55 Q/Qp for both leaflets.
   bool mechanical = false;
-  double buffer_depth = 0;  // fluid below this z is written as body inlet_buffer
+  double buffer_depth = 0;          // fluid below this z is written as body inlet_buffer
+  bool openings_in_results = true;  // false: the results carry no openings attribute
   // > 0: a second outlet "outlet_b" on the outlet plane, this opening radius about the axis.
   double second_outlet_radius = 0;
 };
@@ -53,7 +54,7 @@ void write_aortic(const fs::path& solver_dir, const Aortic& a = {});
 /// Triangle waveform Q(t) / Qp of the aortic case.
 double triangle(double t);
 
-/// A manifest.json saying a solver stage finished in `dir`.
-void write_solver_manifest(const fs::path& dir);
+/// A manifest.json saying stage `stage` finished in `dir`.
+void write_solver_manifest(const fs::path& dir, const std::string& stage = "solver");
 
 }  // namespace synth

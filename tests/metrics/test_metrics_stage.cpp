@@ -21,10 +21,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int run_metrics_stage(const fs::path& case_file, const fs::path& in, const fs::path& out) {
+int run_metrics_stage(const fs::path& case_file, const fs::path& in, const fs::path& out,
+                      const fs::path& in2 = {}) {
   std::vector<std::string> args{
       "valvesph-metrics", "--case", case_file.string(), "--in", in.string(), "--out", out.string(),
       "--log-level",      "error"};
+  if (!in2.empty()) args.insert(args.begin() + 5, {"--in", in2.string()});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   return vsph::run_stage(static_cast<int>(argv.size()), argv.data(),
@@ -59,10 +61,10 @@ struct Sheet {
 };
 
 Sheet run_case(const std::string& name, const std::string& case_json, const fs::path& solver,
-               int expect_rc = 0) {
+               int expect_rc = 0, const fs::path& segmentation = {}) {
   fs::path d = synth::fresh_dir(name);
   std::ofstream(d / "case.json") << case_json;
-  int rc = run_metrics_stage(d / "case.json", solver, d / "metrics");
+  int rc = run_metrics_stage(d / "case.json", solver, d / "metrics", segmentation);
   EXPECT_EQ(rc, expect_rc);
   Sheet s;
   s.dir = d / "metrics";
@@ -255,6 +257,60 @@ TEST(MetricsStage, AorticSyntheticCycle) {
   // No valve body in these results: the geometric orifice area is listed, not computed.
   EXPECT_NE(s.reason("geometric_orifice_area").find("no leaflets or mechanical_valve"),
             std::string::npos);
+}
+
+// No metrics.planes: lvot, vena_contracta and ascending are placed on the inlet opening's
+// axis (the synthetic tube's inlet at z = 0, outward normal -z, radius 4 mm) at the declared
+// distances, and give exactly the metrics of the same planes declared by hand; the manifest
+// says where they came from. Distances out of order are a case error.
+TEST(MetricsStage, AorticPlanesPlacedFromTheInlet) {
+  fs::path solver = synth::fresh_dir("aortic_auto_solver");
+  synth::write_aortic(solver);
+  const std::string dist =
+      R"("lvot_distance": 4, "vena_contracta_distance": 8, "ascending_distance": 12)";
+  Sheet a = run_case("aortic_auto",
+                     R"({"id": "a", "scenario": "aortic_fsi", "metrics": {)" + dist + "}}", solver);
+  Sheet e = run_case("aortic_explicit", R"({"id": "e", "scenario": "aortic_fsi", "metrics": {
+    "planes": [
+    {"name": "lvot", "role": "upstream", "centre": [0, 0, 4], "normal": [0, 0, 1], "radius": 4.4},
+    {"name": "vena_contracta", "role": "vena_contracta", "centre": [0, 0, 8], "normal": [0, 0, 1],
+     "radius": 4.4},
+    {"name": "ascending", "role": "downstream", "centre": [0, 0, 12], "normal": [0, 0, 1],
+     "radius": 4.4}]}})",
+                     solver);
+  for (const char* k : {"flow_rate_peak_lvot", "flow_rate_peak_vena_contracta",
+                        "flow_rate_peak_ascending", "pressure_drop_peak", "pressure_drop_mean",
+                        "peak_jet_velocity", "eoa_continuity", "eoa_gorlin"})
+    EXPECT_NEAR(a.value(k), e.value(k), 1e-9 * std::max(1.0, std::abs(e.value(k)))) << k;
+  EXPECT_NEAR(a.value("pressure_drop_peak"), 2.0e4 * 8e-3 / vsph::units::kMmHg, 1e-9);
+  const json m = vsph::read_json_file((a.dir / "manifest.json").string());
+  const json& planes = m["summary"]["planes"];
+  EXPECT_NE(planes["source"].get<std::string>().find("opening inlet"), std::string::npos);
+  ASSERT_EQ(planes["planes"].size(), 3u);
+  EXPECT_NEAR(planes["planes"][1]["centre_mm"][2].get<double>(), 8.0, 1e-9);
+  EXPECT_NEAR(planes["planes"][1]["radius_mm"].get<double>(), 4.4, 1e-9);
+  EXPECT_EQ(vsph::read_json_file((e.dir / "manifest.json").string())["summary"]["planes"]["source"],
+            "metrics.planes");
+  // Results without openings, the segmentation stage's folder beside them: its landmarks'
+  // inlet (mm, outward normal, diameter) places the same planes.
+  fs::path bare = synth::fresh_dir("aortic_bare_solver"), seg = synth::fresh_dir("aortic_seg");
+  synth::Aortic no_openings;
+  no_openings.openings_in_results = false;
+  synth::write_aortic(bare, no_openings);
+  std::ofstream(seg / "landmarks.json") << R"({"units": "mm", "frame": "LPS", "openings": [
+      {"name": "inlet", "kind": "inlet", "centre": [0, 0, 0], "normal": [0, 0, -1],
+       "diameter_mm": 8}]})";
+  synth::write_solver_manifest(seg, "segmentation");
+  Sheet l = run_case("aortic_auto_landmarks", R"({"id": "l", "scenario": "aortic_fsi",
+      "metrics": {)" + dist + "}}",
+                     bare, 0, seg);
+  EXPECT_NEAR(l.value("pressure_drop_peak"), e.value("pressure_drop_peak"), 1e-9);
+  EXPECT_NEAR(l.value("eoa_continuity"), e.value("eoa_continuity"), 1e-12);
+  EXPECT_NEAR(l.value("flow_rate_peak_lvot"), e.value("flow_rate_peak_lvot"), 1e-9);
+  run_case("aortic_auto_order",
+           R"({"id": "o", "scenario": "aortic_fsi", "metrics": {"lvot_distance": 10,
+               "vena_contracta_distance": 8}})",
+           solver, 1);
 }
 
 TEST(MetricsStage, PlaneNameWithCommaAndQuoteRoundTripsThroughCurvesCsv) {

@@ -39,6 +39,7 @@ vsph::ParticleSet valve_in_box() {
   const std::vector<double>& vx = mv.body.at("position").real;
   vsph::ParticleSet set;
   set.attributes["spacing"] = kDp;
+  set.attributes["smoothing_length"] = 1.4 * kDp;
   std::vector<double> fl, wl;
   for (int k = -12; k < 12; ++k)
     for (int j = -12; j < 12; ++j)

@@ -40,19 +40,30 @@ bool vector3(const json& j, Eigen::Vector3d& v) {
 
 }  // namespace
 
+const Binding<MechanicalValveSection>& mechanical_valve_binding() {
+  static const Binding<MechanicalValveSection> bound = [] {
+    Binding<MechanicalValveSection> b(
+        "bileaflet mechanical valve (bodies of kind rigid_body from the particles)");
+    b.number("restitution", "1", 0.0, 0.0, 1.0,
+             "leaflet impact on a stop (the housing's closed / open angles): the rebound rate is "
+             "this x the impact rate (0: the leaflet stops, 1: elastic)",
+             &MechanicalValveSection::restitution);
+    return b;
+  }();
+  return bound;
+}
+
 void declare_mechanical_valve(Schema& s) {
-  auto v =
-      Schema::make("bileaflet mechanical valve (bodies of kind rigid_body from the particles)");
-  v->number("restitution", "1", 0.0, 0.0, 1.0,
-            "leaflet impact on a stop (the housing's closed / open angles): the rebound rate is "
-            "this x the impact rate (0: the leaflet stops, 1: elastic)");
-  s.section("mechanical_valve", v, "rigid leaflets on hinges (aortic FSI paper eqs. 8-10)");
+  s.section("mechanical_valve", mechanical_valve_binding().shared(),
+            "rigid leaflets on hinges (aortic FSI paper eqs. 8-10)");
 }
 
 std::unique_ptr<Model> mechanical_valve_model(ParticleStore& st, const Config& valve, double rho0,
                                               double dp, const std::string& file) {
   std::vector<RigidBodyParams> params;
-  const double e = valve.number("restitution");
+  MechanicalValveSection v;
+  mechanical_valve_binding().read(valve, v);
+  const double e = v.restitution;
   for (const BodyRange& b : st.bodies()) {
     if (b.kind != "rigid_body") continue;
     const std::string where = file + ": body " + b.name;

@@ -7,9 +7,18 @@
 #include <string>
 
 #include "valvesph/core/config.hpp"
+#include "valvesph/core/schema_binding.hpp"
 #include "valvesph/solver/rigid/rigid_body.hpp"
 
 namespace vsph::solver::rigid {
+
+/// What solver.mechanical_valve sets.
+struct MechanicalValveSection {
+  double restitution = 0.0;  // leaflet impact on a stop
+};
+
+/// The bound keys of solver.mechanical_valve.
+const Binding<MechanicalValveSection>& mechanical_valve_binding();
 
 /// Declares solver.mechanical_valve (the leaflets' restitution at their stops).
 void declare_mechanical_valve(Schema& s);
