@@ -32,7 +32,10 @@ std::shared_ptr<Schema> metrics_schema() {
   s->number("cycle_start", "s", 0.0, 0.0, {},
             "start of the cardiac cycle the time-integrated "
             "metrics cover");
-  s->number("cycle_period", "s", 0.8, 1e-3, 100.0, "length of the cardiac cycle");
+  s->number("cycle_period", "s", 0.8, 1e-3, 100.0,
+            "length of the cardiac cycle; default: the solver's (solver.structure.cycle_period, "
+            "solver.inlet.cycle) from its manifest, else 0.8 s")
+      .optional();
   s->number("peak_systole_time", "s", 0.0, 0.0, {},
             "peak systole; default: the time of the "
             "largest step scalar transvalvular_pressure")
@@ -121,7 +124,7 @@ Vec3 unit_of(const std::vector<double>& v, const std::string& what) {
 Settings Settings::from(const Config& c, const std::string& scenario) {
   Settings s;
   s.cycle_start = c.si("cycle_start");
-  s.cycle_period = c.si("cycle_period");
+  if (c.has("cycle_period")) s.cycle_period = c.si("cycle_period");
   if (c.has("peak_systole_time")) s.peak_systole_time = c.si("peak_systole_time");
   s.contact_threshold = c.si("contact_pressure_threshold");
   s.coaptation_radius = c.si("coaptation_radius");
@@ -257,6 +260,22 @@ std::pair<double, double> Run::search_window() const {
 
 namespace {
 
+// The cycle length the solver was given (one declaration: the metrics do not ask again), from
+// its manifest's resolved configuration; the pointer names it for the summary.
+std::optional<std::pair<double, std::string>> solver_cycle(const std::vector<fs::path>& in_dirs,
+                                                           const std::string& scenario) {
+  const std::string key =
+      scenario == "mitral_structural" ? "/solver/structure/cycle_period" : "/solver/inlet/cycle";
+  for (const fs::path& d : in_dirs) {
+    auto m = Manifest::read(d);
+    if (!m || m->stage != "solver") continue;
+    const json::json_pointer ptr(key);
+    if (m->config.contains(ptr) && m->config.at(ptr).is_number())
+      return std::make_pair(m->config.at(ptr).get<double>(), key.substr(1));
+  }
+  return std::nullopt;
+}
+
 fs::path results_file(const std::vector<fs::path>& in_dirs) {
   for (const fs::path& d : in_dirs) {
     auto m = Manifest::read(d);
@@ -274,6 +293,15 @@ void run_metrics(StageContext& ctx) {
   ResultsData data(results_file(ctx.in_dirs));
   const std::string scenario = ctx.kase.scenario;
   Settings settings = Settings::from(ctx.section("metrics"), scenario);
+  std::string cycle_source = "metrics.cycle_period";
+  if (!ctx.section("metrics").has("cycle_period")) {
+    const auto solver = solver_cycle(ctx.in_dirs, scenario);
+    settings.cycle_period = solver ? solver->first : 0.8;
+    cycle_source = solver ? solver->second : "default 0.8 s (no solver cycle in its manifest)";
+  }
+  ctx.summary["cycle"] = {{"start_s", settings.cycle_start},
+                          {"period_s", settings.cycle_period},
+                          {"period_source", cycle_source}};
   Geometry geometry = load_geometry(data, ctx.in_dirs);
   if (settings.valve_axis) geometry.valve_axis = settings.valve_axis;
   std::string plane_source = "metrics.planes";

@@ -58,7 +58,10 @@ CaseContext case_context(const CaseData& c) {
   x.simulated = simulated_span(c);
   const StageFolder& m = c.folders.at("metrics");
   x.cycle_start = config_number(m, "metrics", "cycle_start");
-  x.cycle_period = config_number(m, "metrics", "cycle_period");
+  // The cycle the metrics stage used (its summary: declared or the solver's), else its config.
+  const json& used = m.manifest.summary.value("cycle", json::object()).value("period_s", json());
+  x.cycle_period = used.is_number() ? std::optional<double>(used.get<double>())
+                                    : config_number(m, "metrics", "cycle_period");
   x.valve = has_valve(c);
   if (const StageFolder* p = c.stage("particles"))
     if (auto sp = p->manifest.config.value("particles", json::object()).value("spacing_mm", json());

@@ -44,9 +44,11 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-void write_solver_manifest(const fs::path& dir, const std::string& stage) {
+void write_solver_manifest(const fs::path& dir, const std::string& stage,
+                           const vsph::json& config) {
   vsph::Manifest m;
   m.stage = stage;
+  m.config = config;
   m.tool_version = "synthetic";
   m.status = "ok";
   m.start = m.end = vsph::now_iso8601();

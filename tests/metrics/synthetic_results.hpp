@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <string>
 
+#include "valvesph/core/config.hpp"
+
 namespace synth {
 
 namespace fs = std::filesystem;
@@ -56,6 +58,8 @@ void write_aortic(const fs::path& solver_dir, const Aortic& a = {});
 double triangle(double t);
 
 /// A manifest.json saying stage `stage` finished in `dir`.
-void write_solver_manifest(const fs::path& dir, const std::string& stage = "solver");
+/// `config`: the resolved configuration it records (e.g. the solver's cycle).
+void write_solver_manifest(const fs::path& dir, const std::string& stage = "solver",
+                           const vsph::json& config = vsph::json::object());
 
 }  // namespace synth

@@ -170,6 +170,30 @@ TEST(MetricsStage, MitralSyntheticCycle) {
 // Leaflet separation: the closed free edges y = +-1 mm are 2 mm apart, 47 particles each
 // (x = -11.5 .. 11.5 mm). With a declared contact distance of 2.4 mm (search 4.8 mm) and every
 // particle closer than it counted inside, the 94 free-edge particles are inside while closed.
+TEST(MetricsStage, TheCycleIsTheSolversUnlessDeclared) {
+  // One declaration: without metrics.cycle_period the stage takes the solver's
+  // solver.structure.cycle_period from its manifest; a declared value overrides it.
+  fs::path solver = synth::fresh_dir("mitral_cycle_solver");
+  synth::write_mitral(solver);
+  synth::write_solver_manifest(solver, "solver",
+                               {{"solver", {{"structure", {{"cycle_period", 0.64}}}}}});
+  const std::string head = R"({"id": "synth_mitral", "scenario": "mitral_structural", "metrics": )";
+  Sheet own = run_case("mitral_cycle_own", head + R"({"closed_area_fraction": 0.15}})", solver);
+  Sheet declared =
+      run_case("mitral_cycle_declared",
+               head + R"({"closed_area_fraction": 0.15, "cycle_period": 0.8}})", solver);
+  const json a = vsph::read_json_file((own.dir / "manifest.json").string())["summary"]["cycle"];
+  const json b =
+      vsph::read_json_file((declared.dir / "manifest.json").string())["summary"]["cycle"];
+  EXPECT_DOUBLE_EQ(a["period_s"].get<double>(), 0.64);
+  EXPECT_EQ(a["period_source"], "solver/structure/cycle_period");
+  EXPECT_DOUBLE_EQ(b["period_s"].get<double>(), 0.8);
+  EXPECT_EQ(b["period_source"], "metrics.cycle_period");
+  // Closing time is a fraction of the cycle: the same instant over 0.64 s and over 0.8 s.
+  EXPECT_NEAR(own.value("valve_closing_time") * 0.64, declared.value("valve_closing_time") * 0.8,
+              1e-9);
+}
+
 TEST(MetricsStage, ProlapseIsMeasuredBeyondTheSaddleShapedAnnulus) {
   // A saddle annulus whose high points lie 2 mm atrial of its plane, the closed leaflets on
   // the saddle, P2 lifted 1.5 mm beyond it: only P2 prolapses, by 1.5 mm (beyond the plane
