@@ -93,9 +93,8 @@ FluidSection read_fluid_section(const Config& f, const Config& engine) {
   fluid_section_binding().read(f, s);
   fluid::FluidParams& p = s.fluid;
   p.eos.c0 = s.sound_speed_factor * p.max_speed;
-  const fluid::FluidTerms named = fluid::select_terms(
-      s.viscosity_model, s.turbulence, p.terms.density_diffusion, p.terms.delta, p.terms.alpha);
-  p.terms = named;
+  p.terms = fluid::select_terms(s.viscosity_model, s.turbulence, p.terms.density_diffusion,
+                                p.terms.delta, p.terms.alpha);
   const std::vector<double> g = f.numbers_si("gravity");
   VSPH_CHECK(g.size() == 3, f.path() << ".gravity: needs 3 values");
   s.gravity = {g[0], g[1], g[2]};

@@ -121,25 +121,19 @@ void run_simulation(StageContext& ctx, Simulation& sim, const RunSchedule& when)
   while (sim.time() < when.end - kEps) {
     const double t_stop = sim.time() < when.start - kEps ? when.start : INFINITY;
     double dt = 0.0;
+    bool out_due = false, ck_due = false;
     try {
       dt = sim.advance(t_stop);
+      fig.dt_min = fig.steps == 0 ? dt : std::min(fig.dt_min, dt);
+      fig.dt_max = std::max(fig.dt_max, dt);
+      ++fig.steps;
+      ++fig.steps_this_run;
+      out_due = sim.time() >= next_out - kEps;
+      ck_due = sim.time() >= next_ck - kEps || sim.time() >= when.end - kEps;
+      if (out_due || ck_due || stop.signal()) sim.before_write(false);
     } catch (const BlowUp& e) {
       VSPH_FAIL("blow-up: " << e.what() << " (the last checkpoint is kept in " << ckpt.string()
                             << "; a run with a changed case starts from the beginning)");
-    }
-    fig.dt_min = fig.steps == 0 ? dt : std::min(fig.dt_min, dt);
-    fig.dt_max = std::max(fig.dt_max, dt);
-    ++fig.steps;
-    ++fig.steps_this_run;
-    const bool out_due = sim.time() >= next_out - kEps,
-               ck_due = sim.time() >= next_ck - kEps || sim.time() >= when.end - kEps;
-    if (out_due || ck_due || stop.signal()) {
-      try {
-        sim.before_write(false);
-      } catch (const BlowUp& e) {
-        VSPH_FAIL("blow-up: " << e.what() << " (the last checkpoint is kept in " << ckpt.string()
-                              << "; a run with a changed case starts from the beginning)");
-      }
     }
     if (out_due) {
       output(results);
