@@ -33,8 +33,8 @@ std::shared_ptr<Schema> metrics_schema() {
             "start of the cardiac cycle the time-integrated "
             "metrics cover");
   s->number("cycle_period", "s", 0.8, 1e-3, 100.0,
-            "length of the cardiac cycle; default: the solver's (solver.structure.cycle_period, "
-            "solver.inlet.cycle) from its manifest, else 0.8 s")
+            "length of the cardiac cycle; default: the solver's (solver.time.cycle_period) from "
+            "its manifest, else 0.8 s")
       .optional();
   s->number("peak_systole_time", "s", 0.0, 0.0, {},
             "peak systole; default: the time of the "
@@ -262,10 +262,8 @@ namespace {
 
 // The cycle length the solver was given (one declaration: the metrics do not ask again), from
 // its manifest's resolved configuration; the pointer names it for the summary.
-std::optional<std::pair<double, std::string>> solver_cycle(const std::vector<fs::path>& in_dirs,
-                                                           const std::string& scenario) {
-  const std::string key =
-      scenario == "mitral_structural" ? "/solver/structure/cycle_period" : "/solver/inlet/cycle";
+std::optional<std::pair<double, std::string>> solver_cycle(const std::vector<fs::path>& in_dirs) {
+  const std::string key = "/solver/time/cycle_period";
   for (const fs::path& d : in_dirs) {
     auto m = Manifest::read(d);
     if (!m || m->stage != "solver") continue;
@@ -295,7 +293,7 @@ void run_metrics(StageContext& ctx) {
   Settings settings = Settings::from(ctx.section("metrics"), scenario);
   std::string cycle_source = "metrics.cycle_period";
   if (!ctx.section("metrics").has("cycle_period")) {
-    const auto solver = solver_cycle(ctx.in_dirs, scenario);
+    const auto solver = solver_cycle(ctx.in_dirs);
     settings.cycle_period = solver ? solver->first : 0.8;
     cycle_source = solver ? solver->second : "default 0.8 s (no solver cycle in its manifest)";
   }

@@ -56,12 +56,15 @@ void TimeIntegrator::setup(System& s) {
     s.next_id = static_cast<int32_t>(st.size());
   }
   s.dynamics.resize(st.bodies().size());
+  sorted_ = std::any_of(s.models.begin(), s.models.end(),
+                        [](const auto& m) { return m->needs_neighbours(); });
   sort(s);  // groups the store by body so the models see valid ranges
   for (auto& m : s.models) m->setup(s);
   sort(s);
 }
 
 void TimeIntegrator::sort(System& s) {
+  if (!sorted_) return;  // no model visits neighbours: the bodies keep their order
   size_t out = s.grid.sort(s.store);
   if (out != CellGrid::npos) throw BlowUp(where(s, out) + " left the domain");
 }
@@ -74,7 +77,7 @@ void TimeIntegrator::evaluate(System& s) {
   for (auto& m : s.models) m->compute(s);
 }
 
-double TimeIntegrator::choose_dt(System& s) const {
+double TimeIntegrator::choose_dt(System& s, double dt_cap) const {
   double dt = control_.dt_fixed;
   if (dt <= 0.0) {
     dt = control_.dt_max;
@@ -84,14 +87,14 @@ double TimeIntegrator::choose_dt(System& s) const {
                    " s: time step " + std::to_string(dt) + " s below the minimum " +
                    std::to_string(control_.dt_min) + " s");
   }
-  return dt;
+  return std::min(dt, dt_cap);
 }
 
-void TimeIntegrator::step(System& s) {
+void TimeIntegrator::step(System& s, double dt_cap) {
   for (auto& m : s.models) m->begin_step(s);
   s.eval_time = s.time;
   evaluate(s);
-  const double dt = choose_dt(s);
+  const double dt = choose_dt(s, dt_cap);
   if (control_.scheme == Scheme::Verlet)
     verlet_step(s, dt);
   else

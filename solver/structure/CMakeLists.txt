@@ -4,7 +4,7 @@ add_library(valvesph_structure
   src/tlsph_deformation.cpp src/tlsph_stress_force.cpp
   src/hourglass_ganzenmueller.cpp src/surface_normals.cpp src/contact_wang.cpp
   src/chordae_springs.cpp src/pressure_load.cpp src/solid_stepper.cpp src/waveforms.cpp
-  src/mitral_model.cpp src/mitral_checkpoint.cpp src/scenario.cpp src/layer_face_area.cpp
+  src/mitral_model.cpp src/mitral_store.cpp src/scenario.cpp src/layer_face_area.cpp
   src/leaflet_columns.cpp)
 target_include_directories(valvesph_structure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(valvesph_structure PUBLIC valvesph_solver valvesph_core Eigen3::Eigen

@@ -44,8 +44,7 @@ TEST(MitralPhantomCycle, ShippedResolutionClosesReopensAndCarriesThePapersStress
   edit_json(c, [](json& j) {
     json& s = j["solver"]["structure"];
     s["start_fraction"] = 0.0;  // the whole cycle from the open valve
-    s.erase("duration");
-    s["cycles"] = 1;
+    j["solver"]["time"].erase("duration");  // one cycle
     j["report"]["pictures"] = false;
   });
   Shell r = sh(q(driver()) + " run " + q(c) + " --out " + q(d / "out") +

@@ -58,11 +58,9 @@ std::vector<std::string> ran(const fs::path& case_dir, std::size_t n) {
 void shorten_solve(const fs::path& c, double duration_s) {
   edit_json(c, [&](json& j) {
     if (j["scenario"] != "mitral_structural") return;
-    json& s = j["solver"]["structure"];
-    s.erase("cycles");
-    s["duration"] = duration_s;
-    s["output_interval"] = duration_s / 4;
-    s["mass_scaling"] = 100.0;
+    j["solver"]["time"]["duration"] = duration_s;
+    j["solver"]["time"]["output_interval"] = duration_s / 4 * 1e3;  // ms
+    j["solver"]["structure"]["mass_scaling"] = 100.0;
   });
 }
 

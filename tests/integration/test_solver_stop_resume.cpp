@@ -26,10 +26,8 @@ const double kInterval = 0.002;  // checkpoint and output interval of these runs
 void set_length(const fs::path& c, double length) {
   edit_json(c, [&](json& j) {
     j["solver"]["time"]["checkpoint_interval"] = kInterval;
-    json& s = j["solver"]["structure"];
-    s.erase("cycles");
-    s["duration"] = length;
-    s["output_interval"] = kInterval;
+    j["solver"]["time"]["duration"] = length;
+    j["solver"]["time"]["output_interval"] = kInterval * 1e3;  // ms
   });
 }
 
@@ -51,8 +49,9 @@ Stopped run_and_stop(const fs::path& c, const fs::path& out, const std::string& 
   r.log = read_text(log);
   if (!fs::is_regular_file(scratch / "checkpoint.h5")) return r;
   const ParticleSet cp = read_particles_file(scratch / "checkpoint.h5");
-  r.checkpoint = cp.attributes.at("mitral_checkpoint").at("time");
-  r.start = cp.attributes.at("mitral_checkpoint").at("start_time");
+  const json& valve = cp.attributes.at("checkpoint").at("models").at("mitral_valve");
+  r.checkpoint = valve.at("time");
+  r.start = valve.at("start_time");
   return r;
 }
 

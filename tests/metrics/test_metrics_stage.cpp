@@ -172,11 +172,11 @@ TEST(MetricsStage, MitralSyntheticCycle) {
 // particle closer than it counted inside, the 94 free-edge particles are inside while closed.
 TEST(MetricsStage, TheCycleIsTheSolversUnlessDeclared) {
   // One declaration: without metrics.cycle_period the stage takes the solver's
-  // solver.structure.cycle_period from its manifest; a declared value overrides it.
+  // solver.time.cycle_period from its manifest; a declared value overrides it.
   fs::path solver = synth::fresh_dir("mitral_cycle_solver");
   synth::write_mitral(solver);
   synth::write_solver_manifest(solver, "solver",
-                               {{"solver", {{"structure", {{"cycle_period", 0.64}}}}}});
+                               {{"solver", {{"time", {{"cycle_period", 0.64}}}}}});
   const std::string head = R"({"id": "synth_mitral", "scenario": "mitral_structural", "metrics": )";
   Sheet own = run_case("mitral_cycle_own", head + R"({"closed_area_fraction": 0.15}})", solver);
   Sheet declared =
@@ -186,7 +186,7 @@ TEST(MetricsStage, TheCycleIsTheSolversUnlessDeclared) {
   const json b =
       vsph::read_json_file((declared.dir / "manifest.json").string())["summary"]["cycle"];
   EXPECT_DOUBLE_EQ(a["period_s"].get<double>(), 0.64);
-  EXPECT_EQ(a["period_source"], "solver/structure/cycle_period");
+  EXPECT_EQ(a["period_source"], "solver/time/cycle_period");
   EXPECT_DOUBLE_EQ(b["period_s"].get<double>(), 0.8);
   EXPECT_EQ(b["period_source"], "metrics.cycle_period");
   // Closing time is a fraction of the cycle: the same instant over 0.64 s and over 0.8 s.

@@ -75,7 +75,7 @@ int solve(const fs::path& root, const vsph::ParticleSet& set, std::string& err) 
   const fs::path in = vsph::testing::write_particles_stage(root / "particles", set);
   const fs::path c = root / "case.json";
   std::ofstream(c) << R"({"id": "valve", "scenario": "aortic_fsi", "solver": {
-    "time": {"end_time": 0.008, "output_interval": 2, "checkpoint_interval": 0.008},
+    "time": {"duration": 0.008, "output_interval": 2, "checkpoint_interval": 0.008},
     "fluid": {"density": 1000, "viscosity": 1, "max_speed": 1.0, "gravity": [0, 0, -50],
               "turbulence": "none"},
     "mechanical_valve": {"restitution": 0.2}}})";

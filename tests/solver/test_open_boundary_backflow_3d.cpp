@@ -360,14 +360,13 @@ TEST(PipeBackflow3d, WomersleyInletWithWallBackflowFromTheCaseFile) {
   const vsph::Config c = schema->load({{"inlet",
                                         {{"waveform", "csv"},
                                          {"csv", "inlet.csv"},
-                                         {"cycle", kT},
                                          {"profile", "womersley"},
                                          {"womersley_harmonics", 10}}},
                                        {"outlets", {{"model", "pressure"}, {"pressure", 0.0}}}},
                                       "solver");
   auto conditions =
       case_conditions(c.section("inlet"), c.section("outlets"),
-                      read_openings(p->s.store.attributes, "pipe"), csv, kRho0, kNu * kRho0);
+                      read_openings(p->s.store.attributes, "pipe"), csv, kT, kRho0, kNu * kRho0);
   std::filesystem::remove_all(dir);
   const auto wom = conditions.at("in").womersley;
   ASSERT_TRUE(wom);

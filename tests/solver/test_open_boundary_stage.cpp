@@ -69,7 +69,7 @@ fs::path duct_case(const fs::path& root, const std::string& name, double end,
                    const std::string& outlets = R"("model": "windkessel")") {
   fs::path c = root / (name + ".json");
   std::ofstream(c) << R"({"id": "duct", "scenario": "aortic_fsi", "solver": {
-    "time": {"end_time": )"
+    "time": {"duration": )"
                    << end << R"(, "output_interval": 1, "checkpoint_interval": 0.001},
     "fluid": {"max_speed": 0.5, "turbulence": "none"},
     "inlet": {"waveform": "constant", "peak_velocity": 0.2},
@@ -170,9 +170,9 @@ TEST(OpenBoundaryStage, InletCsvIsAnInputOfTheSkipRule) {
   std::ofstream(root / "wave.csv") << "time_s,velocity_m_s\n0,0.1\n0.01,0.1\n";
   const fs::path kase = root / "csv.json";
   std::ofstream(kase) << R"({"id": "duct", "scenario": "aortic_fsi", "solver": {
-    "time": {"end_time": 0.0005, "output_interval": 1, "checkpoint_interval": 0.001},
+    "time": {"duration": 0.0005, "output_interval": 1, "checkpoint_interval": 0.001},
     "fluid": {"max_speed": 0.5, "turbulence": "none"},
-    "inlet": {"waveform": "csv", "csv": "wave.csv", "cycle": 0.8}}})";
+    "inlet": {"waveform": "csv", "csv": "wave.csv"}}})";
   auto csv_hash = [&] {
     const json man = json::parse(std::ifstream(root / "out/manifest.json"));
     for (const auto& [path, sha] : man["inputs"].items())

@@ -54,7 +54,7 @@ fs::path write_case(const fs::path& root, const std::string& name, double end,
                     const std::string& extra = "") {
   fs::path c = root / (name + ".json");
   std::ofstream(c) << R"({"id": "tank", "scenario": "aortic_fsi", "solver": {
-    "time": {"end_time": )"
+    "time": {"duration": )"
                    << end << R"(, "output_interval": 10, "checkpoint_interval": 0.02},
     "fluid": {"density": 1000, "viscosity": 1, "max_speed": 1.0, "gravity": [0, 0, -9.81],
               "turbulence": "none", "density_diffusion": "fourtakas2019")"

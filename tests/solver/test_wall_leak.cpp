@@ -428,10 +428,9 @@ TEST(WallLeakStage, StopsWithOneLineOrWarnsAndCounts) {
                    const std::string& collide = "off", const std::string& extra = "") {
     const fs::path c = root / (name + ".json");
     std::ofstream(c) << R"({"id": "box", "scenario": "aortic_fsi", "solver": {
-      "time": {"end_time": 0.0002, "output_interval": 0.1, "checkpoint_interval": 0.001},
+      "time": {"duration": 0.0002, "output_interval": 0.1, "checkpoint_interval": 0.001},
       "fluid": {"density": 1000, "max_speed": 1.0, "turbulence": "none", "wall_leak": ")"
-                     << mode << R"(", "wall_collision": ")" << collide << R"(")" << extra
-                     << "}}}";
+                     << mode << R"(", "wall_collision": ")" << collide << R"(")" << extra << "}}}";
     const fs::path log = root / (name + ".log");
     const std::string cmd = std::string(VALVESPH_BIN_DIR) + "/valvesph-solve --threads 1 --case " +
                             c.string() + " --in " + in.string() + " --out " +

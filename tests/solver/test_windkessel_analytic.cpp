@@ -92,7 +92,7 @@ TEST(WindkesselAnalytic, FiveOutletsSplitTheFlowAsTheirResistances) {
          {"per_outlet", {{{"name", "o3"}, {"distal_resistance", Rd3}, {"compliance", 1e-10}}}}}}},
       "solver");
   auto cond = vsph::solver::boundary::case_conditions(c.section("inlet"), c.section("outlets"), ops,
-                                                      {}, 1060.0, 3.5e-3);
+                                                      {}, 0.8, 1060.0, 3.5e-3);
   std::vector<WindkesselRcr> w;
   for (int k = 1; k <= 5; ++k) w.push_back(cond.at(ops[k].name).windkessel);
   // The expected resistances from the schema's numbers: R_k = R A / A_k (parallel sum R), the

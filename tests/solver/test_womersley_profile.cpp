@@ -160,7 +160,7 @@ TEST(WomersleyProfile, CaseInletBuildsItFromTheSchema) {
   auto conditions = [&](const vsph::json& inlet, double viscosity) {
     const vsph::Config c = schema->load({{"inlet", inlet}}, "solver");
     return vsph::solver::boundary::case_conditions(c.section("inlet"), c.section("outlets"),
-                                                   {in, out}, {}, 1060.0, viscosity);
+                                                   {in, out}, {}, 0.8, 1060.0, viscosity);
   };
   const auto cond = conditions({{"profile", "womersley"}, {"womersley_harmonics", 6}}, 3e-3);
   const auto& w = cond.at("in").womersley;

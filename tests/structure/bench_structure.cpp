@@ -121,7 +121,8 @@ void bench_valve(const std::string& name, const ParticleSet& set, const std::str
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     options.update({{"mass_scaling", 100.0}});
-    MitralModel m(set, options_from_config(schema()->load(options, "solver.structure"), phase));
+    MitralModel m(set,
+                  options_from_config(schema()->load(options, "solver.structure"), 0.8, phase));
     m.advance();  // first touch
     const Rate r = measure(m, steps);
     (threads == 1 ? rate1 : rate2) = r.wall;

@@ -8,6 +8,7 @@
 #include "structure_fixtures.hpp"
 #include "valvesph/core/config.hpp"
 #include "valvesph/particle_gen/schema.hpp"
+#include "valvesph/solver/run/scenario.hpp"
 #include "valvesph/structure/scenario.hpp"
 
 namespace vsph::structure::testing {
@@ -42,8 +43,10 @@ inline ProductionLeaflet production_leaflet(const std::string& example) {
   p.sheet.layers = int(leaflets.integer("layers"));
   p.sheet.spacing = particles.si("spacing_mm");
   p.sheet.h = particles.number("smoothing_factor") * p.sheet.spacing;  // particles_stage.cpp
-  const json s = c.contains("solver") ? c["solver"].value("structure", json()) : json();
-  p.options = options_from_config(schema()->load(s, "solver.structure"), "open");
+  const Config solver = vsph::solver::solver_schema({{"mitral_structural", declare, run_scenario}})
+                            ->load(c.value("solver", json::object()), "solver");
+  p.options = options_from_config(solver.section("structure"),
+                                  solver.section("time").si("cycle_period"), "open");
   return p;
 }
 

@@ -9,6 +9,8 @@
 #include "synthetic_valve.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/units.hpp"
+#include "valvesph/solver/integrator.hpp"
+#include "valvesph/solver/run/checkpoint.hpp"
 #include "valvesph/structure/layer_face_area.hpp"
 #include "valvesph/structure/leaflet_columns.hpp"
 #include "valvesph/structure/scenario.hpp"
@@ -22,7 +24,7 @@ using vsph::structure::testing::SyntheticValve;
 namespace {
 
 MitralOptions options(const json& j) {
-  return options_from_config(schema()->load(j, "solver.structure"), "open");
+  return options_from_config(schema()->load(j, "solver.structure"), 0.8, "open");
 }
 
 }  // namespace
@@ -80,12 +82,11 @@ TEST(MitralModel, SecondaryMrDilatesAnnulusAndMovesTips) {
 TEST(MitralModel, PreloadIsUnloadedAndHoldsTheTips) {
   // secondary MR's preload: no transvalvular pressure and the papillary curve held at its
   // cycle-start value until the cycle starts; the other conditions have none
-  const MitralOptions o =
-      options_from_config(schema()->load(json{{"pathology", "secondary_mr"},
-                                              {"papillary_apical", 0.0},
-                                              {"papillary_lateral", 0.0}},
-                                         "solver.structure"),
-                          "closed");
+  const MitralOptions o = options_from_config(schema()->load(json{{"pathology", "secondary_mr"},
+                                                                  {"papillary_apical", 0.0},
+                                                                  {"papillary_lateral", 0.0}},
+                                                             "solver.structure"),
+                                              0.8, "closed");
   const ParticleSet set = make_synthetic_valve({});
   const MitralModel m(set, o);
   ASSERT_NEAR(m.preload(), 0.2, 1e-12);  // pathology_ramp 0.15 + pathology_settle 0.05
@@ -102,15 +103,15 @@ TEST(MitralModel, PreloadIsUnloadedAndHoldsTheTips) {
                                                                  {"pathology_ramp", 2e-5},
                                                                  {"pathology_settle", 0.0},
                                                                  {"mass_scaling", 100.0}},
-                                                                "solver.structure"),
-                                             "closed"));
+                                                            "solver.structure"),
+                                             0.8, "closed"));
   quick.advance();
   EXPECT_EQ(quick.solid().damping, 200.0);
   while (quick.time() < quick.cycle_start()) quick.advance(quick.cycle_start() - quick.time());
   quick.advance();
   EXPECT_EQ(quick.solid().damping, 0.0);
-  const MitralModel healthy(set, options_from_config(
-                                     schema()->load(json::object(), "solver.structure"), "closed"));
+  const MitralModel healthy(
+      set, options_from_config(schema()->load(json::object(), "solver.structure"), 0.8, "closed"));
   EXPECT_EQ(healthy.preload(), 0.0);
   EXPECT_EQ(healthy.time(), healthy.cycle_start());
 }
@@ -317,23 +318,60 @@ TEST(MitralModel, RemodellingKeepsTheChordInsertionsParticles) {
   EXPECT_EQ(spread, tether.chords().size());
 }
 
-TEST(MitralModel, RemodelledCheckpointRestoresBitIdentically) {
-  const ParticleSet set = make_synthetic_valve({});
-  MitralModel a(set, secondary_preload(0.001));
-  run_preload(a);
-  for (int k = 0; k < 3; ++k) a.advance();
-  const ParticleSet cp = a.checkpoint();
-  MitralModel b(set, secondary_preload(0.001));
-  b.restore(cp, "checkpoint.h5");
-  EXPECT_EQ(b.remodels(), a.remodels());
-  for (int k = 0; k < 20; ++k) {
-    a.advance();
-    b.advance();
+namespace {
+
+// The valve as one model on the engine's System, as the mitral_structural scenario runs it.
+struct ValveSystem {
+  solver::System s;
+  solver::TimeIntegrator integrator;
+  MitralModel* m = nullptr;
+  ValveSystem(const ParticleSet& set, const MitralOptions& o) {
+    auto owned = std::make_unique<MitralModel>(set, o);
+    m = owned.get();
+    m->populate(s.store);
+    s.add(std::move(owned));
+    s.time = m->time();
+    integrator.setup(s);
   }
-  EXPECT_EQ(a.time(), b.time());
-  for (size_t i = 0; i < a.leaflets().size(); ++i) {
-    ASSERT_EQ(a.leaflets().x[i], b.leaflets().x[i]) << i;
-    ASSERT_EQ(a.leaflets().X[i], b.leaflets().X[i]) << i;
+  void step() {
+    integrator.step(s, s.time < m->cycle_start() ? m->cycle_start() - s.time : INFINITY);
+  }
+};
+
+}  // namespace
+
+TEST(MitralModel, OnTheSystemStepsAsItsOwnStepAndResumesBitIdentically) {
+  const ParticleSet set = make_synthetic_valve({});
+  MitralModel alone(set, secondary_preload(0.001));
+  run_preload(alone);
+  ValveSystem a(set, secondary_preload(0.001));
+  while (a.s.time < a.m->cycle_start()) a.step();
+  ASSERT_GT(a.m->remodels(), 0);
+  for (int k = 0; k < 3; ++k) {
+    a.step();
+    alone.advance();
+  }
+  const fs::path cp = fs::temp_directory_path() / "valvesph_mitral_system_checkpoint.h5";
+  a.m->before_write(a.s);
+  solver::write_checkpoint(cp, a.s, json::object());
+  ValveSystem b(set, secondary_preload(0.001));
+  solver::read_checkpoint(cp, b.s);
+  fs::remove(cp);
+  EXPECT_EQ(b.m->remodels(), a.m->remodels());
+  EXPECT_EQ(b.s.time, a.s.time);
+  for (int k = 0; k < 20; ++k) {
+    a.step();
+    b.step();
+    alone.advance();
+  }
+  EXPECT_EQ(a.s.time, b.s.time);
+  EXPECT_EQ(a.m->time(), alone.time());
+  const double* x = b.s.store.real("position");
+  for (size_t i = 0; i < a.m->leaflets().size(); ++i) {
+    ASSERT_EQ(a.m->leaflets().x[i], b.m->leaflets().x[i]) << i;
+    ASSERT_EQ(a.m->leaflets().X[i], b.m->leaflets().X[i]) << i;
+    ASSERT_EQ(a.m->leaflets().x[i], alone.leaflets().x[i]) << i;
+    ASSERT_EQ(Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]), b.m->leaflets().x[i]) << i;
   }
   // remodelling belongs to the secondary MR preload
   EXPECT_THROW(MitralModel(set, options({{"remodel_interval", 0.001}})), vsph::Error);
@@ -345,7 +383,7 @@ TEST(MitralModel, ClosedPhaseStartKeepsTheSegmentedTips) {
   // model must start from them and move them only by the waveform's change since then.
   const ParticleSet set = make_synthetic_valve({});
   const MitralOptions o =
-      options_from_config(schema()->load(json::object(), "solver.structure"), "closed");
+      options_from_config(schema()->load(json::object(), "solver.structure"), 0.8, "closed");
   ASSERT_NEAR(o.start_time, 0.24, 1e-12);
   ASSERT_GT(o.papillary(o.start_time), 1e-3);
   const MitralModel m(set, o);
@@ -467,7 +505,7 @@ TEST(MitralModel, EachBoundParameterDefaultsAsItsOptionsField) {
             (std::vector<std::string>{"youngs_modulus", "chordae_contact"}));
   // Each bound value reaches its field in SI.
   const MitralOptions r = options_from_config(
-      schema()->load(json{{"youngs_modulus", 2.0}, {"papillary_apical", 7.0}}, "s"), "open");
+      schema()->load(json{{"youngs_modulus", 2.0}, {"papillary_apical", 7.0}}, "s"), 0.8, "open");
   EXPECT_DOUBLE_EQ(r.material.youngs_modulus, 2.0e6);
   EXPECT_DOUBLE_EQ(r.papillary_apical, 7.0e-3);
 }

@@ -13,6 +13,7 @@
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/h5.hpp"
 #include "valvesph/core/results.hpp"
+#include "valvesph/solver/run/scenario.hpp"
 #include "valvesph/structure/scenario.hpp"
 
 using namespace vsph;
@@ -25,9 +26,9 @@ struct RunOut {
   json summary;
 };
 
-// One run into <dir>/<out>; `fresh` clears dir first; checkpoints every `ck` s into
-// <dir>/<out>.scratch; `resume` continues from there.
-RunOut run_case(const std::string& name, const json& section, const std::string& out = "solver",
+// One run of the solver section `solver` (structure, time) into <dir>/<out>; `fresh` clears dir
+// first; checkpoints every `ck` s into <dir>/<out>.scratch; `resume` continues from there.
+RunOut run_case(const std::string& name, json solver, const std::string& out = "solver",
                 bool fresh = true, double ck = 0.05, bool resume = false) {
   // per process: two test runs at once (engineers, CI) must not share a folder
   const fs::path dir =
@@ -44,10 +45,12 @@ RunOut run_case(const std::string& name, const json& section, const std::string&
   kase.id = name;
   kase.scenario = "mitral_structural";
   kase.file = dir / "case.json";
-  const Config cfg = schema()->load(section, "solver.structure");
+  solver["time"]["checkpoint_interval"] = ck;
+  const auto schema = solver::solver_schema({{"mitral_structural", declare, run_scenario}});
+  const Config cfg = schema->load(solver, "solver");
   StageContext ctx{kase, {},    {dir / "particles"}, dir / out, dir / out, dir / (out + ".scratch"),
                    1,    resume};
-  run(ctx, cfg, ck);
+  run(ctx, cfg);
   return {dir, ctx.summary};
 }
 
@@ -96,11 +99,9 @@ double mean_edge_radius(const ParticleSet& s) {
 }  // namespace
 
 TEST(MitralSyntheticRun, EarlySystoleClosesWithoutPenetration) {
-  const json section = {{"start_fraction", 0.24},
-                        {"duration", 0.03},
-                        {"mass_scaling", 400.0},
-                        {"output_interval", 0.005},
-                        {"chord_slack", 0.85}};
+  const json section = {
+      {"structure", {{"start_fraction", 0.24}, {"mass_scaling", 400.0}, {"chord_slack", 0.85}}},
+      {"time", {{"duration", 0.03}, {"output_interval", 5.0}}}};
   const RunOut r = run_case("healthy", section);
   ResultsReader rr(r.dir / "solver" / "results.h5");
   ASSERT_GE(rr.steps(), 6u);
@@ -126,9 +127,8 @@ TEST(MitralSyntheticRun, EarlySystoleClosesWithoutPenetration) {
       "synthetic valve: %s steps, dt %.3e s, free-edge radius %.2f -> %.2f mm, "
       "closest leaflets %.2f dp, max chord force %.3f N, dp %.1f mmHg, %.3g "
       "particle-steps/s\n",
-      r.summary["structure"]["steps"].dump().c_str(),
-      r.summary["structure"]["dt_max_s"].get<double>(), r0 * 1e3, r1 * 1e3, closest / dp, fmax,
-      sc["transvalvular_pressure"].get<double>() / 133.322,
+      r.summary["structure"]["steps"].dump().c_str(), r.summary["dt_max_s"].get<double>(), r0 * 1e3,
+      r1 * 1e3, closest / dp, fmax, sc["transvalvular_pressure"].get<double>() / 133.322,
       r.summary["structure"]["particle_steps_per_s"].get<double>());
   EXPECT_LT(r1, 0.95 * r0) << "leaflets did not move towards closure";
   EXPECT_GT(closest, 0.8 * dp) << "leaflets interpenetrated";
@@ -144,18 +144,16 @@ TEST(MitralSyntheticRun, EarlySystoleClosesWithoutPenetration) {
 TEST(MitralSyntheticRun, ResumedRunIsBitIdentical) {
   // Uninterrupted 0.02 s with a checkpoint every 0.01 s, against a run that stops at its
   // 0.01 s checkpoint (the state a killed run leaves) and resumes to 0.02 s.
-  json section = {{"start_fraction", 0.24},
-                  {"duration", 0.02},
-                  {"mass_scaling", 400.0},
-                  {"output_interval", 0.004},
-                  {"chord_slack", 0.85}};
+  json section = {
+      {"structure", {{"start_fraction", 0.24}, {"mass_scaling", 400.0}, {"chord_slack", 0.85}}},
+      {"time", {{"duration", 0.02}, {"output_interval", 4.0}}}};
   const RunOut whole = run_case("resume", section, "whole", true, 0.01);
-  section["duration"] = 0.01;
+  section["time"]["duration"] = 0.01;
   run_case("resume", section, "part", false, 0.01);
   const fs::path dir = whole.dir, scratch = dir / "part.scratch";
   ASSERT_TRUE(fs::exists(scratch / "checkpoint.h5"));
   fs::copy_file(dir / "part" / "results.h5", scratch / "results.h5");
-  section["duration"] = 0.02;
+  section["time"]["duration"] = 0.02;
   const RunOut resumed = run_case("resume", section, "part", false, 0.01, true);
   EXPECT_EQ(resumed.summary["structure"]["steps"], whole.summary["structure"]["steps"]);
   expect_identical_results(dir / "whole" / "results.h5", dir / "part" / "results.h5");
@@ -163,7 +161,7 @@ TEST(MitralSyntheticRun, ResumedRunIsBitIdentical) {
   fs::create_directories(dir / "other.scratch");
   fs::copy_file(scratch / "checkpoint.h5", dir / "other.scratch" / "checkpoint.h5");
   fs::copy_file(dir / "part" / "results.h5", dir / "other.scratch" / "results.h5");
-  section["pathology"] = "traumatic_mr";
+  section["structure"]["pathology"] = "traumatic_mr";
   EXPECT_THROW(run_case("resume", section, "other", false, 0.01, true), vsph::Error);
   fs::remove_all(dir);
 }
@@ -171,14 +169,14 @@ TEST(MitralSyntheticRun, ResumedRunIsBitIdentical) {
 TEST(MitralSyntheticRun, ABlowUpNamesTheStepAndTime) {
   // A leaflet 1000 x too soft for 300 mmHg, without artificial viscosity, at the largest CFL:
   // a particle inverts within a few milliseconds. The error says where in the run.
-  const json section = {{"start_fraction", 0.3},
-                        {"duration", 0.05},
-                        {"youngs_modulus", 0.001},
-                        {"peak_pressure", 300.0},
-                        {"cfl", 1.0},
-                        {"viscosity_alpha", 0.0},
-                        {"pressure_ramp", 0.0},
-                        {"output_interval", 0.05}};
+  const json section = {{"structure",
+                         {{"start_fraction", 0.3},
+                          {"youngs_modulus", 0.001},
+                          {"peak_pressure", 300.0},
+                          {"cfl", 1.0},
+                          {"viscosity_alpha", 0.0},
+                          {"pressure_ramp", 0.0}}},
+                        {"time", {{"duration", 0.05}, {"output_interval", 50.0}}}};
   std::string message;
   try {
     run_case("blowup", section);

@@ -11,15 +11,16 @@ namespace vsph::solver::boundary {
 std::map<std::string, OpeningCondition> case_conditions(const Config& inlet, const Config& outlets,
                                                         const std::vector<Opening>& openings,
                                                         const std::filesystem::path& csv,
-                                                        double density, double viscosity) {
+                                                        double cycle, double density,
+                                                        double viscosity) {
   const std::string wf = inlet.string("waveform");
   inflow::Waveform wave = inflow::Waveform::constant(inlet.si("peak_velocity"));
   if (wf == "aortic")
-    wave = inflow::Waveform::aortic(inlet.si("peak_velocity"), inlet.si("cycle"),
-                                    inlet.si("peak_time"), inlet.si("systole"));
+    wave = inflow::Waveform::aortic(inlet.si("peak_velocity"), cycle, inlet.si("peak_time"),
+                                    inlet.si("systole"));
   else if (wf == "csv") {
     VSPH_CHECK(!inlet.string("csv").empty(), inlet.path() << ".csv: needed for waveform csv");
-    wave = inflow::Waveform::csv(csv, inlet.si("cycle"));
+    wave = inflow::Waveform::csv(csv, cycle);
   }
   std::vector<double> areas;
   std::vector<size_t> outlet_index;
@@ -49,7 +50,7 @@ std::map<std::string, OpeningCondition> case_conditions(const Config& inlet, con
         const double radius = std::sqrt(openings[o].area / 3.14159265358979323846);
         try {
           c.womersley = std::make_shared<inflow::WomersleyProfile>(
-              wave, inlet.si("cycle"), radius, density, viscosity,
+              wave, cycle, radius, density, viscosity,
               static_cast<int>(inlet.integer("womersley_harmonics")));
         } catch (const Error& e) {
           VSPH_CHECK(false, inlet.path() << ".profile womersley, inlet '" << openings[o].name

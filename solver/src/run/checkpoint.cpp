@@ -56,7 +56,7 @@ json read_checkpoint(const std::filesystem::path& path, System& s) {
   s.dt = cp["dt"];
   s.next_id = cp["next_id"];
   for (auto& m : s.models)
-    if (cp["models"].contains(m->name())) m->restore(cp["models"][m->name()]);
+    if (cp["models"].contains(m->name())) m->restore(s, cp["models"][m->name()]);
   return cp.value("run", json::object());
 }
 

@@ -127,7 +127,8 @@ void run_fluid(StageContext& ctx) {
     bp.eos = fp.eos;
     const fs::path csv =
         icfg.string("csv").empty() ? fs::path() : ctx.kase.resolve(icfg.string("csv"));
-    bp.conditions = boundary::case_conditions(icfg, ocfg, openings, csv, fp.eos.rho0, fp.viscosity);
+    bp.conditions = boundary::case_conditions(icfg, ocfg, openings, csv, tcfg.si("cycle_period"),
+                                              fp.eos.rho0, fp.viscosity);
     p_ref = boundary::initial_outlet_pressure(bp.conditions, openings);
     bp.reference_pressure = p_ref;
     s.add(std::make_unique<boundary::OpenBoundaryModel>(bp));
@@ -146,9 +147,7 @@ void run_fluid(StageContext& ctx) {
   // After the fluid model: checks the state its end_step left (every N steps, and before
   // every output and checkpoint, so no leaked state is written).
   if (fsec.wall_leak != "off") s.add(std::make_unique<fluid::WallLeakCheck>(fsec.leak));
-  StepControl sc;
-  sc.dt_max = engine.si("dt_max");
-  sc.scheme = scheme_from_string(engine.string("time_integration"));
+  const StepControl sc = read_step_control(engine);
   if (sc.scheme == Scheme::Verlet && fp.viscosity > 0.0) {
     // Leapfrog's parasitic mode grows by ~(1 + lambda dt) a step under a dissipative term; the
     // SPH Laplacian's largest eigenvalue is lambda ~ 30 nu / h^2, i.e. lambda dt ~ 3.75 dt /
@@ -170,11 +169,7 @@ void run_fluid(StageContext& ctx) {
   }
 
   FluidSimulation sim(s, integ, *fm, p_ref - fp.eos.p0, in.string());
-  RunSchedule when;
-  when.end = tcfg.si("end_time");
-  when.output_interval = tcfg.si("output_interval");
-  when.checkpoint_interval = tcfg.si("checkpoint_interval");
-  run_simulation(ctx, sim, when);
+  run_simulation(ctx, sim, read_time_section(tcfg));
 }
 
 }  // namespace vsph::solver

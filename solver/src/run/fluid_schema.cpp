@@ -122,7 +122,7 @@ void declare_fluid(Schema& s) {
   in->string("csv", "", "CSV waveform file (waveform csv), repeated every cycle");
   in->number("peak_velocity", "m/s", 1.0, 0.0, 10.0,
              "peak mean inlet velocity (aortic), the velocity (constant)");
-  in->number("cycle", "s", 0.8, 0.1, 5.0, "cardiac cycle length");
+  in->moved("cycle", "solver.time.cycle_period");
   in->number("peak_time", "s", 0.1, 0.0, 5.0, "time of peak systole in the cycle");
   in->number("systole", "s", 0.3, 0.05, 5.0, "length of ejection (aortic waveform)");
   in->string("profile", "plug",

@@ -161,8 +161,8 @@ void run_simulation(StageContext& ctx, Simulation& sim, const RunSchedule& when)
   sim.summarize(ctx.summary, fig);
 }
 
-double SystemSimulation::advance(double /*t_stop*/) {
-  integ_.step(s_);
+double SystemSimulation::advance(double t_stop) {
+  integ_.step(s_, t_stop - s_.time);
   return s_.dt;
 }
 

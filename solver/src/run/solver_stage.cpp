@@ -28,7 +28,12 @@ std::shared_ptr<Schema> engine_schema() {
 
 std::shared_ptr<Schema> time_schema() {
   auto s = Schema::make("simulated time, output and checkpoints");
-  s->number("end_time", "s", 0.8, 0.0, 100.0, "simulated time (one cardiac cycle: 0.8 s)");
+  s->number("cycle_period", "s", 0.8, 0.1, 5.0,
+            "cardiac cycle length: the inflow waveform and the mitral loading repeat with it");
+  s->number("duration", "s", 0.0, 0.0, 100.0,
+            "simulated time from the start of the results (a secondary-MR preload runs "
+            "before it); 0: one cycle_period");
+  s->moved("end_time", "solver.time.duration (simulated time from the start of the results)");
   s->number("output_interval", "ms", 10.0, 0.01, 1e5,
             "results.h5 snapshot every ... (WSS included)");
   s->number("checkpoint_interval", "s", 0.05, 1e-5, 100.0, "simulated time between checkpoints");
@@ -36,6 +41,23 @@ std::shared_ptr<Schema> time_schema() {
 }
 
 }  // namespace
+
+RunSchedule read_time_section(const Config& time, double start) {
+  RunSchedule when;
+  when.start = start;
+  const double duration = time.si("duration");
+  when.end = start + (duration > 0.0 ? duration : time.si("cycle_period"));
+  when.output_interval = time.si("output_interval");
+  when.checkpoint_interval = time.si("checkpoint_interval");
+  return when;
+}
+
+StepControl read_step_control(const Config& engine) {
+  StepControl sc;
+  sc.dt_max = engine.si("dt_max");
+  sc.scheme = scheme_from_string(engine.string("time_integration"));
+  return sc;
+}
 
 std::shared_ptr<Schema> solver_schema(const std::vector<Scenario>& table) {
   auto s = Schema::make("valvesph-solve: SPH simulation");
@@ -57,8 +79,7 @@ StageSpec solver_stage(const std::vector<Scenario>& table) {
   spec.min_in = spec.max_in = 1;
   spec.supports_resume = true;
   // A longer run continues a shorter one's checkpoint: the end of the run is not part of it.
-  spec.resume_ignores = {"/solver/time/end_time", "/solver/structure/cycles",
-                         "/solver/structure/duration"};
+  spec.resume_ignores = {"/solver/time/duration"};
   // Waveform CSVs the case names are inputs too: editing one must rerun the solver.
   spec.case_inputs = [](const Case& c, const std::map<std::string, Config>& sec) {
     std::vector<fs::path> files;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/stress.hpp"
 
 namespace vsph::structure {
 
@@ -30,8 +31,6 @@ Mat3 NeoHookean::first_piola(const Mat3& F, double J, const Mat3& FinvT) const {
          K * (J - 1.0) * J * FinvT;
 }
 
-Mat3 NeoHookean::cauchy(const Mat3& F) const {
-  return first_piola(F) * F.transpose() / F.determinant();
-}
+Mat3 NeoHookean::cauchy(const Mat3& F) const { return cauchy_stress(F, first_piola(F)); }
 
 }  // namespace vsph::structure

@@ -4,14 +4,10 @@
 #include <cmath>
 #include <string>
 
-#include "valvesph/core/atomic.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/log.hpp"
-#include "valvesph/core/results.hpp"
-#include "valvesph/core/stress.hpp"
 #include "valvesph/solver/parallel.hpp"
-#include "valvesph/solver/run/run_loop.hpp"
-#include "valvesph/structure/tlsph_deformation.hpp"
+#include "valvesph/solver/run/scenario.hpp"
 
 namespace vsph::structure {
 
@@ -101,9 +97,9 @@ const Binding<MitralOptions>& options_binding() {
               "in volume and mass as they dilate; false: they thin as the stretched sheet does "
               "(volume and mass kept)",
               &MitralOptions::remodel_thickness);
-    b.schema().number("cycle_period", "s", 0.8, 0.2, 3.0, "cardiac cycle length");
-    b.schema().number("cycles", "1", 1.0, 0.001, 10.0, "cycles to simulate");
-    b.schema().number("duration", "s", 0.0, 0.0, 30.0, "simulated time; > 0 overrides cycles");
+    b.schema().moved("cycle_period", "solver.time.cycle_period");
+    b.schema().moved("cycles", "solver.time.duration (s; 0: one cycle)");
+    b.schema().moved("duration", "solver.time.duration");
     b.schema().number("start_fraction", "1", -1.0, -1.0, 1.0,
                       "cycle fraction of the segmented phase; -1: 0 if open, 0.3 if closed");
     b.schema().number("peak_pressure", "mmHg", 110.0, 0.0, 300.0,
@@ -117,7 +113,7 @@ const Binding<MitralOptions>& options_binding() {
     b.schema().number("papillary_amplitude", "mm", 3.0, 0.0, 20.0,
                       "systolic tip motion towards the annulus (default curve)");
     b.schema().string("papillary_csv", "", "CSV time_s, tip displacement towards the annulus (mm)");
-    b.schema().number("output_interval", "s", 0.01, 1e-6, 1.0, "time between results.h5 steps");
+    b.schema().moved("output_interval", "solver.time.output_interval (ms)");
     return b;
   }();
   return bound;
@@ -125,12 +121,12 @@ const Binding<MitralOptions>& options_binding() {
 
 std::shared_ptr<Schema> schema() { return options_binding().shared(); }
 
-MitralOptions options_from_config(const Config& c, const std::string& phase, const Case* kase) {
+MitralOptions options_from_config(const Config& c, double T, const std::string& phase,
+                                  const Case* kase) {
   MitralOptions o;
   options_binding().read(c, o);
   o.affected_regions.clear();
   for (double r : c.numbers("affected_regions")) o.affected_regions.push_back(int(r));
-  const double T = c.si("cycle_period");
   auto path = [&](const std::string& p) { return kase ? kase->resolve(p) : fs::path(p); };
   o.pressure =
       c.string("pressure_csv").empty()
@@ -145,113 +141,25 @@ MitralOptions options_from_config(const Config& c, const std::string& phase, con
   return o;
 }
 
-namespace {
-
-// The mitral valve as the run loop drives it: the leaflets' snapshot and scalars, their
-// checkpoint, and the structure's figures for the summary.
-class MitralSimulation : public solver::Simulation {
- public:
-  explicit MitralSimulation(MitralModel& m) : m_(m) {}
-  double time() const override { return m_.time(); }
-
-  double advance(double t_stop) override {
-    const int remodels = m_.remodels();
-    double dt = 0.0;
-    try {
-      dt = m_.advance(t_stop - m_.time());
-    } catch (const Error& e) {
-      throw solver::BlowUp("step " + std::to_string(steps_ + 1) +
-                           ", t = " + std::to_string(m_.time()) + " s: " + e.what());
-    }
-    ++steps_;
-    if (m_.remodels() != remodels) {
-      const auto& r = m_.remodel_thickness_ratio();
-      log::info() << "remodelled at t = " << m_.time() << " s: thickness / segmented min " << r[0]
-                  << ", mean " << r[1] << ", max " << r[2];
-    }
-    return dt;
-  }
-
-  ParticleSet snapshot() override { return m_.snapshot(); }
-  json scalars() override { return m_.scalars(); }
-
-  void save(const fs::path& file, const json& run) const override {
-    ParticleSet cp = m_.checkpoint();
-    cp.attributes["run"] = run;
-    AtomicPath out(file);
-    write_particles_file(out.tmp(), cp);
-    out.commit();
-  }
-
-  json load(const fs::path& file) override {
-    const ParticleSet cp = read_particles_file(file);
-    m_.restore(cp, file.string());
-    VSPH_CHECK(cp.attributes.contains("run"), file.string() << ": checkpoint lacks its run state");
-    steps_ = cp.attributes["run"].value("steps", 0L);
-    return cp.attributes["run"];
-  }
-
-  void summarize(json& summary, const solver::RunFigures& run) override {
-    double max_stress = 0.0;
-    const SolidBody& b = m_.leaflets();
-    for (size_t i = 0; i < b.size(); ++i) {
-      const Mat3 sig = cauchy_stress(b.F[i], first_piola(m_.solid().material, b.F[i]));
-      max_stress = std::max(max_stress, max_principal_stress(sig));
-    }
-    const double work = double(run.steps_this_run) * double(b.size());
-    // where this run's wall time went: the step's phases, and the rest (outputs, checkpoints)
-    const PhaseTimes& tm = m_.step_state().times;
-    const json phases = {{"deformation", tm.deformation},
-                         {"stress_and_viscosity", tm.internal},
-                         {"hourglass", tm.hourglass},
-                         {"pressure_and_chords", tm.external},
-                         {"integrate", tm.integrate},
-                         {"contact_search", tm.contact_search},
-                         {"contact_impulses", tm.contact_impulses},
-                         {"chord_obstacles", tm.obstacles},
-                         {"outside_steps", std::max(0.0, run.wall_s - tm.total())}};
-    const auto& r = m_.remodel_thickness_ratio();
-    summary["structure"] = {
-        {"leaflet_particles", b.size()},
-        {"chords", m_.chords().size()},
-        {"pathology", m_.options().pathology},
-        {"preload_s", m_.preload()},
-        {"remodels", m_.remodels()},
-        // thickness / segmented thickness at the last reset
-        {"remodel_thickness_ratio", {{"min", r[0]}, {"mean", r[1]}, {"max", r[2]}}},
-        {"steps", run.steps},
-        {"dt_min_s", run.dt_min},
-        {"dt_max_s", run.dt_max},
-        {"outputs", run.outputs},
-        {"wall_s", run.wall_s},
-        {"particle_steps_per_s", run.wall_s > 0 ? work / run.wall_s : 0.0},
-        {"threads", solver::thread_count()},
-        {"phase_seconds", phases},
-        // contact candidate searches (Verlet list rebuilds) in this run
-        {"contact_searches", m_.step_state().contact_cache.searches},
-        {"final_max_principal_stress_pa", max_stress}};
-    log::info() << "structure: " << run.steps << " steps, " << run.steps_this_run
-                << " in this run (" << run.wall_s << " s)";
-  }
-
- private:
-  MitralModel& m_;
-  long steps_ = 0;
-};
-
-}  // namespace
-
-void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
+void run(StageContext& ctx, const Config& solver) {
   VSPH_CHECK(!ctx.in_dirs.empty(), "valvesph-solve: mitral_structural needs --in PARTICLES_DIR");
   const fs::path in = ctx.in_dirs[0] / "particles.h5";
   VSPH_CHECK(fs::exists(in), in.string() << ": not found (run valvesph-particles first)");
   const ParticleSet particles = read_particles_file(in);
   const std::string phase = particles.attributes.value("phase", std::string("open"));
-  const MitralOptions opt = options_from_config(c, phase, &ctx.kase);
-  MitralModel model(particles, opt);
+  const Config time = solver.section("time");
+  const MitralOptions opt =
+      options_from_config(solver.section("structure"), time.si("cycle_period"), phase, &ctx.kase);
+  // the valve is one model on the engine's System: its store holds the leaflets and chordae
+  solver::System system;
+  auto owned = std::make_unique<MitralModel>(particles, opt);
+  MitralModel& model = *owned;
+  model.populate(system.store);
+  system.add(std::move(owned));
+  system.time = model.time();
+  solver::TimeIntegrator integrator(solver::read_step_control(solver.section("engine")));
+  integrator.setup(system);
 
-  const double T = c.si("cycle_period");
-  const double duration = c.si("duration") > 0.0 ? c.si("duration") : c.number("cycles") * T;
   log::info() << "structure: " << model.leaflets().size() << " leaflet particles, "
               << model.chords().size() << " chords, pathology " << opt.pathology << ", start "
               << model.cycle_start() << " s, dt " << model.dt_limit() << " s, "
@@ -260,13 +168,9 @@ void run(StageContext& ctx, const Config& c, double checkpoint_interval) {
     log::info() << "structure: the diseased geometry is reached and settles in a "
                 << model.preload() << " s preload before the cycle (no pressure, tips held)";
   // results start at the cycle start; a preload (secondary MR) runs before it, unrecorded
-  solver::RunSchedule when;
-  when.start = model.cycle_start();
-  when.end = when.start + duration;
-  when.output_interval = c.si("output_interval");
-  when.checkpoint_interval = checkpoint_interval;
+  solver::RunSchedule when = solver::read_time_section(time, model.cycle_start());
   when.label = "solver.structure";
-  MitralSimulation sim(model);
+  solver::SystemSimulation sim(system, integrator, MitralModel::output_fields());
   solver::run_simulation(ctx, sim, when);
 }
 
@@ -274,9 +178,6 @@ void declare(Schema& solver) {
   solver.section("structure", schema(), "leaflet mechanics of the mitral_structural scenario");
 }
 
-void run_scenario(StageContext& ctx) {
-  const Config& solver = ctx.section("solver");
-  run(ctx, solver.section("structure"), solver.section("time").si("checkpoint_interval"));
-}
+void run_scenario(StageContext& ctx) { run(ctx, ctx.section("solver")); }
 
 }  // namespace vsph::structure

@@ -50,7 +50,7 @@ struct StageSpec {
   int min_in = 0, max_in = 0;  // how many --in folders
   bool supports_resume = false;
   /// JSON pointers of config keys a run may change and still continue a checkpoint
-  /// ("/solver/time/end_time": a longer run continues a shorter one).
+  /// ("/solver/time/duration": a longer run continues a shorter one).
   std::vector<std::string> resume_ignores;
   /// Input files named by the case (label maps, surfaces), hashed for the skip rule.
   std::function<std::vector<fs::path>(const Case&, const std::map<std::string, Config>&)>

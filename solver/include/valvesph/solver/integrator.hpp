@@ -46,19 +46,20 @@ class TimeIntegrator {
   void setup(System& s);
   /// One step: begin_step, evaluate at t^n (sets dt), then symplectic: half step, evaluate at
   /// t^{n+1/2}, full step; Verlet: the full step from the rates at t^n; then end_step.
-  /// Throws BlowUp.
-  void step(System& s);
+  /// The step is at most dt_cap (a preload's end). Throws BlowUp.
+  void step(System& s, double dt_cap = INFINITY);
   /// Sorts the store and evaluates every model's rates (zeroing them first).
   void evaluate(System& s);
   const StepControl& control() const { return control_; }
 
  private:
   void sort(System& s);
-  double choose_dt(System& s) const;
+  double choose_dt(System& s, double dt_cap) const;
   void symplectic_step(System& s, double dt);
   void verlet_step(System& s, double dt);
   void finish_step(System& s, double dt);
   StepControl control_;
+  bool sorted_ = true;  // some model visits neighbours (setup)
 };
 
 /// The default scheme's integrator (symplectic unless StepControl says otherwise).

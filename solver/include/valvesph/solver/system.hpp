@@ -62,6 +62,13 @@ class Model {
   /// State outside the particle store (ODEs, counters) for checkpoints.
   virtual json state() const { return json::object(); }
   virtual void restore(const json&) {}
+  /// Restores after the checkpoint's store is in place (a model whose state lives in store
+  /// fields reads it here); by default restore(json).
+  virtual void restore(System&, const json& j) { restore(j); }
+  /// Whether compute() visits neighbours: the integrator sorts the store by cell each
+  /// evaluation only if some model does (a model of its own neighbourhoods, as the
+  /// total-Lagrangian leaflets, keeps its bodies in their order).
+  virtual bool needs_neighbours() const { return true; }
 };
 
 struct System {

@@ -12,12 +12,14 @@
 
 namespace vsph::solver::boundary {
 
-/// `csv` is the resolved path of inlet.csv (waveform csv); density (kg/m^3) and dynamic
+/// `csv` is the resolved path of inlet.csv (waveform csv), repeated every `cycle` s
+/// (solver.time.cycle_period); density (kg/m^3) and dynamic
 /// viscosity (Pa s) of the fluid set the Womersley numbers of profile womersley.
 std::map<std::string, OpeningCondition> case_conditions(const Config& inlet, const Config& outlets,
                                                         const std::vector<Opening>& openings,
                                                         const std::filesystem::path& csv,
-                                                        double density, double viscosity);
+                                                        double cycle, double density,
+                                                        double viscosity);
 
 /// The mean of the outlets' initial pressures (Pa): the fluid starts at rest at this pressure.
 double initial_outlet_pressure(const std::map<std::string, OpeningCondition>& conditions,

@@ -8,6 +8,7 @@
 
 #include "valvesph/core/config.hpp"
 #include "valvesph/core/stage.hpp"
+#include "valvesph/solver/run/run_loop.hpp"
 
 namespace vsph::solver {
 
@@ -25,6 +26,12 @@ std::shared_ptr<Schema> solver_schema(const std::vector<Scenario>& table);
 
 /// The stage description for run_stage; dispatches on the case's scenario.
 StageSpec solver_stage(const std::vector<Scenario>& table);
+
+/// The case's solver.time section (every scenario's) as a schedule whose results begin at
+/// `start`: to start + duration (0: one cycle_period), outputs and checkpoints.
+RunSchedule read_time_section(const Config& time, double start = 0.0);
+/// solver.engine's step limit and scheme (every scenario's).
+StepControl read_step_control(const Config& engine);
 
 /// aortic_fsi: declares fluid, inlet, outlets; runs the blood-flow simulation.
 void declare_fluid(Schema& s);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "valvesph/core/particles.hpp"
+#include "valvesph/solver/system.hpp"
 #include "valvesph/structure/chordae_springs.hpp"
 #include "valvesph/structure/leaflet_columns.hpp"
 #include "valvesph/structure/solid_stepper.hpp"
@@ -51,7 +52,12 @@ struct MitralOptions {
   Waveform papillary = default_papillary_motion(0.8);
 };
 
-class MitralModel {
+/// The mitral valve as a model on the engine's System (solver/ENGINE.md): its bodies
+/// `leaflets` (Motion::Driven) and `chordae` live in the store (populate()), which holds their
+/// positions and velocities and the results' fields; the model keeps the total-Lagrangian
+/// reference (neighbourhoods, chords) and advances the leaflets in integrate() by its own
+/// symplectic-Euler step (contact impulses between kick and drift), limited by max_dt().
+class MitralModel : public solver::Model {
  public:
   /// Builds the model from particles.h5's bodies `leaflets` and `chordae`; throws naming the
   /// body, field or value on bad input.
@@ -81,14 +87,31 @@ class MitralModel {
   double spacing() const { return dp_; }
   const SolidModel& solid() const { return model_; }
   const MitralOptions& options() const { return opt_; }
-  /// results.h5 snapshot (docs/contracts.md) and its step scalars.
-  ParticleSet snapshot() const;
-  json scalars() const;
-  /// The evolving state (positions, velocities, clock) as a particle set; restore() into a
-  /// model built from the same particles and options continues bit-identically (same threads).
-  ParticleSet checkpoint() const;
-  /// Throws naming `what` (the checkpoint file) if `cp` does not fit this model.
-  void restore(const ParticleSet& cp, const std::string& what);
+
+  // ---- the model on a System (mitral_store.cpp) ----
+  std::string name() const override { return "mitral_valve"; }
+  /// Adds the bodies `leaflets` and `chordae` with the results' fields (docs/contracts.md)
+  /// and the checkpoint's (reference shape, chord rest lengths) to an empty store.
+  void populate(solver::ParticleStore& st) const;
+  /// The fields of a results.h5 snapshot.
+  static std::vector<std::string> output_fields();
+  void setup(solver::System& s) override;
+  void compute(solver::System&) override {}
+  /// On the scheme's last update: one step of the leaflets over dt (<= max_dt).
+  void integrate(solver::System& s, solver::Update u, double dt) override;
+  double max_dt(const solver::System&) const override { return dt_limit(); }
+  bool needs_neighbours() const override { return false; }
+  void end_step(solver::System& s) override;
+  /// Writes the snapshot fields (F, P, Cauchy stress, contact, chord forces and tips) and the
+  /// remodelled reference into the store.
+  void before_write(solver::System& s) override;
+  void step_scalars(const solver::System&, json& j) const override;
+  void summarize(const solver::System& s, json& summary, double wall_s) const override;
+  /// Clock, counts and remodelling; positions, velocities and a remodelled reference are in
+  /// the store. restore() continues bit-identically (same threads).
+  json state() const override;
+  void restore(solver::System& s, const json& j) override;
+  using solver::Model::restore;
 
  private:
   void prescribe_annulus(SolidBody& b, double t) const;
@@ -98,6 +121,8 @@ class MitralModel {
   void remodel();
   void keep_thickness();
   void maybe_remodel(double t_before);
+  void copy_from_store(const solver::System& s);
+  void copy_to_store(solver::System& s) const;
   double ramp(double t, double origin, double duration) const;
 
   MitralOptions opt_;
@@ -123,6 +148,8 @@ class MitralModel {
   std::vector<int32_t> obstacle_chord_, obstacle_anchor_;
   std::vector<double> obstacle_s_;
   StepState state_;
+  long steps_this_run_ = 0;  // steps this process took (the summary's throughput)
+  int remodels_logged_ = 0;
 };
 
 }  // namespace vsph::structure
