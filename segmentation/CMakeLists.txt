@@ -13,7 +13,7 @@ add_library(valvesph_segmentation
   src/mitral_quality.cpp
   src/papillary.cpp src/aorta.cpp src/caps.cpp src/inputs.cpp src/segment_stage.cpp
   src/segment_aorta.cpp src/lumen_regions.cpp src/leaflet_voxels.cpp src/junctions.cpp
-  src/plausibility.cpp src/model_faces.cpp src/branch_ends.cpp)
+  src/plausibility.cpp src/model_faces.cpp src/branch_ends.cpp src/centreline.cpp)
 target_include_directories(valvesph_segmentation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(valvesph_segmentation
   PUBLIC valvesph_core valvesph_phantom Eigen3::Eigen OpenMP::OpenMP_CXX

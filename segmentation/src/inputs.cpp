@@ -143,7 +143,15 @@ std::shared_ptr<Schema> segmentation_schema() {
       .string("lumen_regions", "auto",
               "auto: tag ascending / arch / branches / descending on lumen.vtp when the "
               "openings make an aortic arch; none: no region tags",
-              {"auto", "none"});
+              {"auto", "none"})
+      .string("centreline", "auto",
+              "auto: write centreline.csv, the lumen centreline from the inlet to the "
+              "descending aorta (else the widest outlet); none: no centreline",
+              {"auto", "none"})
+      .number("centreline_voxel_mm", "mm", 1.0, 0.1, 5.0,
+              "voxel of the centreline's distance map; default: 1/20 of the narrower of its "
+              "two openings, at most 1 mm (coarser above 16 million voxels)")
+      .optional();
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include "valvesph/segmentation/aorta.hpp"
 #include "valvesph/segmentation/branch_ends.hpp"
 #include "valvesph/segmentation/caps.hpp"
+#include "valvesph/segmentation/centreline.hpp"
 #include "valvesph/segmentation/junctions.hpp"
 #include "valvesph/segmentation/lumen_regions.hpp"
 #include "valvesph/segmentation/model_faces.hpp"
@@ -116,6 +117,33 @@ std::vector<OpeningSpec> cap_open_ends(TriMesh& lumen, const std::string& source
     found[i].kind = i == 0 ? "inlet" : "outlet";
   }
   return found;
+}
+
+// The inflow opening: the one named inlet, else the widest of kind inlet (-1: none).
+int main_inlet(const std::vector<Opening>& o) {
+  int k = -1;
+  for (size_t i = 0; i < o.size(); ++i) {
+    if (o[i].kind != "inlet") continue;
+    if (o[i].name == "inlet") return static_cast<int>(i);
+    if (k < 0 || o[i].area_mm2 > o[k].area_mm2) k = static_cast<int>(i);
+  }
+  return k;
+}
+
+int widest_outlet(const std::vector<Opening>& o) {
+  int k = -1;
+  for (size_t i = 0; i < o.size(); ++i)
+    if (o[i].kind == "outlet" && (k < 0 || o[i].area_mm2 > o[k].area_mm2)) k = static_cast<int>(i);
+  return k;
+}
+
+// Default centreline voxel: 1/20 of the narrower opening's diameter, at most 1 mm, coarser
+// where the lumen's box would hold more than 16 million voxels.
+double centreline_voxel(const TriMesh& lumen, const Opening& a, const Opening& b) {
+  const auto box = bounds(lumen);
+  const double vol = (box.col(1) - box.col(0)).prod();
+  return std::max(
+      {std::min(1.0, std::min(a.diameter_mm, b.diameter_mm) / 20), 0.1, std::cbrt(vol / 16e6)});
 }
 
 }  // namespace
@@ -237,9 +265,11 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
 
   json L = {{"units", "mm"}, {"frame", "LPS"}, {"openings", json::array()}};
   for (const auto& o : openings) L["openings"].push_back(opening_json(o));
+  int descending = -1;
   if (sc.string("lumen_regions") == "auto") {
     const RegionResult rr = tag_lumen_regions(lumen, openings);
     if (rr.tagged) {
+      descending = rr.descending;
       json b = json::array();
       for (int k : rr.branches) b.push_back(openings[k].name);
       L["region_openings"] = {{"descending", openings[rr.descending].name}, {"branches", b}};
@@ -249,8 +279,31 @@ void run_aorta(StageContext& ctx, const Config& in, const Config& sc) {
     ctx.summary["lumen_regions"] = rr.tagged ? "tagged" : "not tagged: " + rr.reason;
   }
 
+  std::string centreline_csv_text;
+  if (sc.string("centreline") == "auto") {
+    const int in_k = main_inlet(openings),
+              out_k = descending >= 0 ? descending : widest_outlet(openings);
+    if (in_k < 0 || out_k < 0) {
+      ctx.summary["centreline"] = "not computed: no inlet and outlet to join";
+    } else {
+      const double h = sc.has("centreline_voxel_mm")
+                           ? sc.number("centreline_voxel_mm")
+                           : centreline_voxel(lumen, openings[in_k], openings[out_k]);
+      const Centreline c = lumen_centreline(lumen, openings, in_k, out_k, h, source);
+      centreline_csv_text = centreline_csv(c.points);
+      L["centreline"] = {{"file", "centreline.csv"},
+                         {"from", c.from},
+                         {"to", c.to},
+                         {"length_mm", c.points.back().s_mm},
+                         {"voxel_mm", h}};
+      ctx.summary["centreline"] = L["centreline"];
+    }
+  }
+
   fs::create_directories(ctx.out / "structures");
   write_vtp(lumen, ctx.out / "structures" / "lumen.vtp");
+  if (!centreline_csv_text.empty())
+    write_file_atomic(ctx.out / "centreline.csv", centreline_csv_text);
   const TriMesh cap_mesh = caps_of(lumen);
   if (!cap_mesh.tris.empty()) write_vtp(cap_mesh, ctx.out / "structures" / "caps.vtp");
   write_json(ctx.out / "landmarks.json", L);

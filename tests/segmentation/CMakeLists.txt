@@ -29,3 +29,5 @@ valvesph_add_test(NAME test_simvascular_model LABEL integration SOURCES test_sim
                   LIBS valvesph_segmentation TIMEOUT 120)
 valvesph_add_test(NAME test_mitral_noisy_labels LABEL validation SOURCES test_mitral_noisy_labels.cpp
                   LIBS valvesph_segmentation TIMEOUT 120)
+valvesph_add_test(NAME test_centreline LABEL integration SOURCES test_centreline.cpp
+                  LIBS valvesph_segmentation TIMEOUT 120)

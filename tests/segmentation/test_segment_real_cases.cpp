@@ -9,6 +9,7 @@
 
 #include "../shared_data.hpp"
 #include "seg_test_util.hpp"
+#include "valvesph/core/centreline.hpp"
 #include "valvesph/core/particles.hpp"
 #include "valvesph/segmentation/label_grid.hpp"
 #include "valvesph/segmentation/mesh.hpp"
@@ -200,6 +201,58 @@ TEST(SegmentRealCases, AorticArchOpeningsAndVolume) {
     EXPECT_GT(area[tag], 500.0) << vsph::region_name(tag);
   for (int tag : {vsph::kRegionBranch1, vsph::kRegionBranch2, vsph::kRegionBranch3})
     EXPECT_GT(area[tag], 3 * branch_cap[tag]) << vsph::region_name(tag);
+}
+
+// The shared arch's centreline (inlet to descending aorta): the default metrics planes' arc
+// lengths (lvot 8, vena contracta 20, ascending 35 mm) land in the ascending aorta: each
+// point inside the lumen, its cross-section ring at least 5 mm from the point everywhere
+// (the disc does not graze the wall), and at least 95 % of the ring's nearest wall triangles
+// tagged ascending. The inlet's straight axis, which the planes followed before, leaves the
+// lumen there (the root bends early): at 35 mm it is outside it (printed with its distance).
+TEST(SegmentRealCases, AorticArchCentrelinePlanesLandInTheAscendingAorta) {
+  VALVESPH_NEED_SHARED(shared("aorta/aortic_arch_5outlets_cm.stl"));
+  fs::path d = tmp_dir("arch_centreline");
+  auto r = run_segment(example("aortic_arch", "surface", "aorta/aortic_arch_5outlets_cm.stl"), d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json L = read_json(d / "out" / "landmarks.json");
+  ASSERT_EQ(L["centreline"]["to"], "descending");
+  const auto rows = vsph::read_centreline_csv(d / "out" / "centreline.csv");
+  vsph::seg::TriMesh lumen = vsph::seg::read_surface(d / "out" / "structures" / "lumen.vtp");
+  vsph::seg::InsideTest inside(lumen);
+  const auto& region = lumen.cell_data.at("region");
+  std::vector<Vector3d> centroid(lumen.tris.size());
+  for (size_t t = 0; t < lumen.tris.size(); ++t)
+    centroid[t] = (lumen.points[lumen.tris[t][0]] + lumen.points[lumen.tris[t][1]] +
+                   lumen.points[lumen.tris[t][2]]) /
+                  3.0;
+  const json& inlet = L["openings"][0];
+  ASSERT_EQ(inlet["name"], "inlet");
+  std::cout << "  arch centreline " << rows.back().s_mm << " mm, inlet to descending\n";
+  for (double s : {8.0, 20.0, 35.0}) {
+    size_t i = 0;
+    while (rows[i + 1].s_mm < s) ++i;
+    const auto& q = rows[i];
+    EXPECT_TRUE(inside.inside(q.point)) << "s = " << s;
+    EXPECT_GT(q.section_min_radius_mm, 5.0) << "s = " << s;
+    size_t asc = 0, n = 0;
+    for (const auto& loop : vsph::seg::plane_section(lumen, q.point, q.tangent))
+      for (const Vector3d& p : loop.points) {
+        if ((p - q.point).norm() > q.section_max_radius_mm + 1e-6) continue;  // another loop
+        size_t best = 0;
+        for (size_t t = 1; t < centroid.size(); ++t)
+          if ((centroid[t] - p).squaredNorm() < (centroid[best] - p).squaredNorm()) best = t;
+        ++n, asc += region[best] == vsph::kRegionAscending;
+      }
+    const Vector3d axis = v3(inlet["centre"]) - s * v3(inlet["normal"]);
+    std::cout << "  s = " << s << " mm: centreline point " << q.point.transpose() << ", section "
+              << q.section_area_mm2 << " mm2, radii " << q.section_min_radius_mm << "-"
+              << q.section_max_radius_mm << " mm, " << asc << "/" << n
+              << " ring points ascending; inlet-axis point " << (q.point - axis).norm()
+              << " mm away, " << (inside.inside(axis) ? "inside" : "outside") << " the lumen\n";
+    ASSERT_GT(n, 20u);
+    EXPECT_GE(asc, 0.95 * n) << "s = " << s;
+    if (s == 35.0) EXPECT_FALSE(inside.inside(axis));
+  }
 }
 
 // The arch's caps written by a first run (its flat end patches, tagged from the declared
