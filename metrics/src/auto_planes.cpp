@@ -1,11 +1,41 @@
-// Planes for flow, pressure drop and EOA placed from the segmentation's inlet opening, so a
-// cohort needs no per-patient plane coordinates (metrics.planes stays an override).
+// Planes for flow, pressure drop and EOA placed from the segmentation's centreline or inlet
+// opening, so a cohort needs no per-patient plane coordinates (metrics.planes overrides).
+#include "valvesph/core/check.hpp"
 #include "valvesph/core/log.hpp"
 #include "valvesph/metrics/metrics_stage.hpp"
 
 namespace vsph::metrics {
+namespace {
 
-std::string place_planes_from_inlet(Settings& settings, const Geometry& geometry) {
+const char* kNames[3] = {"lvot", "vena_contracta", "ascending"};
+const char* kRoles[3] = {"upstream", "vena_contracta", "downstream"};
+
+// The discs at the declared arc lengths, each interpolated linearly between its two rows.
+std::string place_along_centreline(Settings& settings, const Geometry& geometry) {
+  const auto& c = geometry.centreline;
+  const char* keys[3] = {"lvot_distance", "vena_contracta_distance", "ascending_distance"};
+  for (int k = 0; k < 3; ++k) {
+    const double s = 1e3 * settings.auto_plane_distances[k];
+    VSPH_CHECK(s <= c.back().s_mm,
+               "metrics." << keys[k] << ": " << s << " mm lies beyond the end of the centreline ("
+                          << c.back().s_mm << " mm long, " << geometry.centreline_file << ")");
+    size_t i = 0;
+    while (i + 2 < c.size() && c[i + 1].s_mm < s) ++i;
+    const double u = (s - c[i].s_mm) / (c[i + 1].s_mm - c[i].s_mm);
+    auto mix = [u](const auto& a, const auto& b) { return a + u * (b - a); };
+    const Vec3 p = mix(c[i].point, c[i + 1].point), t = mix(c[i].tangent, c[i + 1].tangent);
+    const double r = mix(c[i].section_max_radius_mm, c[i + 1].section_max_radius_mm);
+    settings.planes.push_back({kNames[k], 1e-3 * p, t.normalized(), 1.1e-3 * r});
+    settings.plane_roles.push_back(kRoles[k]);
+  }
+  return "centreline " + geometry.centreline_file + " from opening " + geometry.centreline_from +
+         " (metrics.auto_planes, at arc lengths along it)";
+}
+
+}  // namespace
+
+std::string place_auto_planes(Settings& settings, const Geometry& geometry) {
+  if (!geometry.centreline.empty()) return place_along_centreline(settings, geometry);
   const json* inlet = nullptr;
   for (const json& o : geometry.openings) {
     if (o.value("kind", "") != "inlet") continue;
@@ -27,14 +57,12 @@ std::string place_planes_from_inlet(Settings& settings, const Geometry& geometry
                        (*inlet)["normal"][2].get<double>())
                       .normalized();
   const double r = 1.1 * (*inlet)["radius"].get<double>();
-  const char* names[3] = {"lvot", "vena_contracta", "ascending"};
-  const char* roles[3] = {"upstream", "vena_contracta", "downstream"};
   for (int k = 0; k < 3; ++k) {
-    settings.planes.push_back({names[k], c + settings.auto_plane_distances[k] * n, n, r});
-    settings.plane_roles.push_back(roles[k]);
+    settings.planes.push_back({kNames[k], c + settings.auto_plane_distances[k] * n, n, r});
+    settings.plane_roles.push_back(kRoles[k]);
   }
   return "opening " + (*inlet)["name"].get<std::string>() +
-         " (metrics.auto_planes, along its inflow axis)";
+         " (metrics.auto_planes, along its inflow axis: no segmentation centreline)";
 }
 
 }  // namespace vsph::metrics

@@ -93,15 +93,17 @@ std::shared_ptr<Schema> metrics_schema() {
                   "is placed automatically");
   s->boolean("auto_planes", true,
              "aortic_fsi without metrics.planes: place lvot (upstream), vena_contracta and "
-             "ascending (downstream) discs on the inlet opening's axis (the segmentation's "
-             "inlet, read from results, particles or landmarks), at the distances below along "
-             "the inflow, radius 1.1 x the inlet's");
+             "ascending (downstream) discs at the distances below along the segmentation's "
+             "centreline (centreline.csv, with the segmentation folder as --in; normal its "
+             "tangent, radius 1.1 x its section's farthest wall point), else along the inlet "
+             "opening's straight axis (read from results, particles or landmarks; radius 1.1 x "
+             "the inlet's)");
   s->number("lvot_distance", "mm", 8.0, 0.0, 500.0,
-            "auto plane lvot: distance from the inlet plane along the inflow");
+            "auto plane lvot: arc length from the inlet along the centreline (else its axis)");
   s->number("vena_contracta_distance", "mm", 20.0, 0.0, 500.0,
-            "auto plane vena_contracta: distance from the inlet plane along the inflow");
+            "auto plane vena_contracta: arc length from the inlet along the centreline");
   s->number("ascending_distance", "mm", 35.0, 0.0, 500.0,
-            "auto plane ascending: distance from the inlet plane along the inflow (defaults: "
+            "auto plane ascending: arc length from the inlet along the centreline (defaults: "
             "the aortic_arch example's planes, placed along its inlet axis by hand)");
   return s;
 }
@@ -242,7 +244,22 @@ Geometry load_geometry(const ResultsData& data, const std::vector<fs::path>& in_
       if (h5::has_attr(f.id(), "attributes"))
         take(g, json::parse(h5::attr_string(f.id(), "attributes")), false);
     } else if (m->stage == "segmentation" && fs::exists(d / "landmarks.json")) {
-      read_json_file((d / "landmarks.json").string(), [&g](const json& j) { take(g, j, true); });
+      const std::string f = (d / "landmarks.json").string();
+      const json j = read_json_file(f);
+      take(g, j, true);
+      if (j.is_object() && j.contains("centreline")) {
+        const json& c = j["centreline"];
+        VSPH_CHECK(c.is_object() && c.contains("file") && c["file"].is_string() &&
+                       fs::path(c["file"].get<std::string>()).filename().string() ==
+                           c["file"].get<std::string>() &&
+                       c.contains("from") && c["from"].is_string(),
+                   f << ": centreline: expected {\"file\": a file name in its folder, \"from\": "
+                        "an opening name}, got "
+                     << c.dump());
+        g.centreline_file = (d / c["file"].get<std::string>()).string();
+        g.centreline_from = c["from"].get<std::string>();
+        g.centreline = read_centreline_csv(g.centreline_file);
+      }
     }
   }
   return g;
@@ -306,7 +323,7 @@ void run_metrics(StageContext& ctx) {
   if (settings.valve_axis) geometry.valve_axis = settings.valve_axis;
   std::string plane_source = "metrics.planes";
   if (settings.planes.empty() && settings.auto_planes && scenario == "aortic_fsi")
-    plane_source = place_planes_from_inlet(settings, geometry);
+    plane_source = place_auto_planes(settings, geometry);
   json planes = json::array();
   for (size_t i = 0; i < settings.planes.size(); ++i) {
     const Plane& p = settings.planes[i];

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "synthetic_results.hpp"
+#include "valvesph/core/centreline.hpp"
 #include "valvesph/core/config.hpp"
 #include "valvesph/core/results.hpp"
 #include "valvesph/core/units.hpp"
@@ -352,6 +353,76 @@ TEST(MetricsStage, AorticPlanesPlacedFromTheInlet) {
            R"({"id": "o", "scenario": "aortic_fsi", "metrics": {"lvot_distance": 10,
                "vena_contracta_distance": 8}})",
            solver, 1);
+}
+
+// The segmentation folder holds a centreline (centreline.csv, as the segmentation writes it):
+// the auto planes sit at the declared arc lengths along it, not on the inlet's axis. Along
+// the synthetic tube's axis (section radius 4 mm) they give exactly the metrics of the planes
+// declared by hand; on a centreline bending 45 degrees at s = 6 mm the vena contracta plane
+// (s = 8) lies 2 mm along the bent leg, its normal between the two rows' tangents. Declared
+// planes still override; a distance past the centreline's end or a broken file stops the
+// stage without output.
+TEST(MetricsStage, AorticPlanesPlacedAlongTheCentreline) {
+  fs::path solver = synth::fresh_dir("aortic_cl_solver");
+  synth::Aortic no_openings;
+  no_openings.openings_in_results = false;
+  synth::write_aortic(solver, no_openings);
+  auto seg_folder = [](const std::string& name, const std::vector<vsph::CentrelineRow>& rows,
+                       const std::string& text = "") {
+    fs::path seg = synth::fresh_dir(name);
+    std::ofstream(seg / "landmarks.json") << R"({"units": "mm", "frame": "LPS", "openings": [
+      {"name": "inlet", "kind": "inlet", "centre": [0, 0, 0], "normal": [0, 0, -1],
+       "diameter_mm": 6}], "centreline": {"file": "centreline.csv", "from": "inlet",
+       "to": "outlet", "length_mm": 1, "voxel_mm": 1}})";
+    std::ofstream(seg / "centreline.csv") << (text.empty() ? vsph::centreline_csv(rows) : text);
+    synth::write_solver_manifest(seg, "segmentation");
+    return seg;
+  };
+  auto row = [](double s, Eigen::Vector3d p, Eigen::Vector3d t) {
+    return vsph::CentrelineRow{s, p, t.normalized(), 3.5, 40.0, 4.0};
+  };
+  const std::string dist =
+      R"({"id": "c", "scenario": "aortic_fsi", "metrics": {"lvot_distance": 4,
+          "vena_contracta_distance": 8, "ascending_distance": 12}})";
+  fs::path straight = seg_folder(
+      "aortic_cl_straight",
+      {row(0, {0, 0, 0}, {0, 0, 1}), row(6, {0, 0, 6}, {0, 0, 1}), row(16, {0, 0, 16}, {0, 0, 1})});
+  Sheet a = run_case("aortic_cl_auto", dist, solver, 0, straight);
+  Sheet e = run_case("aortic_cl_explicit", aortic_case(), solver, 0, straight);
+  for (const char* k : {"pressure_drop_peak", "eoa_continuity", "peak_jet_velocity"})
+    EXPECT_NEAR(a.value(k), e.value(k), 1e-9 * std::max(1.0, std::abs(e.value(k)))) << k;
+  json planes = vsph::read_json_file((a.dir / "manifest.json").string())["summary"]["planes"];
+  EXPECT_NE(planes["source"].get<std::string>().find("centreline"), std::string::npos);
+  EXPECT_NEAR(planes["planes"][2]["centre_mm"][2].get<double>(), 12.0, 1e-9);
+  EXPECT_NEAR(planes["planes"][2]["radius_mm"].get<double>(), 4.4, 1e-9);
+  EXPECT_EQ(vsph::read_json_file((e.dir / "manifest.json").string())["summary"]["planes"]["source"],
+            "metrics.planes");
+
+  const double leg = std::sqrt(72.0);
+  fs::path bent =
+      seg_folder("aortic_cl_bent", {row(0, {0, 0, 0}, {0, 0, 1}), row(6, {0, 0, 6}, {0, 0, 1}),
+                                    row(6 + leg, {6, 0, 12}, {1, 0, 1})});
+  Sheet b = run_case("aortic_cl_bent_auto", dist, solver, 0, bent);
+  planes = vsph::read_json_file((b.dir / "manifest.json").string())["summary"]["planes"];
+  const json& vc = planes["planes"][1];
+  EXPECT_EQ(vc["name"], "vena_contracta");
+  const double u = 2 / leg;  // 2 mm along the bent leg
+  EXPECT_NEAR(vc["centre_mm"][0].get<double>(), 6 * u, 1e-6);
+  EXPECT_NEAR(vc["centre_mm"][2].get<double>(), 6 + 6 * u, 1e-6);
+  const Eigen::Vector3d t = (Eigen::Vector3d(0, 0, 1) +
+                             u * (Eigen::Vector3d(1, 0, 1).normalized() - Eigen::Vector3d(0, 0, 1)))
+                                .normalized();
+  EXPECT_NEAR(vc["normal"][0].get<double>(), t.x(), 1e-6);
+  EXPECT_NEAR(vc["normal"][2].get<double>(), t.z(), 1e-6);
+  EXPECT_NEAR(planes["planes"][0]["centre_mm"][2].get<double>(), 4.0, 1e-6);
+
+  run_case("aortic_cl_too_short",
+           R"({"id": "s", "scenario": "aortic_fsi", "metrics": {"ascending_distance": 40}})",
+           solver, 1, bent);
+  run_case(
+      "aortic_cl_broken", dist, solver, 1,
+      seg_folder("aortic_cl_broken_seg", {},
+                 vsph::centreline_csv({row(0, {0, 0, 0}, {0, 0, 1})}) + "1,0,0,x,0,0,1,3,4,5\n"));
 }
 
 TEST(MetricsStage, PlaneNameWithCommaAndQuoteRoundTripsThroughCurvesCsv) {

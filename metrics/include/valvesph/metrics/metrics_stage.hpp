@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "valvesph/core/centreline.hpp"
 #include "valvesph/core/config.hpp"
 #include "valvesph/core/particles.hpp"
 #include "valvesph/core/stage.hpp"
@@ -54,7 +55,9 @@ struct Geometry {
   double contact_distance = 0;     // touching distance of two solids (0: unknown)
   std::optional<Vec3> valve_axis;  // atrium -> ventricle (mitral), ventricle -> aorta
   std::optional<Vec3> annulus_centre;
-  json openings = json::array();  // [{name, kind, centre, normal, radius}] SI
+  json openings = json::array();          // [{name, kind, centre, normal, radius}] SI
+  std::vector<CentrelineRow> centreline;  // the segmentation's centreline.csv (mm), if any
+  std::string centreline_file, centreline_from;
 };
 
 /// Everything a metrics module needs.
@@ -75,11 +78,14 @@ struct Run {
   std::pair<double, double> search_window() const;
 };
 
-/// metrics.auto_planes: lvot (upstream), vena_contracta and ascending (downstream) discs on
-/// the inlet opening's axis at settings.auto_plane_distances, radius 1.1 x the inlet's, added
-/// to settings.planes; the inlet is the opening named "inlet", else the widest of kind inlet.
-/// Returns what they were placed from (for the manifest), or why none were (no inlet known).
-std::string place_planes_from_inlet(Settings& settings, const Geometry& geometry);
+/// metrics.auto_planes: lvot (upstream), vena_contracta and ascending (downstream) discs at
+/// settings.auto_plane_distances, added to settings.planes. Along the segmentation's
+/// centreline where it is known (arc length from the inlet; normal its tangent, radius 1.1 x
+/// its section's farthest wall point), else on the inlet opening's straight axis (radius 1.1 x
+/// the inlet's; the inlet is the opening named "inlet", else the widest of kind inlet).
+/// Returns what they were placed from (for the manifest), or why none were (no inlet known);
+/// throws when a distance lies beyond the centreline's end.
+std::string place_auto_planes(Settings& settings, const Geometry& geometry);
 
 void peak_systole_metrics(Run& run);
 void orifice_metrics(Run& run);
