@@ -102,10 +102,23 @@ void mitral(const SegmentationInputs& in, const Config& cfg, const Common& c, Pa
     sets.push_back(build_leaflet(m, id, o));
   }
   // Posterior columns too close to the anterior leaflet go (coaptation, commissures).
+  const size_t posterior_columns = sets[1].columns();
   const size_t trimmed = trim_columns(sets[1], sets[0].positions(), c.dc);
-  if (trimmed)
-    log::info() << "particles: " << trimmed << " posterior columns within the contact distance "
-                << mm(c.dc) << " mm of the anterior leaflet removed";
+  const double trimmed_fraction = posterior_columns ? double(trimmed) / posterior_columns : 0.0;
+  // Clean labels lose a coaptation rim (shared 008: 154 of 3718 columns, 4.1 %); a tenth or
+  // more (the segmentation's near_other_fraction warning) means the leaflet labels overlap or
+  // a mid-surface crosses the other leaflet (008's network prediction: about half).
+  if (trimmed_fraction > 0.10)
+    log::warn() << "particles: " << trimmed << " of " << posterior_columns
+                << " posterior leaflet columns (" << std::round(1000 * trimmed_fraction) / 10
+                << " %) lie within the contact distance " << mm(c.dc)
+                << " mm of the anterior leaflet and were dropped (over 10 %: the leaflet labels "
+                   "overlap or a mid-surface crosses the other leaflet; check the "
+                   "segmentation's near_other_fraction and the labels there)";
+  else if (trimmed)
+    log::info() << "particles: " << trimmed << " of " << posterior_columns
+                << " posterior columns within the contact distance " << mm(c.dc)
+                << " mm of the anterior leaflet removed";
   std::vector<size_t> offsets;
   Body leaf = leaflets_body(sets, lc.si("density"), &offsets);
   json ls = json::object();
@@ -123,6 +136,7 @@ void mitral(const SegmentationInputs& in, const Config& cfg, const Common& c, Pa
     ls[s.name]["free_edge_columns"] = free;
   }
   ls["posterior_columns_trimmed"] = trimmed;
+  ls["posterior_columns_trimmed_fraction"] = trimmed_fraction;
   ls["min_distance_anterior_posterior_mm"] =
       mm(smallest_distance(sets[0].positions(), sets[1].positions(), 4 * c.dp));
   summary["leaflets"] = ls;

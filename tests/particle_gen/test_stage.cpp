@@ -78,6 +78,36 @@ TEST(ParticlesStage, MitralRunIsCompleteAndDeterministic) {
   fs::remove_all(root);
 }
 
+// Posterior columns within the contact distance of the anterior leaflet are dropped; when
+// the posterior label overlaps the anterior one (its sector widened from [80, 280] to
+// [20, 280] degrees: 50 of its 260 degrees lie on the anterior [-70, 70]) about a fifth go and
+// the stage warns with the numbers; the clean valve drops none and does not warn.
+TEST(ParticlesStage, OverlappingLeafletsWarnOfDroppedPosteriorColumns) {
+  const fs::path root = temp_dir("stage_overlap");
+  MitralGeometry g;
+  const fs::path seg = root / "seg";
+  write_segmentation(seg,
+                     {mitral_leaflet(g, g.a0, g.a1, kRegionA1, "anterior_leaflet"),
+                      mitral_leaflet(g, 20, g.p1, kRegionP1, "posterior_leaflet")},
+                     mitral_landmarks(g));
+  const fs::path kase = write_case(root, "mitral_structural", {{"spacing_mm", 0.7}});
+  ASSERT_EQ(run(kase, seg, root / "p", root / "log.txt"), 0) << slurp(root / "log.txt");
+  const auto m = Manifest::read(root / "p");
+  ASSERT_TRUE(m);
+  const double f = m->summary["leaflets"]["posterior_columns_trimmed_fraction"].get<double>();
+  std::cout << "  overlapping posterior: " << m->summary["leaflets"]["posterior_columns_trimmed"]
+            << " columns dropped, fraction " << f << "\n";
+  EXPECT_NEAR(f, 50.0 / 260.0, 0.05);
+  const std::string log = slurp(root / "log.txt");
+  EXPECT_NE(log.find("posterior leaflet columns ("), std::string::npos) << log;
+  EXPECT_NE(log.find("labels overlap"), std::string::npos) << log;
+  const fs::path clean = mitral_seg(root);
+  ASSERT_EQ(run(kase, clean, root / "c", root / "clean.txt"), 0) << slurp(root / "clean.txt");
+  EXPECT_EQ(slurp(root / "clean.txt").find("labels overlap"), std::string::npos);
+  EXPECT_EQ(Manifest::read(root / "c")->summary["leaflets"]["posterior_columns_trimmed"], 0);
+  fs::remove_all(root);
+}
+
 TEST(ParticlesStage, BadInputsFailWithOneLineAndNoOutput) {
   const fs::path root = temp_dir("stage_bad");
   const fs::path seg = mitral_seg(root, false);
