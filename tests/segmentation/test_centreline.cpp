@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "seg_test_util.hpp"
@@ -122,4 +123,22 @@ TEST(Centreline, ObliqueTubeSurfaceCentrelineIsItsAxis) {
   ASSERT_EQ(run_segment(kase, e).rc, 0);
   EXPECT_FALSE(fs::exists(e / "out" / "centreline.csv"));
   EXPECT_FALSE(read_json(e / "out" / "landmarks.json").contains("centreline"));
+}
+
+// A voxel coarser than the lumen (a 3.2 mm tube at 5 mm) leaves no lumen voxel to start
+// from: the stage stops with one line naming the opening and the key, and writes nothing.
+TEST(Centreline, VoxelCoarserThanTheLumenIsAnError) {
+  fs::path d = tmp_dir("centreline_coarse");
+  write_stl(tube_mesh(48, 40, 1.6, 1.6, 40.0), d / "tube.stl");
+  json kase = {{"id", "co"},
+               {"scenario", "aortic_fsi"},
+               {"inputs", {{"surface", "tube.stl"}, {"surface_kind", "open_ends"}}},
+               {"segmentation", {{"centreline_voxel_mm", 5.0}}}};
+  auto r = run_segment(kase, d);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("centreline: no lumen voxel at opening 'inlet'"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("segmentation.centreline_voxel_mm"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(d / "out"));
 }
