@@ -1,7 +1,8 @@
-// Flow through openings and declared planes, pressure drop, jet velocity, EOA (continuity and
-// Gorlin) and the mechanical valve's opening angle.
+// Flow through openings, declared planes and the valve plane, pressure drop, jet velocity,
+// Doppler velocity index, acceleration time, EOA (continuity and Gorlin).
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/units.hpp"
@@ -57,7 +58,24 @@ std::vector<PlaneSeries> all_planes(const Run& run) {
                                    << "' is also the name of an opening");
     out.push_back({run.settings.planes[i], run.settings.plane_roles[i], "", {}, {}, {}, {}});
   }
+  // The valve plane (declared or the mechanical housing), for the regurgitant volumes.
+  if (auto vp = run.geometry.valve_plane(run.settings)) {
+    for (const PlaneSeries& p : out)
+      VSPH_CHECK(p.plane.name != "valve",
+                 "metrics.planes: a plane is named 'valve', the name of the valve plane's flow");
+    vp->name = "valve";
+    out.push_back({*vp, "valve", "", {}, {}, {}, {}});
+  }
   return out;
+}
+
+// The saved step of the series' largest value inside [a, b]; throws if none is inside.
+size_t peak_in(const std::vector<double>& times, const std::vector<double>& v, double a, double b) {
+  size_t best = times.size();
+  for (size_t k = 0; k < times.size(); ++k)
+    if (times[k] >= a && times[k] <= b && (best == times.size() || v[k] > v[best])) best = k;
+  VSPH_CHECK(best < times.size(), "no saved step inside [" << a << ", " << b << "] s");
+  return best;
 }
 
 // Time-weighted mean of a series over [a, b].
@@ -123,6 +141,8 @@ void flow_metrics(Run& run) {
     }
   }
   auto [a, b] = run.search_window();
+  for (const PlaneSeries& p : planes)
+    if (fluid_error.empty() && p.error.empty()) run.plane_flow[p.plane.name] = p.flow;
   for (PlaneSeries& p : planes) {
     const std::string& n = p.plane.name;
     Metric peak = declare("flow_rate_peak_" + n, "flow", "mL/s",
@@ -228,17 +248,26 @@ void flow_metrics(Run& run) {
     }
     return std::vector<Metric>{at(dp_peak, dp[best] / units::kMmHg, times[best])};
   });
+  std::optional<size_t> jet_step;
   run.sheet.attempt({vjet, bern}, [&] {
     need(vc, "vena_contracta (or downstream)", false);
-    size_t best = times.size();
-    for (size_t k = 0; k < times.size(); ++k) {
+    for (size_t k = 0; k < times.size(); ++k)
       run.curves.set("peak_jet_velocity", "m/s", k, vc->vmax[k]);
-      if (times[k] >= a && times[k] <= b && (best == times.size() || vc->vmax[k] > vc->vmax[best]))
-        best = k;
-    }
+    const size_t best = peak_in(times, vc->vmax, a, b);
+    jet_step = best;
     double v = vc->vmax[best];
     // Simplified Bernoulli: dp [mmHg] = 4 v^2, v in m/s (Hatle & Angelsen 1979).
     return std::vector<Metric>{at(vjet, v, times[best]), at(bern, 4.0 * v * v, times[best])};
+  });
+  Metric dvi = declare("doppler_velocity_index", "pressure", "1",
+                       "largest velocity along the normal on the upstream (LVOT) plane / the peak "
+                       "jet velocity, each its cycle maximum (Zoghbi et al. 2009, JASE 22:975)");
+  run.sheet.attempt({dvi}, [&] {
+    need(up, "upstream", false);
+    VSPH_CHECK(jet_step, "no peak jet velocity (see peak_jet_velocity)");
+    const size_t k = peak_in(times, up->vmax, a, b);
+    // DVI = V_LVOT / V_jet (Zoghbi et al. 2009, prosthetic valve recommendations).
+    return std::vector<Metric>{at(dvi, up->vmax[k] / vc->vmax[*jet_step], times[k])};
   });
   run.sheet.attempt({eoa_c}, [&] {
     need(vc, "vena_contracta (or downstream)", false);
@@ -249,9 +278,10 @@ void flow_metrics(Run& run) {
     // Continuity: EOA = Q / v_vc (Baumgartner et al. 2009, EAE/ASE recommendations).
     return std::vector<Metric>{at(eoa_c, vc->flow[k] / vc->vmax[k] * 1e4, times[k])};
   });
-  run.sheet.attempt({dp_mean, eoa_g}, [&] {
+  // The forward-flow period on the vena contracta plane: from its flow's first rise above
+  // closed_area_fraction x its cycle maximum to the next fall below it (or the cycle's end).
+  auto forward_period = [&] {
     need(vc, "vena_contracta (or downstream)", false);
-    VSPH_CHECK(!dp.empty(), "no pressure drop (see pressure_drop_peak)");
     auto w = run.require_cycle();
     std::vector<Node> nodes = window_nodes(times, w.first, w.second);
     std::vector<double> t = node_times(nodes), q = at_nodes(nodes, vc->flow);
@@ -263,7 +293,12 @@ void flow_metrics(Run& run) {
     for (size_t i = 0; i < t.size(); ++i)
       if (t[i] > f0) tt.push_back(t[i]), qq.push_back(q[i]);
     auto fc = first_crossing(tt, qq, level, false);
-    double f1 = fc ? *fc : t.back();
+    return std::make_pair(f0, fc ? *fc : t.back());
+  };
+  run.sheet.attempt({dp_mean, eoa_g}, [&] {
+    need(vc, "vena_contracta (or downstream)", false);
+    VSPH_CHECK(!dp.empty(), "no pressure drop (see pressure_drop_peak)");
+    const auto [f0, f1] = forward_period();
     double qm = window_mean(times, vc->flow, f0, f1);
     double dpm = window_mean(times, dp, f0, f1) / units::kMmHg;
     std::vector<Metric> out{over(dp_mean, dpm, {f0, f1})};
@@ -273,31 +308,23 @@ void flow_metrics(Run& run) {
         over(eoa_g, qm * 1e6 / (run.settings.gorlin_constant * std::sqrt(dpm)), {f0, f1}));
     return out;
   });
-
-  // Mechanical valve opening angle (step scalar valve_angle_deg, one value per leaflet).
-  if (run.data.has_body("mechanical_valve") || run.data.has_scalar("valve_angle_deg")) {
-    Metric ang = declare("valve_opening_angle_max", "orifice", "deg",
-                         "largest mechanical leaflet opening angle in the cycle, per leaflet "
-                         "(step scalar valve_angle_deg)");
-    run.sheet.attempt({ang}, [&] {
-      VSPH_CHECK(run.data.has_scalar("valve_angle_deg"),
-                 "results have no step scalar valve_angle_deg");
-      std::vector<double> best;
-      for (size_t k = 0; k < times.size(); ++k) {
-        const json& v = run.data.scalars(k)["valve_angle_deg"];
-        VSPH_CHECK(v.is_array(), "step scalar valve_angle_deg is not a list");
-        best.resize(v.size(), -1e9);
-        for (size_t i = 0; i < v.size(); ++i) {
-          run.curves.set("valve_angle_" + std::to_string(i + 1), "deg", k, v[i].get<double>());
-          if (times[k] >= a && times[k] <= b) best[i] = std::max(best[i], v[i].get<double>());
-        }
-      }
-      Metric m = ang;
-      m.value = best;
-      m.window = std::make_pair(a, b);
-      return std::vector<Metric>{m};
-    });
-  }
+  Metric acc = declare("acceleration_time", "pressure", "ms",
+                       "time from the onset of forward flow (the forward-flow period's start) to "
+                       "the peak jet velocity (Zoghbi et al. 2009)");
+  Metric acc_r = declare("acceleration_time_ratio", "pressure", "1",
+                         "acceleration time / ejection time (the forward-flow period's length; "
+                         "Zoghbi et al. 2009)");
+  run.sheet.attempt({acc, acc_r}, [&] {
+    VSPH_CHECK(jet_step, "no peak jet velocity (see peak_jet_velocity)");
+    const auto [f0, f1] = forward_period();
+    const double tj = times[*jet_step];
+    VSPH_CHECK(tj >= f0 && tj <= f1,
+               "the peak jet velocity (t = " << tj << " s) lies outside the forward-flow period ["
+                                             << f0 << ", " << f1 << "] s");
+    // AT: onset of ejection to peak velocity; AT / ET (Zoghbi et al. 2009, Table 8).
+    return std::vector<Metric>{over(acc, 1e3 * (tj - f0), {f0, tj}),
+                               over(acc_r, (tj - f0) / (f1 - f0), {f0, f1})};
+  });
 }
 
 }  // namespace vsph::metrics

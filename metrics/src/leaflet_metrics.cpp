@@ -57,30 +57,15 @@ Orifice orifice_at(const Run& run, size_t k, double spacing) {
       if (flags[i] & kFlagAnnulus) o.ring.push_back(x[i]);
     }
   }
-  std::optional<Plane> housing;
   if (run.data.has_body("mechanical_valve")) {
     ParticleSet set = run.data.step(k, {"position"});
     const Body& mv = set.body("mechanical_valve");
     for (const Vec3& p : vec3s(mv.at("position"))) o.obstacles.push_back(p);
-    // The valve's own plane: housing centre, axis and diameter (particles-stage attributes).
-    const json& a = mv.attributes;
-    if (a.contains("centre") && a.contains("axis") && a.contains("diameter")) {
-      Plane h;
-      h.name = "mechanical_valve";
-      h.centre = Vec3(a["centre"][0].get<double>(), a["centre"][1].get<double>(),
-                      a["centre"][2].get<double>());
-      h.normal =
-          Vec3(a["axis"][0].get<double>(), a["axis"][1].get<double>(), a["axis"][2].get<double>())
-              .normalized();
-      h.radius = 0.5 * a["diameter"].get<double>();
-      housing = h;
-    }
   }
   VSPH_CHECK(!o.obstacles.empty(), "results have no leaflets or mechanical_valve body");
-  if (s.valve_plane || housing) {
-    const Plane& vp = s.valve_plane ? *s.valve_plane : *housing;
-    o.frame = PlaneFrame::make(vp.centre, vp.normal);
-    o.raster.emplace(PlaneRaster::disc(o.frame, vp.radius, cell));
+  if (auto vp = run.geometry.valve_plane(s)) {
+    o.frame = PlaneFrame::make(vp->centre, vp->normal);
+    o.raster.emplace(PlaneRaster::disc(o.frame, vp->radius, cell));
   } else {
     VSPH_CHECK(o.ring.size() >= 3,
                "no annulus-flagged leaflet particles, no mechanical valve "
@@ -499,10 +484,9 @@ void coaptation_metrics(Run& run) {
         continue;
       }
       out.push_back(at(prolapse[m], h * 1e3, t));
-      out.push_back(at(prolapse[m + 1],
-                       raster.volume_beyond(pts, beyond, run.settings.footprint_factor * spacing) *
-                           1e9,
-                       t));
+      out.push_back(
+          at(prolapse[m + 1],
+             raster.volume_beyond(pts, beyond, run.settings.footprint_factor * spacing) * 1e9, t));
     }
     return out;
   });

@@ -58,6 +58,10 @@ std::shared_ptr<Schema> metrics_schema() {
   s->number("closed_area_fraction", "", 0.05, 1e-4, 0.9,
             "valve counted closed below this share "
             "of the cycle's largest orifice area");
+  s->number("leaflet_open_fraction", "", 0.05, 1e-3, 0.5,
+            "mechanical leaflet: open above closed + this share of its stops' span "
+            "(angle_open_deg - angle_closed_deg), closed below it; fully open above open - this "
+            "share");
   s->number("neighbour_exclusion", "mm", 0.0, 0.0, 100.0,
             "penetration check: particles of one leaflet closer than this in the reference "
             "(reference_position, else the first saved step) are neighbours, and leaflet particles "
@@ -132,6 +136,7 @@ Settings Settings::from(const Config& c, const std::string& scenario) {
   s.footprint_factor = c.number("footprint_factor");
   if (c.has("raster_cell")) s.raster_cell = c.si("raster_cell");
   s.closed_fraction = c.number("closed_area_fraction");
+  s.leaflet_open_fraction = c.number("leaflet_open_fraction");
   s.slab_factor = c.number("slab_spacings");
   if (c.has("neighbour_exclusion")) s.neighbour_exclusion = c.si("neighbour_exclusion");
   s.penetration_fraction = c.number("penetration_fraction");
@@ -234,6 +239,22 @@ void take(Geometry& g, const json& a, bool mm) {
 Geometry load_geometry(const ResultsData& data, const std::vector<fs::path>& in_dirs) {
   Geometry g;
   take(g, data.attributes(), false);
+  // The mechanical valve's own plane: housing centre, axis and diameter (particles-stage
+  // attributes of its body).
+  if (data.has_body("mechanical_valve")) {
+    const json& a = g.mechanical_valve =
+        data.step(0, {"position"}).body("mechanical_valve").attributes;
+    auto c = json_vec3(a, "centre", 1.0);
+    auto n = json_vec3(a, "axis", 1.0);
+    if (c && n && n->norm() > 0 && a.contains("diameter") && a["diameter"].is_number()) {
+      Plane h;
+      h.name = "mechanical_valve";
+      h.centre = *c;
+      h.normal = n->normalized();
+      h.radius = 0.5 * a["diameter"].get<double>();
+      g.housing = h;
+    }
+  }
   for (const fs::path& d : in_dirs) {
     auto m = Manifest::read(d);
     if (!m) continue;
@@ -320,7 +341,7 @@ void run_metrics(StageContext& ctx) {
   MetricSheet sheet;
   Curves curves(data.times());
   ParticleSet fields;
-  Run run{data, settings, geometry, scenario, sheet, curves, fields, {}, {}, {}};
+  Run run{data, settings, geometry, scenario, sheet, curves, fields, {}, {}, {}, {}};
   const double t0 = settings.cycle_start, t1 = settings.cycle_start + settings.cycle_period;
   try {
     window_nodes(data.times(), t0, t1);
@@ -340,6 +361,7 @@ void run_metrics(StageContext& ctx) {
   }
   if (scenario == "aortic_fsi") {
     flow_metrics(run);
+    valve_cycle_metrics(run);
     wall_shear_metrics(run);
   }
   VSPH_CHECK(sheet.ok_count() > 0, "metrics: no metric could be computed from "

@@ -66,6 +66,45 @@ std::optional<double> first_crossing(const std::vector<double>& t, const std::ve
   return std::nullopt;
 }
 
+std::vector<double> crossings(const std::vector<double>& t, const std::vector<double>& v,
+                              double level) {
+  std::vector<double> out;
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    const double a = v[i] - level, b = v[i + 1] - level;
+    if ((a < 0 && b >= 0) || (a > 0 && b <= 0))
+      out.push_back(t[i] + a / (a - b) * (t[i + 1] - t[i]));
+  }
+  return out;
+}
+
+double value_at(const std::vector<double>& t, const std::vector<double>& v, double at) {
+  VSPH_CHECK(!t.empty() && t.size() == v.size(),
+             "value_at: " << t.size() << " times, " << v.size() << " values");
+  if (at <= t.front()) return v.front();
+  if (at >= t.back()) return v.back();
+  const size_t k = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), at) - t.begin());
+  const double a = (at - t[k - 1]) / (t[k] - t[k - 1]);
+  return (1 - a) * v[k - 1] + a * v[k];
+}
+
+double part_integral(const std::vector<double>& t, const std::vector<double>& v, int sign,
+                     const std::vector<double>& breaks, const std::function<bool(double)>& keep) {
+  std::vector<double> cuts = t;
+  for (double c : crossings(t, v, 0.0)) cuts.push_back(c);
+  for (double c : breaks)
+    if (c > t.front() && c < t.back()) cuts.push_back(c);
+  std::sort(cuts.begin(), cuts.end());
+  double s = 0.0;
+  for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double a = cuts[i], b = cuts[i + 1];
+    if (b <= a || (keep && !keep(0.5 * (a + b)))) continue;
+    // No zero crossing inside [a, b]: the part is linear there, or zero.
+    const double va = sign * value_at(t, v, a), vb = sign * value_at(t, v, b);
+    if (va + vb > 0) s += (b - a) * 0.5 * (std::max(va, 0.0) + std::max(vb, 0.0));
+  }
+  return s;
+}
+
 size_t argmax(const std::vector<double>& v) {
   VSPH_CHECK(!v.empty(), "maximum of an empty series");
   return static_cast<size_t>(std::max_element(v.begin(), v.end()) - v.begin());

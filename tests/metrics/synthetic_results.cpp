@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <vector>
@@ -179,6 +180,10 @@ double triangle(double t) {
   return 0.0;
 }
 
+double aortic_flow(double t, const Aortic& a) {
+  return triangle(t) - a.backflow * std::clamp((t - 0.3) / 0.05, 0.0, 1.0);
+}
+
 void write_aortic(const fs::path& dir, const Aortic& a) {
   const double s = a.s, R = a.R, L = a.L;
   const std::vector<double> times{0.0, 0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.25,
@@ -221,7 +226,7 @@ void write_aortic(const fs::path& dir, const Aortic& a) {
   {
     auto w = vsph::ResultsWriter::create(file);
     for (double t : times) {
-      const double f = triangle(t), Q = a.Qp * f, G = a.Gp * f;
+      const double f = aortic_flow(t, a), Q = a.Qp * f, G = a.Gp * f;
       const double umax = 2 * Q / (M_PI * R * R), vj = Q / (M_PI * a.Rj * a.Rj);
       ParticleSet set;
       set.attributes = {{"spacing", s}, {"valve_axis", {0, 0, 1}}};
@@ -275,8 +280,16 @@ void write_aortic(const fs::path& dir, const Aortic& a) {
             for (int k = 0; k < 5; ++k) mx.insert(mx.end(), {i * s, yh, 5e-3 + k * s});
         Body& mb = set.add_body("mechanical_valve", "rigid_body", mx.size() / 3);
         mb.add("position", 3, "m").real = mx;
-        mb.attributes = {{"centre", {0, 0, 5e-3}}, {"axis", {0, 0, 1}}, {"diameter", 2 * R}};
-        sc["valve_angle_deg"] = {30 + 55 * f, 30 + 55 * f};
+        mb.attributes = {{"centre", {0, 0, 5e-3}},
+                         {"axis", {0, 0, 1}},
+                         {"diameter", 2 * R},
+                         {"angle_closed_deg", 30.0},
+                         {"angle_open_deg", 85.0}};
+        auto open = [t](double shut) {
+          return std::min(std::clamp(t / 0.05, 0.0, 1.0),
+                          std::clamp(1 - (t - 0.3) / (shut - 0.3), 0.0, 1.0));
+        };
+        sc["valve_angle_deg"] = {30 + 55 * open(0.4), 30 + 55 * open(0.5)};
       }
       w.append(t, set);
       scalars.push_back(sc);

@@ -39,9 +39,12 @@ struct Aortic {
   double tau_asc = 2.0, tau_arch = 4.0;    // WSS scales (Pa); ascending z < 8 mm, arch above
   bool with_wss = true;
   // Optional bileaflet mechanical valve at z = 5 mm (housing ring of 160 particles at radius R,
-  // two vertical plates at y = +-1.5 mm over |x| <= 3 mm, 5 particles high), and the step
-  // scalar valve_angle_deg = 30 + 55 Q/Qp for both leaflets.
+  // two vertical plates at y = +-1.5 mm over |x| <= 3 mm, 5 particles high; stops 30 / 85 deg),
+  // and the step scalar valve_angle_deg: both leaflets open 30 -> 85 deg on [0, 0.05] s, close
+  // from 0.3 s, leaflet 1 reaching 30 deg at 0.4 s, leaflet 2 at 0.5 s.
   bool mechanical = false;
+  // Backflow: Q / Qp = triangle(t) - backflow x (ramp 0 -> 1 on [0.3, 0.35] s, then 1).
+  double backflow = 0;
   double buffer_depth = 0;          // fluid below this z is written as body inlet_buffer
   bool openings_in_results = true;  // false: the results carry no openings attribute
   // > 0: a second outlet "outlet_b" on the outlet plane, this opening radius about the axis.
@@ -54,8 +57,11 @@ struct Aortic {
 /// tau_asc Q/Qp (ascending) and tau_arch (Q/Qp - 1/2) (arch) along z.
 void write_aortic(const fs::path& solver_dir, const Aortic& a = {});
 
-/// Triangle waveform Q(t) / Qp of the aortic case.
+/// Triangle waveform Q(t) / Qp of the aortic case (without backflow).
 double triangle(double t);
+
+/// Q(t) / Qp of the aortic case: the triangle less its backflow.
+double aortic_flow(double t, const Aortic& a);
 
 /// A manifest.json saying stage `stage` finished in `dir`.
 /// `config`: the resolved configuration it records (e.g. the solver's cycle).

@@ -270,6 +270,15 @@ TEST(MetricsStage, AorticSyntheticCycle) {
   EXPECT_NEAR(s.value("ecap_mean"), 0.5 * (0.0 + ecap_arch), 1e-9);
   EXPECT_NEAR(ecap_arch, 0.0710059, 1e-7);  // the closed form's value, for the reader
   EXPECT_NEAR(s.value("pswss_max"), 2.0, 1e-9);
+  // DVI: the Poiseuille centre velocity upstream 2 Qp / (pi R^2) over the jet's Qp / (pi Rj^2)
+  // = 2 Rj^2 / R^2 = 0.5. Acceleration time: forward flow from 0.005 s to the jet's peak at
+  // 0.1 s = 95 ms, of the 0.285 s forward-flow period.
+  EXPECT_NEAR(s.value("doppler_velocity_index"), 0.5, 1e-9);
+  EXPECT_NEAR(s.value("acceleration_time"), 95.0, 1e-9);
+  EXPECT_NEAR(s.value("acceleration_time_ratio"), 0.095 / 0.285, 1e-9);
+  // No valve plane (no valve body, none declared): no regurgitant volumes, said why.
+  EXPECT_NE(s.reason("regurgitant_fraction").find("no valve plane"), std::string::npos);
+  EXPECT_FALSE(s.has("leaflet_opening_time"));
   EXPECT_NEAR(s.value("area_fraction_low_tawss_ascending"), 100.0, 1e-9);
   EXPECT_NEAR(s.value("area_fraction_low_tawss_arch"), 0.0, 1e-9);
   EXPECT_NEAR(s.value("area_fraction_low_tawss_all"), 50.0, 1e-9);
@@ -378,13 +387,39 @@ TEST(MetricsStage, MechanicalValveOrificeAndAngle) {
   fs::path solver = synth::fresh_dir("mechanical_solver");
   synth::Aortic a;
   a.mechanical = true;
+  a.backflow = 0.1;
   synth::write_aortic(solver, a);
   Sheet s = run_case("mechanical", aortic_case(), solver);
-  // valve_angle_deg = 30 + 55 Q/Qp: 85 degrees at peak flow, for both leaflets.
+  // Both leaflets reach the 85 deg stop.
   const json& ang = s.get("valve_opening_angle_max");
   ASSERT_TRUE(ang["value"].is_array());
   EXPECT_NEAR(ang["value"][0].get<double>(), 85.0, 1e-9);
   EXPECT_NEAR(ang["value"][1].get<double>(), 85.0, 1e-9);
+  // Open above 30 + 5 % of 55 = 32.75 deg, fully open above 82.25 deg: the 0.05 s ramp crosses
+  // them at 0.0025 and 0.0475 s; closing ramps from 0.3 s to 0.4 s (leaflet 1) and 0.5 s
+  // (leaflet 2) fall below 32.75 deg at 0.395 and 0.49 s.
+  auto list = [&](const std::string& n, size_t i) { return s.get(n)["value"][i].get<double>(); };
+  for (size_t i : {0u, 1u}) {
+    EXPECT_NEAR(list("leaflet_opening_time", i), 0.0025, 1e-12);
+    EXPECT_NEAR(list("leaflet_fully_open_time", i), 0.0475, 1e-12);
+  }
+  EXPECT_NEAR(list("leaflet_closing_time", 0), 0.395, 1e-12);
+  EXPECT_NEAR(list("leaflet_closing_time", 1), 0.49, 1e-12);
+  // Valve-plane flow c Q(t) (c: the lattice disc's sampling factor, ~1): forward c Qp 0.15 s;
+  // backflow 0.1 c Qp from 0.3 s (ramp to 0.35 s): 0.1 c Qp x 0.475 s in all, of which from
+  // the peak flow (0.1 s) to the closure of the last leaflet (0.49 s) 0.1 c Qp x 0.165 s
+  // (closing) and after it 0.1 c Qp x 0.31 s (leakage).
+  const double fwd = s.value("forward_volume"), c = fwd / 3.0;
+  EXPECT_NEAR(c, 1.0, 0.03);
+  EXPECT_NEAR(s.value("regurgitant_volume"), fwd * 0.1 * 0.475 / 0.15, 1e-9);
+  EXPECT_NEAR(s.value("closing_volume"), fwd * 0.1 * 0.165 / 0.15, 1e-9);
+  EXPECT_NEAR(s.value("leakage_volume"), fwd * 0.1 * 0.31 / 0.15, 1e-9);
+  EXPECT_NEAR(s.value("regurgitant_fraction"), 100 * 0.1 * 0.475 / 0.15, 1e-9);
+  const json& cw = s.get("closing_volume")["window_s"];
+  EXPECT_NEAR(cw[0].get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(cw[1].get<double>(), 0.49, 1e-12);
+  // The valve plane's flow is a curve (mL/s) beside the openings'.
+  EXPECT_NEAR(s.value("flow_rate_peak_valve"), 20.0 * c, 1e-9);
   // Geometric orifice of the housing disc (R = 4 mm): minus the housing ring's footprint
   // band (discs of r = 0.355 mm every 0.157 mm: mean half-width h(r, d) inside) and the two
   // vertical plates projected as lines of 13 discs 0.5 mm apart (6 mm + 2 r long).

@@ -45,3 +45,18 @@ TEST(Statistics, SummaryAndPercentile) {
   EXPECT_DOUBLE_EQ(weighted_mean({1, 3}, {3, 1}), 1.5);
   EXPECT_THROW(summarize({}), vsph::Error);
 }
+
+// A series crossing zero between samples: its positive and negative parts integrate exactly
+// (triangles cut at the crossing), and a kept window counts only its pieces.
+TEST(TimeSeries, PartIntegralsSplitAtCrossingsAndBreaks) {
+  std::vector<double> t{0.0, 1.0, 2.0, 4.0};
+  std::vector<double> v{2.0, -2.0, -2.0, 2.0};
+  // Crossings at 0.5 and 3.0; positive part 0.5 + 1, negative 0.5 + 2 + 1.
+  EXPECT_EQ(crossings(t, v, 0.0), (std::vector<double>{0.5, 3.0}));
+  EXPECT_NEAR(part_integral(t, v, +1), 1.5, 1e-12);
+  EXPECT_NEAR(part_integral(t, v, -1), 3.5, 1e-12);
+  EXPECT_NEAR(value_at(t, v, 3.5), 1.0, 1e-12);
+  // Only t > 1.5 kept: the negative part is 1 on [1.5, 2] and 1 on [2, 3].
+  EXPECT_NEAR(part_integral(t, v, -1, {1.5}, [](double m) { return m > 1.5; }), 2.0, 1e-12);
+  EXPECT_NEAR(part_integral(t, v, -1, {}, [](double) { return false; }), 0.0, 1e-12);
+}

@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +34,7 @@ struct Settings {
   double footprint_factor = 0.71;
   std::optional<double> raster_cell;  // default: spacing / 4
   double closed_fraction = 0.05;
+  double leaflet_open_fraction = 0.05;  // mechanical leaflet open above this share of its span
   std::optional<double> neighbour_exclusion;  // default: 3 spacings
   double penetration_fraction = 0.5;
   double slab_factor = 2.0;  // slab thickness in particle spacings
@@ -55,6 +57,12 @@ struct Geometry {
   std::optional<Vec3> valve_axis;  // atrium -> ventricle (mitral), ventricle -> aorta
   std::optional<Vec3> annulus_centre;
   json openings = json::array();  // [{name, kind, centre, normal, radius}] SI
+  std::optional<Plane> housing;   // the mechanical valve's housing disc (body attributes)
+  json mechanical_valve;          // the mechanical_valve body's attributes (null: none)
+  /// The valve plane: metrics.valve_plane when declared, else the housing disc (nullopt: none).
+  std::optional<Plane> valve_plane(const Settings& s) const {
+    return s.valve_plane ? s.valve_plane : housing;
+  }
 };
 
 /// Everything a metrics module needs.
@@ -69,6 +77,9 @@ struct Run {
   std::optional<std::pair<double, double>> cycle;  // the cycle when inside the simulated time
   std::string cycle_error;                         // why not, otherwise
   std::optional<size_t> peak_step;
+  /// Flow rate (m^3/s) per saved step through each plane that could be sampled, by plane name
+  /// (openings, declared planes and "valve"); filled by flow_metrics.
+  std::map<std::string, std::vector<double>> plane_flow;
   /// The cycle window or a throw naming why there is none.
   std::pair<double, double> require_cycle() const;
   /// The steps to search for maxima: the cycle when valid, else every step.
@@ -87,6 +98,9 @@ void leaflet_stress_metrics(Run& run);
 void coaptation_metrics(Run& run);
 void separation_metrics(Run& run);
 void flow_metrics(Run& run);
+/// Mechanical leaflet angles (opening, fully open, closing times) and the valve plane's
+/// forward, regurgitant, closing and leakage volumes; after flow_metrics.
+void valve_cycle_metrics(Run& run);
 void wall_shear_metrics(Run& run);
 
 /// Geometry from the results attributes, then the --in particles / segmentation folders.

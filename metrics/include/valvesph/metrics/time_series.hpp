@@ -3,6 +3,7 @@
 // are integrated with the trapezoid rule on those nodes, so each sample weighs by its spacing.
 #pragma once
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -32,6 +33,20 @@ std::vector<double> node_times(const std::vector<Node>& nodes);
 /// downwards (falling), interpolated; nullopt if it never does.
 std::optional<double> first_crossing(const std::vector<double>& t, const std::vector<double>& v,
                                      double level, bool rising);
+
+/// Every time the piecewise-linear series crosses `level` (either way), interpolated, ascending.
+std::vector<double> crossings(const std::vector<double>& t, const std::vector<double>& v,
+                              double level);
+
+/// The piecewise-linear series at time `at` (clamped to its ends).
+double value_at(const std::vector<double>& t, const std::vector<double>& v, double at);
+
+/// Integral of the series' positive part (sign +1: max(v, 0)) or negative part (-1: max(-v, 0))
+/// over [t.front(), t.back()], exact for the piecewise-linear series: the intervals are split at
+/// its zero crossings and at `breaks`, and only pieces whose midpoint m has keep(m) count.
+double part_integral(const std::vector<double>& t, const std::vector<double>& v, int sign,
+                     const std::vector<double>& breaks = {},
+                     const std::function<bool(double)>& keep = {});
 
 /// Index of the sample with the largest value (first one if tied); throws if empty.
 size_t argmax(const std::vector<double>& v);
