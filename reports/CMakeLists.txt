@@ -3,7 +3,7 @@
 add_library(valvesph_reports
   src/metrics_data.cpp src/reference_ranges.cpp src/svg_plot.cpp src/html.cpp
   src/case_data.cpp src/solver_data.cpp src/pictures.cpp
-  src/case_context.cpp src/report_findings.cpp src/leaflet_surface.cpp src/flow_picture.cpp src/pdf.cpp src/report_metrics.cpp src/report_plots.cpp src/report_pictures.cpp src/report_compare.cpp
+  src/case_context.cpp src/report_findings.cpp src/report_paper.cpp src/leaflet_surface.cpp src/flow_picture.cpp src/pdf.cpp src/report_metrics.cpp src/report_plots.cpp src/report_pictures.cpp src/report_compare.cpp
   src/report_provenance.cpp src/report.cpp src/report_stage.cpp src/cohort.cpp
   src/cohort_main.cpp)
 target_include_directories(valvesph_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

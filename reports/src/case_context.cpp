@@ -33,20 +33,36 @@ std::optional<std::pair<double, double>> simulated_span(const CaseData& c) {
   return std::make_pair(*lo, *hi);
 }
 
-// An aortic case has a valve when the particles stage built one, or when a valve metric was
-// computed (the metrics stage found a leaflets or mechanical valve body).
-bool has_valve(const CaseData& c) {
-  if (c.metrics.scenario == "mitral_structural") return true;
+// The particles stage's particles.aortic_valve.kind from its manifest ("" when not recorded).
+std::string aortic_valve_kind(const CaseData& c) {
   if (const StageFolder* p = c.stage("particles")) {
     const json& cfg = p->manifest.config;
     if (cfg.contains("particles") && cfg["particles"].is_object() &&
         cfg["particles"].value("aortic_valve", json()).is_object()) {
       const json& kind = cfg["particles"]["aortic_valve"].value("kind", json());
-      if (kind.is_string()) return kind.get<std::string>() != "none";
+      if (kind.is_string()) return kind.get<std::string>();
     }
   }
-  for (const char* n :
-       {"orifice_area_max", "geometric_orifice_area", "valve_opening_time", "valve_closing_time"})
+  return "";
+}
+
+// A mechanical valve: the particles stage built one, or the metrics measured its leaflets.
+std::string valve_kind(const CaseData& c) {
+  if (c.metrics.scenario != "aortic_fsi") return "native";
+  const std::string k = aortic_valve_kind(c);
+  if (!k.empty()) return k == "mechanical" ? "mechanical" : "native";
+  for (const char* n : {"valve_opening_angle_max", "leaflet_opening_time"})
+    if (const Metric* m = c.metrics.find(n); m && m->status == "ok") return "mechanical";
+  return "native";
+}
+
+// An aortic case has a valve when the particles stage built one, or when a valve metric was
+// computed (the metrics stage found a leaflets or mechanical valve body).
+bool has_valve(const CaseData& c) {
+  if (c.metrics.scenario == "mitral_structural") return true;
+  if (const std::string k = aortic_valve_kind(c); !k.empty()) return k != "none";
+  for (const char* n : {"orifice_area_max", "geometric_orifice_area", "valve_opening_time",
+                        "valve_closing_time", "valve_opening_angle_max"})
     if (const Metric* m = c.metrics.find(n); m && m->status == "ok") return true;
   return false;
 }
@@ -63,6 +79,7 @@ CaseContext case_context(const CaseData& c) {
   x.cycle_period = used.is_number() ? std::optional<double>(used.get<double>())
                                     : config_number(m, "metrics", "cycle_period");
   x.valve = has_valve(c);
+  x.valve_kind = valve_kind(c);
   if (const StageFolder* p = c.stage("particles"))
     if (auto sp = p->manifest.config.value("particles", json::object()).value("spacing_mm", json());
         sp.is_number() && sp.get<double>() > 0)

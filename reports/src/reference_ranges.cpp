@@ -19,10 +19,16 @@ const std::regex kNotAMean("(^|_)(max|min|peak|fraction|frac|area|percent|pct|st
 
 std::vector<ReferenceRange> make_ranges(const std::string& mr) {
   const std::string acc = "2020 ACC/AHA valvular heart disease guideline (Otto et al. 2021)";
+  // Metric names a native and a prosthetic grade share.
+  const std::string eoa = "(^|_)(eoa|ava|effective_orifice_area|aortic_valve_area|valve_area)(_|$)",
+                    gradient = "mean.*(gradient|pressure_drop)|(gradient|pressure_drop).*mean",
+                    velocity =
+                        "(jet.*velocity|velocity.*jet|(^|_)vmax(_|$)|peak_velocity|velocity_peak)",
+                    rf = "(^|_)regurgitant_fraction$";
   std::vector<ReferenceRange> r;
   r.push_back({"aortic valve area (EOA)",
                "aortic_fsi",
-               "(^|_)(eoa|ava|effective_orifice_area|aortic_valve_area|valve_area)(_|$)",
+               eoa,
                "cm^2",
                {{0, 1.0, "severe stenosis (< 1.0 cm^2)", true},
                 {1.0, 1.5, "moderate stenosis (1.0-1.5 cm^2)", true},
@@ -33,7 +39,7 @@ std::vector<ReferenceRange> make_ranges(const std::string& mr) {
                true});
   r.push_back({"aortic mean pressure gradient",
                "aortic_fsi",
-               "mean.*(gradient|pressure_drop)|(gradient|pressure_drop).*mean",
+               gradient,
                "mmHg",
                {{-kInf, 5, "normal (< 5 mmHg)", false},
                 {5, 20, "elevated, mild stenosis range (5-20 mmHg)", true},
@@ -43,7 +49,7 @@ std::vector<ReferenceRange> make_ranges(const std::string& mr) {
                true});
   r.push_back({"aortic peak jet velocity",
                "aortic_fsi",
-               "(jet.*velocity|velocity.*jet|(^|_)vmax(_|$)|peak_velocity|velocity_peak)",
+               velocity,
                "m/s",
                {{0, 2.0, "normal (< 2 m/s)", false},
                 {2.0, 3.0, "mild stenosis (2.0-2.9 m/s)", true},
@@ -51,6 +57,79 @@ std::vector<ReferenceRange> make_ranges(const std::string& mr) {
                 {4.0, kInf, "severe stenosis (>= 4 m/s)", true}},
                acc,
                true});
+  r.push_back({"aortic regurgitant fraction",
+               "aortic_fsi",
+               rf,
+               "%",
+               {{0, 30, "none or mild regurgitation (< 30 %)", false},
+                {30, 50, "moderate regurgitation (30-49 %)", true},
+                {50, 100 + 1e-12, "severe regurgitation (>= 50 %)", true}},
+               acc + " (chronic aortic regurgitation)",
+               true});
+  // Prosthetic aortic valve (Zoghbi et al. 2009, Tables 8 and 11; the same criteria in
+  // Lancellotti et al. 2016): normal / possible stenosis / significant stenosis suggested.
+  const std::string ase =
+      "ASE/EACVI prosthetic valve recommendations (Zoghbi et al. 2009, J Am Soc Echocardiogr "
+      "22:975; Lancellotti et al. 2016, Eur Heart J Cardiovasc Imaging 17:589)";
+  auto prosthetic = [&](ReferenceRange x) {
+    x.scenario = "aortic_fsi";
+    x.source = ase;
+    x.needs_valve = true;
+    x.valve_kind = "mechanical";
+    r.push_back(std::move(x));
+  };
+  prosthetic({"prosthetic aortic valve EOA",
+              "",
+              eoa,
+              "cm^2",
+              {{0, 0.8, "significant stenosis suggested (< 0.8 cm^2)", true},
+               {0.8, 1.2 + 1e-12, "possible stenosis (0.8-1.2 cm^2)", true},
+               {1.2 + 1e-12, kInf, "normal prosthetic function (> 1.2 cm^2)", false}}});
+  prosthetic({"prosthetic aortic mean gradient",
+              "",
+              gradient,
+              "mmHg",
+              {{-kInf, 20, "normal prosthetic function (< 20 mmHg)", false},
+               {20, 35 + 1e-12, "possible stenosis (20-35 mmHg)", true},
+               {35 + 1e-12, kInf, "significant stenosis suggested (> 35 mmHg)", true}}});
+  prosthetic({"prosthetic aortic peak velocity",
+              "",
+              velocity,
+              "m/s",
+              {{0, 3, "normal prosthetic function (< 3 m/s)", false},
+               {3, 4 + 1e-12, "possible stenosis (3-4 m/s)", true},
+               {4 + 1e-12, kInf, "significant stenosis suggested (> 4 m/s)", true}}});
+  prosthetic({"prosthetic aortic Doppler velocity index",
+              "",
+              "(^|_)doppler_velocity_index$",
+              "1",
+              {{0, 0.25, "significant stenosis suggested (< 0.25)", true},
+               {0.25, 0.30, "possible stenosis (0.25-0.29)", true},
+               {0.30, kInf, "normal prosthetic function (>= 0.30)", false}}});
+  prosthetic({"prosthetic aortic acceleration time",
+              "",
+              "(^|_)acceleration_time$",
+              "ms",
+              {{0, 80, "normal prosthetic function (< 80 ms)", false},
+               {80, 100 + 1e-12, "possible stenosis (80-100 ms)", true},
+               {100 + 1e-12, kInf, "significant stenosis suggested (> 100 ms)", true}}});
+  prosthetic({"prosthetic aortic acceleration / ejection time",
+              "",
+              "(^|_)acceleration_time_ratio$",
+              "1",
+              {{0, 0.32, "normal prosthetic function (< 0.32)", false},
+               {0.32, 0.37 + 1e-12, "possible stenosis (0.32-0.37)", true},
+               {0.37 + 1e-12, kInf, "significant stenosis suggested (> 0.37)", true}}});
+  prosthetic({"prosthetic aortic regurgitant fraction",
+              "",
+              rf,
+              "%",
+              {{0, 30,
+                "mild regurgitation (< 30 %; a mechanical valve's closing and leakage "
+                "backflow is built in)",
+                false},
+               {30, 50 + 1e-12, "moderate regurgitation (30-50 %)", true},
+               {50 + 1e-12, 100 + 1e-12, "severe regurgitation (> 50 %)", true}}});
   const double severe = mr == "secondary" ? 0.30 : 0.40;
   std::ostringstream sev, mod;
   sev << "severe " << mr << " MR (>= " << severe << " cm^2)";
@@ -118,13 +197,20 @@ std::string describe_range(const ReferenceRange& r) {
   return s;
 }
 
+bool range_applies(const ReferenceRange& r, const std::string& scenario, const Applicability& a) {
+  return r.scenario == scenario && (!r.needs_valve || (a.valve && r.valve_kind == a.valve_kind));
+}
+
 const ReferenceRange* matching_range(const Metric& m, const std::string& scenario,
-                                     const std::string& mr_etiology) {
+                                     const std::string& mr_etiology,
+                                     const std::string& valve_kind) {
   if (m.status != "ok" || !m.value.is_number()) return nullptr;
   std::string name = m.name;
   std::transform(name.begin(), name.end(), name.begin(), ::tolower);
   for (const auto& r : reference_ranges(mr_etiology)) {
-    if (r.scenario != scenario || !std::regex_search(name, std::regex(r.name_regex))) continue;
+    if (r.scenario != scenario || (r.needs_valve && r.valve_kind != valve_kind) ||
+        !std::regex_search(name, std::regex(r.name_regex)))
+      continue;
     bool shear = r.unit == "Pa" || r.unit == "1" || r.unit == "1/Pa";
     if (shear && std::regex_search(name, kNotAMean)) continue;
     auto v = in_unit(m.value.get<double>(), m.unit, r.unit);
@@ -136,7 +222,7 @@ const ReferenceRange* matching_range(const Metric& m, const std::string& scenari
 
 std::string why_not_graded(const Metric& m, const std::string& scenario,
                            const std::string& mr_etiology, const Applicability& a) {
-  const ReferenceRange* r = matching_range(m, scenario, mr_etiology);
+  const ReferenceRange* r = matching_range(m, scenario, mr_etiology, a.valve_kind);
   if (!r) return "";
   if (r->needs_valve && !a.valve) return "no valve in this case: a stenosis grade needs a valve";
   if (!a.whole_cycle)
@@ -147,7 +233,7 @@ std::string why_not_graded(const Metric& m, const std::string& scenario,
 
 std::optional<Grade> grade_metric(const Metric& m, const std::string& scenario,
                                   const std::string& mr_etiology, const Applicability& a) {
-  const ReferenceRange* r = matching_range(m, scenario, mr_etiology);
+  const ReferenceRange* r = matching_range(m, scenario, mr_etiology, a.valve_kind);
   if (!r || !why_not_graded(m, scenario, mr_etiology, a).empty()) return std::nullopt;
   const double v = *in_unit(m.value.get<double>(), m.unit, r->unit);
   for (const auto& b : r->bands)

@@ -137,6 +137,35 @@ struct Findings {
                "at peak systole; maximum principal Cauchy stress over the leaflet's particles");
   }
 
+  // The mechanical leaflets' per-leaflet lists in one row ("opens 1: 0.03 s, 2: 0.03 s; ...").
+  void leaflets() {
+    const std::vector<std::pair<std::string, std::string>> parts{
+        {"opens", "leaflet_opening_time"},
+        {"fully open", "leaflet_fully_open_time"},
+        {"closes", "leaflet_closing_time"},
+        {"largest angle", "valve_opening_angle_max"}};
+    std::string result, missing;
+    for (const auto& [label, name] : parts) {
+      const Metric* m = b.main.metrics.find(name);
+      if (!m || m->status != "ok" || !m->value.is_array()) {
+        missing += (missing.empty() ? "" : "; ") + why(name);
+        continue;
+      }
+      std::string v;
+      for (size_t i = 0; i < m->value.size(); ++i)
+        if (m->value[i].is_number())
+          v += (v.empty() ? "" : ", ") + std::to_string(i + 1) + ": " +
+               value_with_unit(m->value[i].get<double>(), m->unit);
+      result += (result.empty() ? "" : "; ") + label + " " + v;
+    }
+    const std::string title = "Leaflet opening and closing (per leaflet)";
+    if (result.empty()) return absent.push_back({title, missing});
+    rows.push_back({"leaflets", title, html_escape(result), "no guideline grade",
+                    html_escape("times after the cycle start; open / closed: the angle beyond "
+                                "the closed stop + the metrics stage's leaflet_open_fraction of "
+                                "the stops' span, fully open: within it of the open stop")});
+  }
+
   void outflow_split() {
     std::string result;
     for (const auto& m : b.main.metrics.metrics)
@@ -176,7 +205,28 @@ std::string findings_section(ReportBuild& b) {
     f.stress_per_leaflet();
     f.timings();
   } else if (sc == "aortic_fsi") {
-    if (b.ctx.valve) {
+    if (b.ctx.valve && b.ctx.valve_kind == "mechanical") {
+      set = "mechanical aortic valve and aorta";
+      f.graded("eoa", "Effective orifice area (continuity)", "EOA", "eoa_continuity");
+      f.graded("eoa_gorlin", "Effective orifice area (Gorlin)", "EOA", "eoa_gorlin");
+      f.graded("mean_gradient", "Mean transvalvular gradient", "mean", "pressure_drop_mean");
+      f.measured("peak_gradient", "Peak transvalvular gradient",
+                 {{"computed", "pressure_drop_peak"}, {"4 v^2", "bernoulli_pressure_drop"}},
+                 "computed: upstream less downstream plane pressure; 4 v^2: simplified "
+                 "Bernoulli of the peak jet velocity");
+      f.graded("peak_velocity", "Peak jet velocity", "Vmax", "peak_jet_velocity");
+      f.graded("dvi", "Doppler velocity index", "DVI", "doppler_velocity_index");
+      f.graded("acceleration_time", "Acceleration time", "AT", "acceleration_time");
+      f.graded("regurgitant_fraction", "Regurgitant fraction", "RF", "regurgitant_fraction");
+      f.measured("backflow", "Closing and leakage volumes",
+                 {{"closing", "closing_volume"},
+                  {"leakage", "leakage_volume"},
+                  {"forward", "forward_volume"}},
+                 "backflow through the valve plane while the leaflets close, and after they "
+                 "are closed (ISO 5840-2 terms)");
+      f.leaflets();
+      f.timings();
+    } else if (b.ctx.valve) {
       set = "aortic valve and aorta";
       f.graded("eoa", "Effective orifice area", "EOA", "eoa_continuity");
       f.graded("mean_gradient", "Mean transvalvular gradient", "mean", "pressure_drop_mean");
@@ -217,6 +267,7 @@ std::string findings_section(ReportBuild& b) {
            "</span></td><td>" + r.guideline + "</td></tr>";
     s += "</tbody></table>";
   }
+  if (sc == "aortic_fsi" && b.ctx.valve) s += paper_comparison(b);
   if (!f.absent.empty()) {
     s += "<p class=\"note\" id=\"findings-absent\">Not available for this case (why: see the "
          "appendix): ";

@@ -81,7 +81,7 @@ std::string metrics_section(ReportBuild& b) {
   // Guideline quantities of this scenario that no metric in metrics.json provides.
   std::vector<std::string> absent;
   for (const auto& r : reference_ranges(b.opt.mr_etiology)) {
-    if (r.scenario != mf.scenario || (r.needs_valve && !b.ctx.valve)) continue;
+    if (!range_applies(r, mf.scenario, a)) continue;
     bool found = false;
     for (const auto& m : mf.metrics) {
       std::string n = m.name;

@@ -35,6 +35,8 @@ struct ReportBuild {
 };
 
 std::string findings_section(ReportBuild& b);
+/// The aortic FSI paper's published valve values beside this case's (a table for the findings).
+std::string paper_comparison(const ReportBuild& b);
 std::string metrics_section(ReportBuild& b);
 std::string appendix_section(ReportBuild& b);
 /// Renders the pictures into b.pictures (before the findings pick one).

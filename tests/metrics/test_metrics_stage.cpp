@@ -575,7 +575,9 @@ TEST(MetricsStage, ReportFixturesAndRangesUseNamesThisStageWrites) {
       for (const auto& [name, unit] : written[r.scenario]) {
         vsph::reports::Metric m;
         m.name = name, m.unit = unit, m.value = 1.0, m.status = "ok";
-        const auto g = vsph::reports::grade_metric(m, r.scenario, mr);
+        vsph::reports::Applicability valve;
+        valve.valve_kind = r.valve_kind;
+        const auto g = vsph::reports::grade_metric(m, r.scenario, mr, valve);
         graded = graded || (g && g->range->quantity == r.quantity);
       }
       EXPECT_TRUE(graded) << r.quantity << " (" << r.name_regex

@@ -386,6 +386,78 @@ TEST(ReportStage, ComparesScenariosSideBySide) {
   remove_output(out);
 }
 
+// A mechanical valve (its leaflet angles measured by the metrics stage): graded against the
+// prosthetic aortic valve criteria (Zoghbi et al. 2009), with the per-leaflet timing, the
+// backflow volumes and the aortic FSI paper's values beside this case's.
+TEST(ReportStage, MechanicalValveGradedAsAProsthesis) {
+  fs::path out = fresh_dir("mechanical");
+  fs::path c = make_case_tree(out, {"metrics_aortic.json", "curves_aortic.csv", false, false});
+  json mj = vsph::read_json_file((c / "metrics" / "metrics.json").string());
+  auto set = [&](const std::string& name, const std::string& unit, const json& v) {
+    for (json& m : mj["metrics"])
+      if (m["name"] == name) return void(m["value"] = v);
+    mj["metrics"].push_back({{"name", name},
+                             {"group", "orifice"},
+                             {"value", v},
+                             {"unit", unit},
+                             {"definition", "test value"},
+                             {"time_s", nullptr},
+                             {"status", "ok"}});
+  };
+  set("eoa_continuity", "cm^2", 2.7);
+  set("pressure_drop_mean", "mmHg", 12.0);
+  set("doppler_velocity_index", "1", 0.27);
+  set("acceleration_time", "ms", 75.0);
+  set("regurgitant_fraction", "%", 8.0);
+  set("closing_volume", "mL", 2.5);
+  set("leakage_volume", "mL", 3.1);
+  set("forward_volume", "mL", 70.0);
+  set("valve_opening_angle_max", "deg", json::array({85.0, 84.0}));
+  set("leaflet_opening_time", "s", json::array({0.02, 0.025}));
+  set("leaflet_fully_open_time", "s", json::array({0.06, 0.065}));
+  set("leaflet_closing_time", "s", json::array({0.33, 0.34}));
+  std::ofstream(c / "metrics" / "metrics.json") << mj.dump();
+  {  // refresh the manifest's output hashes
+    auto m = *vsph::Manifest::read(c / "metrics");
+    m.outputs = vsph::hash_outputs(c / "metrics");
+    m.write(c / "metrics");
+  }
+  const std::string html =
+      report_html(out, c, write_case_file(c, R"({"pictures": false})"), {"metrics"});
+  expect_findings_first(html);
+  expect_clean(html, out);
+  EXPECT_NE(html.find("Key results for the mechanical aortic valve and aorta"), std::string::npos);
+  // EOA 2.7 cm^2 is normal for a prosthesis (> 1.2); a native valve's would be flagged.
+  EXPECT_NE(html.find("<td>EOA 2.7 cm^2 (&gt;= 1.2 cm^2)</td><td><span>normal prosthetic "
+                      "function</span>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>DVI 0.27 (0.25-0.3)</td><td><span class=\"flagmark\">&#9873; "
+                      "possible stenosis</span>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>AT 75 ms (&lt; 80 ms)</td><td><span>normal prosthetic function"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>RF 8% (&lt; 30 %)</td><td><span>mild regurgitation</span>"),
+            std::string::npos);
+  EXPECT_NE(html.find("Zoghbi et al. 2009"), std::string::npos);
+  EXPECT_NE(html.find("closing 2.5 mL; leakage 3.1 mL; forward 70 mL"), std::string::npos);
+  EXPECT_NE(html.find("opens 1: 0.02 s, 2: 0.025 s; fully open 1: 0.06 s, 2: 0.065 s; closes 1: "
+                      "0.33 s, 2: 0.34 s; largest angle 1: 85 deg, 2: 84 deg"),
+            std::string::npos);
+  // The paper's values beside ours: the mechanical valve's column is this case's.
+  const size_t paper = html.find("id=\"paper-values\"");
+  ASSERT_NE(paper, std::string::npos);
+  EXPECT_NE(html.find("<tr data-paper=\"eoa_continuity\"><td>Effective orifice area</td><td>2.7 "
+                      "cm^2 <span class=\"note\">(eoa_continuity)</span></td><td "
+                      "class=\"same-valve\">2.7 cm^2</td><td>3.43 cm^2</td>",
+                      paper),
+            std::string::npos);
+  EXPECT_NE(html.find("<td class=\"same-valve\">17.64 mmHg</td><td>9.27 mmHg</td>", paper),
+            std::string::npos);
+  // Native stenosis grades are not applied to the prosthesis.
+  EXPECT_EQ(html.find("mild reduction"), std::string::npos);
+  remove_output(out);
+}
+
 // An aorta without a valve, simulated for half its cycle: the top says so, nothing is graded
 // (no stenosis grade without a valve, no grade without a whole cycle), no valve or leaflet
 // section appears.

@@ -109,6 +109,65 @@ TEST(ReportGrades, AorticAreaGradientAndJet) {
   EXPECT_FALSE(grade_metric(scalar("eoa_continuity", 3, "mmHg"), "aortic_fsi", "primary"));
 }
 
+// A mechanical aortic valve is graded by the prosthetic valve criteria (Zoghbi et al. 2009),
+// not by the native stenosis grades; DVI and acceleration time grade a prosthesis only.
+TEST(ReportGrades, MechanicalAorticValveByProstheticCriteria) {
+  Applicability mech;
+  mech.valve_kind = "mechanical";
+  auto g = grade_metric(scalar("eoa_continuity", 2.7, "cm^2"), "aortic_fsi", "primary", mech);
+  ASSERT_TRUE(g);
+  EXPECT_FALSE(g->flagged);
+  EXPECT_EQ(g->range->quantity, "prosthetic aortic valve EOA");
+  // The same EOA of a native valve is a mild reduction (1.5-3.0 cm^2).
+  EXPECT_TRUE(
+      grade_metric(scalar("eoa_continuity", 2.7, "cm^2"), "aortic_fsi", "primary")->flagged);
+  g = grade_metric(scalar("eoa_gorlin", 100, "mm^2"), "aortic_fsi", "primary", mech);  // 1 cm^2
+  ASSERT_TRUE(g && g->flagged);
+  EXPECT_NE(g->band.find("possible stenosis"), std::string::npos);
+  // Mean gradient 17.64 mmHg: normal for a prosthesis (< 20), elevated for a native valve.
+  EXPECT_FALSE(
+      grade_metric(scalar("pressure_drop_mean", 17.64, "mmHg"), "aortic_fsi", "primary", mech)
+          ->flagged);
+  g = grade_metric(scalar("pressure_drop_mean", 36, "mmHg"), "aortic_fsi", "primary", mech);
+  ASSERT_TRUE(g && g->flagged);
+  EXPECT_NE(g->band.find("significant stenosis"), std::string::npos);
+  g = grade_metric(scalar("peak_jet_velocity", 3.5, "m/s"), "aortic_fsi", "primary", mech);
+  ASSERT_TRUE(g && g->flagged);
+  EXPECT_NE(g->band.find("possible"), std::string::npos);
+  EXPECT_FALSE(grade_metric(scalar("peak_jet_velocity", 2.5, "m/s"), "aortic_fsi", "primary", mech)
+                   ->flagged);
+  // DVI: >= 0.30 normal, 0.25-0.29 possible, < 0.25 significant.
+  EXPECT_FALSE(
+      grade_metric(scalar("doppler_velocity_index", 0.30, "1"), "aortic_fsi", "primary", mech)
+          ->flagged);
+  g = grade_metric(scalar("doppler_velocity_index", 0.27, "1"), "aortic_fsi", "primary", mech);
+  ASSERT_TRUE(g && g->flagged);
+  EXPECT_NE(g->band.find("possible"), std::string::npos);
+  g = grade_metric(scalar("doppler_velocity_index", 0.2, "1"), "aortic_fsi", "primary", mech);
+  EXPECT_NE(g->band.find("significant"), std::string::npos);
+  // Acceleration time in s converts to the range's ms: 0.095 s = 95 ms, possible stenosis.
+  g = grade_metric(scalar("acceleration_time", 0.095, "s"), "aortic_fsi", "primary", mech);
+  ASSERT_TRUE(g && g->flagged);
+  EXPECT_NE(g->band.find("80-100 ms"), std::string::npos);
+  EXPECT_FALSE(
+      grade_metric(scalar("acceleration_time", 70, "ms"), "aortic_fsi", "primary", mech)->flagged);
+  // Regurgitant fraction: < 30 % mild (a mechanical valve's built-in backflow), > 50 % severe.
+  EXPECT_FALSE(
+      grade_metric(scalar("regurgitant_fraction", 8, "%"), "aortic_fsi", "primary", mech)->flagged);
+  g = grade_metric(scalar("regurgitant_fraction", 55, "%"), "aortic_fsi", "primary", mech);
+  ASSERT_TRUE(g && g->flagged);
+  EXPECT_EQ(g->range->quantity, "prosthetic aortic regurgitant fraction");
+  // A native valve: no DVI or acceleration-time grade; its regurgitant fraction by ACC/AHA.
+  EXPECT_FALSE(grade_metric(scalar("doppler_velocity_index", 0.2, "1"), "aortic_fsi", "primary"));
+  EXPECT_FALSE(grade_metric(scalar("acceleration_time", 120, "ms"), "aortic_fsi", "primary"));
+  EXPECT_EQ(grade_metric(scalar("regurgitant_fraction", 55, "%"), "aortic_fsi", "primary")
+                ->range->quantity,
+            "aortic regurgitant fraction");
+  // Without a valve nothing of a valve is graded, whatever its kind.
+  mech.valve = false;
+  EXPECT_FALSE(grade_metric(scalar("eoa_continuity", 2.7, "cm^2"), "aortic_fsi", "primary", mech));
+}
+
 TEST(ReportGrades, MitralEroaDependsOnEtiology) {
   auto m = scalar("regurgitant_orifice_area", 35, "mm^2");  // 0.35 cm^2
   auto p = grade_metric(m, "mitral_structural", "primary");

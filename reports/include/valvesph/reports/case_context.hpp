@@ -16,13 +16,14 @@ struct CaseContext {
   std::optional<double> cycle_start, cycle_period;     // the metrics stage's cycle (s)
   bool whole_cycle = false;                            // the simulated span holds the whole cycle
   bool valve = false;                                  // mitral leaflets, or an aortic valve body
+  std::string valve_kind = "native";                   // "mechanical": a mechanical aortic valve
   std::string window_note;  // one line for the top of the report when !whole_cycle
   double spacing_mm = 1.0;  // the particles stage's spacing (1 mm when not known)
-  Applicability applicability() const { return {whole_cycle, valve}; }
+  Applicability applicability() const { return {whole_cycle, valve, valve_kind}; }
 };
 
 /// From curves.csv (else solver/results.h5) times, the metrics manifest's cycle_start and
-/// cycle_period, and the particles manifest (spacing, valve) or the valve metrics.
+/// cycle_period, and the particles manifest (spacing, valve and its kind) or the valve metrics.
 CaseContext case_context(const CaseData& c);
 
 }  // namespace vsph::reports

@@ -18,13 +18,14 @@ struct Band {
 };
 
 struct ReferenceRange {
-  std::string quantity;      // "aortic valve area"
-  std::string scenario;      // the case scenario it applies to
-  std::string name_regex;    // matched against the lower-case metric name
-  std::string unit;          // unit of the band limits
-  std::vector<Band> bands;   // ascending, contiguous
-  std::string source;        // guideline or paper
-  bool needs_valve = false;  // a valve grade (stenosis): meaningless without a valve
+  std::string quantity;               // "aortic valve area"
+  std::string scenario;               // the case scenario it applies to
+  std::string name_regex;             // matched against the lower-case metric name
+  std::string unit;                   // unit of the band limits
+  std::vector<Band> bands;            // ascending, contiguous
+  std::string source;                 // guideline or paper
+  bool needs_valve = false;           // a valve grade (stenosis): meaningless without a valve
+  std::string valve_kind = "native";  // with needs_valve: the valve it grades ("mechanical")
 };
 
 struct Grade {
@@ -39,15 +40,21 @@ struct Grade {
 const std::vector<ReferenceRange>& reference_ranges(const std::string& mr_etiology);
 
 /// What a case offers the grading: every range needs a whole simulated cycle (peak systole,
-/// cycle means); stenosis ranges need a valve as well.
+/// cycle means); stenosis ranges need a valve as well, and grade only their kind of valve.
 struct Applicability {
   bool whole_cycle = true;
   bool valve = true;
+  std::string valve_kind = "native";  // "native" or "mechanical"
 };
 
-/// The range matching a metric by name, scenario and a convertible unit (nullptr: none).
+/// The range matching a metric by name, scenario, valve kind (for ranges that need a valve)
+/// and a convertible unit (nullptr: none).
 const ReferenceRange* matching_range(const Metric& m, const std::string& scenario,
-                                     const std::string& mr_etiology);
+                                     const std::string& mr_etiology,
+                                     const std::string& valve_kind = "native");
+
+/// Whether a range belongs to a case's grading (its scenario; a valve range: the case's valve).
+bool range_applies(const ReferenceRange& r, const std::string& scenario, const Applicability& a);
 
 /// The grade of a scalar metric, or nullopt when no guideline range applies (no match, not a
 /// number, a unit that cannot be converted to the range's unit, or a range the case does not
