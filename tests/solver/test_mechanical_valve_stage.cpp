@@ -3,7 +3,8 @@
 // images of each other) onto the closed stop (impacts with the declared restitution), the
 // housing stays fixed, the results carry the step scalar valve_angle_deg and the summary the
 // rigid bodies. A leaflet without hinge axis or starting outside its stops is refused with one
-// line naming the body and the leaflet. About 7 s of CPU on one core.
+// line naming the body and the leaflet, a valve not inside the lumen with one line naming the
+// body. About 9 s of CPU on one core.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -70,12 +71,14 @@ fs::path work(const std::string& name) {
   return d;
 }
 
-// Runs valvesph-solve on `set` for 8 ms; returns the exit status, stderr in `err`.
-int solve(const fs::path& root, const vsph::ParticleSet& set, std::string& err) {
+// Runs valvesph-solve on `set` for `end` (8 ms); returns the exit status, stderr in `err`.
+int solve(const fs::path& root, const vsph::ParticleSet& set, std::string& err,
+          const std::string& end = "0.008") {
   const fs::path in = vsph::testing::write_particles_stage(root / "particles", set);
   const fs::path c = root / "case.json";
   std::ofstream(c) << R"({"id": "valve", "scenario": "aortic_fsi", "solver": {
-    "time": {"end_time": 0.008, "output_interval": 2, "checkpoint_interval": 0.008},
+    "time": {"end_time": )" +
+                          end + R"(, "output_interval": 2, "checkpoint_interval": 0.008},
     "fluid": {"density": 1000, "viscosity": 1, "max_speed": 1.0, "gravity": [0, 0, -50],
               "turbulence": "none"},
     "mechanical_valve": {"restitution": 0.2}}})";
@@ -163,5 +166,60 @@ TEST(MechanicalValveStage, MissingHingeAxisOrAStartOutsideTheStopsIsOneLineNamin
       std::string::npos)
       << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  fs::remove_all(root.parent_path());
+}
+
+// The valve moved out of the box: wholly (no fluid near any of its particles), or 6 mm across
+// the wall (the box wall given its normals and layers, as the particle stage writes them):
+// one line naming the body and what is wrong, no output.
+TEST(MechanicalValveStage, AValveOutsideTheLumenIsOneLineNamingTheBody) {
+  const fs::path root = work("outside");
+  vsph::ParticleSet set = valve_in_box();
+  vsph::Body& valve = set.bodies.back();
+  ASSERT_EQ(valve.name, "mechanical_valve");
+  const std::vector<double> at = valve.at("position").real;
+  const vsph::json attributes = valve.attributes;
+  auto shift = [&](double dx) {
+    valve.at("position").real = at;
+    for (size_t q = 0; q < at.size(); q += 3) valve.at("position").real[q] += dx;
+    valve.attributes = attributes;
+    for (auto& part : valve.attributes["parts"])
+      for (const char* k : {"hinge_point", "centre_of_mass"})
+        if (part.contains(k)) part[k][0] = part[k][0].get<double>() + dx;
+  };
+  std::string err;
+  shift(40 * kDp);
+  EXPECT_EQ(solve(root / "away", set, err), 1);
+  EXPECT_NE(err.find("body mechanical_valve (rigid_body): no fluid particle within the kernel "
+                     "support of any of its"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("the valve does not sit inside the lumen"), std::string::npos) << err;
+  std::printf("valve away from the lumen: %s", err.c_str());
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(root / "away" / "out"));
+  // Wall normals out of the box along its nearest face, layer k at (9.5 + k) dp from the centre.
+  vsph::Body& wall = set.bodies[1];
+  ASSERT_EQ(wall.name, "wall");
+  auto& n = wall.add("normal", 3, "1").real;
+  auto& layer = wall.add("layer", 1, "1", true).ints;
+  const std::vector<double>& wx = wall.at("position").real;
+  for (size_t i = 0; i < wall.count; ++i) {
+    int a = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::abs(wx[3 * i + k]) > std::abs(wx[3 * i + a])) a = k;
+    n[3 * i + a] = wx[3 * i + a] > 0 ? 1.0 : -1.0;
+    layer[i] = static_cast<int>(std::lround(std::abs(wx[3 * i + a]) / kDp - 9.5));
+  }
+  shift(6 * kDp);
+  EXPECT_EQ(solve(root / "across", set, err), 1);
+  EXPECT_NE(err.find("body mechanical_valve (rigid_body): "), std::string::npos) << err;
+  EXPECT_NE(err.find("particles lie past the lumen surface (up to"), std::string::npos) << err;
+  std::printf("valve across the wall: %s", err.c_str());
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(root / "across" / "out"));
+  // In place, with the same wall normals, the valve is inside: the check passes and it runs.
+  shift(0);
+  EXPECT_EQ(solve(root / "inside", set, err, "0.0005"), 0) << err;
   fs::remove_all(root.parent_path());
 }

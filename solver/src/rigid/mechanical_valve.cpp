@@ -1,8 +1,10 @@
 #include "valvesph/solver/rigid/mechanical_valve.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/solver/fluid/wall_leak.hpp"
 
 namespace vsph::solver::rigid {
 
@@ -10,10 +12,55 @@ namespace {
 
 constexpr double kRad = 3.14159265358979323846 / 180.0;
 
+// A valve that does not sit inside the lumen: particles past the lumen surface (from the
+// nearest wall particle with normal and layer, as the wall-leak check measures it, beyond
+// one spacing: through the first wall layer), or no fluid particle within the kernel support
+// of any of its particles (nowhere near the lumen). Runs on the grid as setup sorted it.
+void check_inside_lumen(const System& s, const std::string& file) {
+  const ParticleStore& st = s.store;
+  const BodyMask walls = fluid::leak_check_walls(st);
+  BodyMask fluid = 0;
+  for (size_t b = 0; b < st.bodies().size(); ++b)
+    if (st.body(static_cast<int>(b)).kind == "fluid") fluid |= body_bit(static_cast<int>(b));
+  const double* x = st.real("position");
+  for (const BodyRange& b : st.bodies()) {
+    if (b.kind != "rigid_body") continue;
+    size_t outside = 0, worst = b.begin;
+    double far = -std::numeric_limits<double>::infinity();
+    bool near_fluid = false;
+    for (size_t i = b.begin; i < b.end; ++i) {
+      const fluid::WallDistance wd =
+          walls ? fluid::past_lumen_surface(s, x + 3 * i, i, walls) : fluid::WallDistance{};
+      if (wd.wall != fluid::kNoWall && wd.distance > s.spacing) {
+        ++outside;
+        if (wd.distance > far) far = wd.distance, worst = i;
+      }
+      if (!near_fluid)
+        s.grid.for_each_neighbour(
+            x + 3 * i, x, fluid, i,
+            [&](size_t, double, double, double, double) { near_fluid = true; });
+    }
+    const double* w = x + 3 * worst;
+    VSPH_CHECK(outside == 0, file << ": body " << b.name << " (rigid_body): " << outside << " of "
+                                  << b.end - b.begin << " particles lie past the lumen surface (up "
+                                  << "to " << 1e3 * far << " mm, at (" << 1e3 * w[0] << ", "
+                                  << 1e3 * w[1] << ", " << 1e3 * w[2]
+                                  << ") mm): the valve does not sit inside the lumen");
+    VSPH_CHECK(near_fluid, file << ": body " << b.name << " (rigid_body): no fluid particle within "
+                                << "the kernel support of any of its " << b.end - b.begin
+                                << " particles: the valve does not sit inside the lumen");
+  }
+}
+
 // The rigid-body model with the leaflets' angles as the step scalar the metrics read.
 class MechanicalValveModel : public RigidBodyModel {
  public:
-  using RigidBodyModel::RigidBodyModel;
+  MechanicalValveModel(std::vector<RigidBodyParams> p, std::string file)
+      : RigidBodyModel(std::move(p)), file_(std::move(file)) {}
+  void setup(System& s) override {
+    RigidBodyModel::setup(s);
+    check_inside_lumen(s, file_);
+  }
   void step_scalars(const System& s, json& j) const override {
     RigidBodyModel::step_scalars(s, j);
     json angles = json::array();
@@ -21,6 +68,9 @@ class MechanicalValveModel : public RigidBodyModel {
       if (rb.p.constraint == Constraint::Hinge) angles.push_back(rb.now.angle / kRad);
     j["valve_angle_deg"] = angles;
   }
+
+ private:
+  std::string file_;
 };
 
 double number_attribute(const BodyRange& b, const char* key, const std::string& file) {
@@ -109,7 +159,7 @@ std::unique_ptr<Model> mechanical_valve_model(ParticleStore& st, const Config& v
     for (size_t i = b.begin; i < b.end; ++i) m[i] = rho0 * (vol ? vol[i] : dp * dp * dp);
   }
   if (params.empty()) return nullptr;
-  return std::make_unique<MechanicalValveModel>(params);
+  return std::make_unique<MechanicalValveModel>(params, file);
 }
 
 }  // namespace vsph::solver::rigid

@@ -25,9 +25,12 @@ void declare_mechanical_valve(Schema& s);
 
 /// The rigid-body model of every rigid_body body in the store (nullptr if none), checked: a
 /// leaflet without hinge axis, a start outside the stops, a body without parts are refused with
-/// one line naming `file`, the body and the part. Sets those bodies' store mass to the fluid's
-/// rho0 x volume (they are dynamic boundary particles to the fluid); their own mass is the
-/// body's attribute density x volume. Step scalar valve_angle_deg: the leaflets' angles.
+/// one line naming `file`, the body and the part; at setup, a body not inside the lumen (any
+/// particle more than one spacing past the lumen surface by the walls' normals and layers, or
+/// no fluid within the kernel support of any particle) with one line naming `file` and the body.
+/// Sets those bodies' store mass to the fluid's rho0 x volume (they are dynamic boundary particles
+/// to the fluid); their own mass is the body's attribute density x volume. Step scalar
+/// valve_angle_deg: the leaflets' angles.
 std::unique_ptr<Model> mechanical_valve_model(ParticleStore& st, const Config& valve, double rho0,
                                               double dp, const std::string& file);
 
