@@ -420,6 +420,14 @@ TEST(MetricsStage, MechanicalValveOrificeAndAngle) {
   EXPECT_NEAR(cw[1].get<double>(), 0.49, 1e-12);
   // The valve plane's flow is a curve (mL/s) beside the openings'.
   EXPECT_NEAR(s.value("flow_rate_peak_valve"), 20.0 * c, 1e-9);
+  // A cycle ending at 0.45 s, before leaflet 2 closes (0.49 s): its closing time and the
+  // closing / leakage split are not computed, naming the leaflet; the rest still is.
+  Sheet e = run_case("mechanical_early", aortic_case(R"("cycle_period": 0.45,)"), solver);
+  EXPECT_NE(e.reason("leaflet_closing_time").find("leaflet 2 does not fall below 32.75 deg"),
+            std::string::npos);
+  EXPECT_NE(e.reason("closing_volume").find("leaflet 2 does not close after the peak forward"),
+            std::string::npos);
+  EXPECT_NEAR(e.value("forward_volume"), fwd, 1e-9);
   // Geometric orifice of the housing disc (R = 4 mm): minus the housing ring's footprint
   // band (discs of r = 0.355 mm every 0.157 mm: mean half-width h(r, d) inside) and the two
   // vertical plates projected as lines of 13 discs 0.5 mm apart (6 mm + 2 r long).
