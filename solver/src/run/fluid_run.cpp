@@ -1,4 +1,6 @@
 // aortic_fsi: blood flow through the particle geometry of the particles stage.
+#include "valvesph/solver/run/fluid_run.hpp"
+
 #include <algorithm>
 
 #include "valvesph/core/check.hpp"
@@ -83,13 +85,13 @@ class FluidSimulation : public SystemSimulation {
 
 }  // namespace
 
-void run_fluid(StageContext& ctx) {
+std::unique_ptr<FluidSetup> setup_fluid(const StageContext& ctx) {
   const Config& cfg = ctx.section("solver");
-  const Config engine = cfg.section("engine"), tcfg = cfg.section("time"),
-               fcfg = cfg.section("fluid");
+  const Config engine = cfg.section("engine"), fcfg = cfg.section("fluid");
   const fs::path in = ctx.in_dirs.at(0) / "particles.h5";
   VSPH_CHECK(fs::is_regular_file(in), in.string() << ": particles file not found");
-  System s;
+  auto setup = std::make_unique<FluidSetup>();
+  System& s = setup->s;
   s.store = ParticleStore::from_set(read_particles_file(in));
   VSPH_CHECK(s.store.has("position"), in.string() << ": particles have no position field");
   VSPH_CHECK(s.store.attributes.contains("spacing") && s.store.attributes["spacing"].is_number(),
@@ -161,15 +163,23 @@ void run_fluid(StageContext& ctx) {
                    << dt_visc << " s is only " << dt_visc / dt_acoustic
                    << " x the acoustic step (needs > 200; low Reynolds number): use symplectic");
   }
-  Symplectic integ(sc);
-  integ.setup(s);
+  setup->integ = std::make_unique<Symplectic>(sc);
+  setup->integ->setup(s);
   for (auto& f : s.store.fields()) {
     bool keep =
         std::find(kOutputFields.begin(), kOutputFields.end(), f.name) != kOutputFields.end();
     s.store.info(f.name).output = keep;
   }
+  setup->fluid = fm;
+  setup->to_physical = p_ref - fp.eos.p0;
+  setup->input = in.string();
+  return setup;
+}
 
-  FluidSimulation sim(s, integ, *fm, p_ref - fp.eos.p0, in.string());
+void run_fluid(StageContext& ctx) {
+  const Config tcfg = ctx.section("solver").section("time");
+  const std::unique_ptr<FluidSetup> f = setup_fluid(ctx);
+  FluidSimulation sim(f->s, *f->integ, *f->fluid, f->to_physical, f->input);
   RunSchedule when;
   when.end = tcfg.si("end_time");
   when.output_interval = tcfg.si("output_interval");
