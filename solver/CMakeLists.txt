@@ -15,6 +15,10 @@ target_link_libraries(valvesph_solver PUBLIC valvesph_core OpenMP::OpenMP_CXX)
 target_compile_options(valvesph_solver PRIVATE $<$<CONFIG:Release>:-O3>)
 # sqrt without errno, so the pair loops vectorise (results unchanged).
 set_source_files_properties(src/fluid/fluid_pairs.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The neighbour loops' weights too (no trap handling either: the kernel's select vectorises).
+set_source_files_properties(src/boundary/ghost_extrapolation.cpp src/fluid/particle_shifting.cpp
+  src/fluid/turbulence_sps_dalrymple_rogers2006.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
 # Leaflet mechanics (owned by the structure engineer) builds on the engine.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/structure/CMakeLists.txt)

@@ -83,7 +83,28 @@ template <class T, uint64_t (*Below)(const double*, size_t, double)>
   return c;
 }
 
+// gather_at's cell walk with select's block loop inlined into it.
+template <class T, uint64_t (*Below)(const double*, size_t, double)>
+[[gnu::always_inline]] inline void gather(const CellGrid& g, const SoaPositions& xs, BodyMask mask,
+                                          const double p[3], uint32_t self, NeighbourList<T>& l) {
+  const double r2max = g.radius() * g.radius();
+  l.n = 0;
+  g.for_each_run(p, mask, [&](uint32_t j0, uint32_t j1, double px, double py, double pz) {
+    l.reserve(l.n + (j1 - j0));
+    const double q[3] = {px, py, pz};
+    const size_t o = l.n;
+    l.n += select<T, Below>(xs, j0, j1, q, r2max, self, l.j.data() + o, l.dx.data() + o,
+                            l.dy.data() + o, l.dz.data() + o, l.r2.data() + o);
+  });
+}
+
 #if VSPH_X86_DISPATCH
+template <class T>
+VSPH_AVX2 void gather_avx2(const CellGrid& g, const SoaPositions& xs, BodyMask mask,
+                           const double p[3], uint32_t self, NeighbourList<T>& l) {
+  gather<T, below_avx2>(g, xs, mask, p, self, l);
+}
+
 template <class T>
 VSPH_AVX2 size_t select_avx2(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3],
                              double r2max, uint32_t self, uint32_t* J, T* dx, T* dy, T* dz, T* r2) {
@@ -105,6 +126,19 @@ size_t dispatch(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[
 }
 
 }  // namespace
+
+template <class T>
+void gather_at(const CellGrid& g, const SoaPositions& xs, BodyMask mask, const double p[3],
+               uint32_t self, NeighbourList<T>& l) {
+#if VSPH_X86_DISPATCH
+  if (has_avx2()) return gather_avx2<T>(g, xs, mask, p, self, l);
+#endif
+  gather<T, below_any>(g, xs, mask, p, self, l);
+}
+template void gather_at(const CellGrid&, const SoaPositions&, BodyMask, const double[3], uint32_t,
+                        NeighbourList<float>&);
+template void gather_at(const CellGrid&, const SoaPositions&, BodyMask, const double[3], uint32_t,
+                        NeighbourList<double>&);
 
 size_t select_within(const SoaPositions& x, uint32_t j0, uint32_t j1, const double p[3],
                      double r2max, uint32_t self, uint32_t* J, float* dx, float* dy, float* dz,

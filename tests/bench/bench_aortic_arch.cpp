@@ -154,14 +154,15 @@ TEST(Bench, AorticArchStep) {
         fluid::mdbc_wall_density(s, fm.fluid_mask(), fm.mdbc_mask(), fm.params().eos.rho0);
       });
     std::vector<double> G(9 * n);
+    SoaPositions xs;
+    xs.assign(s.store.real("position"), n);
     for (int k = 0; k < reps; ++k)
       for (const BodyRange& br : s.store.bodies())
         if (fm.fluid_mask() & body_bit(s.store.body_index(br.name)))
           timed(sps, [&] {
-            fluid::velocity_gradient(s.grid, s.kernel, s.store.real("position"),
-                                     s.store.real("viscous_velocity"), s.store.real("mass"),
-                                     s.store.real("density"), br.begin, br.end,
-                                     fm.fluid_mask() | fm.boundary_mask(), G.data());
+            fluid::velocity_gradient(s.grid, s.kernel, xs, s.store.real("viscous_velocity"),
+                                     s.store.real("mass"), s.store.real("density"), br.begin,
+                                     br.end, fm.fluid_mask() | fm.boundary_mask(), G.data());
           });
     // One output: the models' pre-write checks, WSS of every wall, the snapshot appended.
     BodyMask walls = 0;

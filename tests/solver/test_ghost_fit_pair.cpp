@@ -20,14 +20,15 @@ constexpr double kDp = 1e-3;
 // gradients, ranges and orders; returns the orders (density, velocity).
 std::pair<int, int> compare(const System& s, const std::vector<double>& rho,
                             const std::vector<double>& v, const double* xg, double det_min) {
-  const double* x = s.store.real("position");
+  SoaPositions xs;
+  xs.assign(s.store.real("position"), s.store.size());
   const std::vector<double> m(rho.size(), 1e-6);
   double r1[1], g1[3], r3[3], g3[9], p1[1], pg1[3], p3[3], pg3[9];
-  const FitResult a = fit_linear(s.grid, s.kernel, x, m.data(), rho.data(), kAllBodies, xg,
+  const FitResult a = fit_linear(s.grid, s.kernel, xs, m.data(), rho.data(), kAllBodies, xg,
                                  rho.data(), 1, r1, g1, det_min);
-  const FitResult b = fit_linear(s.grid, s.kernel, x, m.data(), rho.data(), kAllBodies, xg,
+  const FitResult b = fit_linear(s.grid, s.kernel, xs, m.data(), rho.data(), kAllBodies, xg,
                                  v.data(), 3, r3, g3, det_min);
-  const auto pr = fit_linear_pair(s.grid, s.kernel, x, m.data(), rho.data(), kAllBodies, xg,
+  const auto pr = fit_linear_pair(s.grid, s.kernel, xs, m.data(), rho.data(), kAllBodies, xg,
                                   rho.data(), p1, pg1, v.data(), p3, pg3, det_min);
   EXPECT_EQ(pr[0].order, a.order);
   EXPECT_EQ(pr[1].order, b.order);

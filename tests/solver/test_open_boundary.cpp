@@ -136,6 +136,8 @@ TEST(GhostFit, ExactForLinearFieldsWithAHalfSupport) {
   s.grid.sort(s.store);
   const size_t n = s.store.size();
   const double* x = s.store.real("position");
+  SoaPositions xs;
+  xs.assign(x, n);
   std::vector<double> m(n, 1e-6), rho(n, 1000), f(n), v(3 * n);
   const double a = 2.0, b[3] = {300.0, -50.0, 20.0};
   for (size_t i = 0; i < n; ++i) {
@@ -145,8 +147,8 @@ TEST(GhostFit, ExactForLinearFieldsWithAHalfSupport) {
   for (double gx : {-6 * kDp, -1.5 * kDp, -0.2 * kDp}) {
     const double xg[3] = {gx, 4.2 * kDp, 3.1 * kDp};
     double val[3], grad[9];
-    FitResult r = fit_linear(s.grid, s.kernel, x, m.data(), rho.data(), kAllBodies, xg, f.data(), 1,
-                             val, grad);
+    FitResult r = fit_linear(s.grid, s.kernel, xs, m.data(), rho.data(), kAllBodies, xg, f.data(),
+                             1, val, grad);
     ASSERT_EQ(r.order, 1) << "ghost at x = " << gx;
     const double exact = a + b[0] * xg[0] + b[1] * xg[1] + b[2] * xg[2];
     EXPECT_NEAR(val[0], exact, 1e-11);
@@ -156,7 +158,7 @@ TEST(GhostFit, ExactForLinearFieldsWithAHalfSupport) {
     double out;
     extrapolate(xg, xb, 1, val, grad, &out);
     EXPECT_NEAR(out, a + b[0] * xb[0] + b[1] * xb[1] + b[2] * xb[2], 1e-10);
-    r = fit_linear(s.grid, s.kernel, x, m.data(), rho.data(), kAllBodies, xg, v.data(), 3, val,
+    r = fit_linear(s.grid, s.kernel, xs, m.data(), rho.data(), kAllBodies, xg, v.data(), 3, val,
                    grad);
     ASSERT_EQ(r.order, 1);
     for (int c = 0; c < 3; ++c) {
@@ -179,19 +181,21 @@ TEST(GhostFit, ShepardWhenTooFewNeighboursAndNothingWhenNone) {
   s.configure(dom, 1.4e-3);
   s.grid.sort(s.store);
   x = s.store.real("position");
+  SoaPositions xs;
+  xs.assign(x, 2);
   std::vector<double> m(2, 1e-6), rho(2, 1000), f{1.0, 3.0};
   f[0] = x[0] < 1.5e-3 ? 1.0 : 3.0;
   f[1] = 4.0 - f[0];
   double val = -1, grad[3];
   const double xg[3] = {1.5e-3, 1.2e-3, 1e-3};
-  FitResult r = fit_linear(s.grid, s.kernel, x, m.data(), rho.data(), kAllBodies, xg, f.data(), 1,
+  FitResult r = fit_linear(s.grid, s.kernel, xs, m.data(), rho.data(), kAllBodies, xg, f.data(), 1,
                            &val, grad);
   EXPECT_EQ(r.order, 0);
   EXPECT_EQ(r.neighbours, 2);
   EXPECT_NEAR(val, 2.0, 1e-12);  // equidistant: the plain average
   const double far[3] = {4.5e-3, 4.5e-3, 4.5e-3};
   val = -1;
-  r = fit_linear(s.grid, s.kernel, x, m.data(), rho.data(), kAllBodies, far, f.data(), 1, &val,
+  r = fit_linear(s.grid, s.kernel, xs, m.data(), rho.data(), kAllBodies, far, f.data(), 1, &val,
                  grad);
   EXPECT_EQ(r.order, -1);
   EXPECT_EQ(val, -1);
@@ -203,11 +207,13 @@ TEST(GhostFit, GradientTheSamplesDoNotSupportFallsBackToShepard) {
   System s;
   vsph::solver::testing::plane_and_one_above(s, kDp);
   const double* x = s.store.real("position");
+  SoaPositions xs;
+  xs.assign(x, 26);
   std::vector<double> m(26, 1e-6), rho(26, 1000), f(26);
   for (size_t i = 0; i < 26; ++i) f[i] = x[3 * i + 2] > 2e-3 + 1e-9 ? 1.0 : 0.0;
   const double xg[3] = {2e-3, 2e-3, 2e-3};
   double val = -1, grad[3];
-  FitResult r = fit_linear(s.grid, s.kernel, x, m.data(), rho.data(), kAllBodies, xg, f.data(), 1,
+  FitResult r = fit_linear(s.grid, s.kernel, xs, m.data(), rho.data(), kAllBodies, xg, f.data(), 1,
                            &val, grad, 0.0);
   EXPECT_EQ(r.order, 0);
   EXPECT_EQ(r.lo[0], 0.0);

@@ -112,8 +112,10 @@ double gradient_error(const double A[9], double jitter) {
   integ.evaluate(s);
   const ParticleStore& st = s.store;
   std::vector<double> G(9 * st.size());
-  fluid::velocity_gradient(s.grid, s.kernel, st.real("position"), st.real("velocity"),
-                           st.real("mass"), st.real("density"), 0, st.size(), kAllBodies, G.data());
+  SoaPositions xs;
+  xs.assign(st.real("position"), st.size());
+  fluid::velocity_gradient(s.grid, s.kernel, xs, st.real("velocity"), st.real("mass"),
+                           st.real("density"), 0, st.size(), kAllBodies, G.data());
   const double* x = st.real("position");
   double scale = 0, err = 0;
   for (int q = 0; q < 9; ++q) scale = std::max(scale, std::abs(A[q]));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 namespace vsph::solver::boundary {
 
@@ -56,7 +57,7 @@ struct FieldFit {
 //                                     + grad f_g . sum_j V_j (x_j - x_g) {W, grad W}_gj.
 // Every field shares the neighbour pass and the matrix; each gets its own order decision, so
 // the results are those of separate fits.
-void fit_fields(const CellGrid& grid, const WendlandC2& kernel, const double* pos,
+void fit_fields(const CellGrid& grid, const WendlandC2& kernel, const SoaPositions& pos,
                 const double* mass, const double* density, BodyMask mask, const double* xg,
                 FieldFit* fields, int nf, double det_min) {
   constexpr int kMaxColumns = 4;
@@ -68,32 +69,55 @@ void fit_fields(const CellGrid& grid, const WendlandC2& kernel, const double* po
     nct += fields[k].nc;
     *fields[k].res = FitResult{};
   }
-  int neighbours = 0;
-  grid.for_each_neighbour(xg, pos, mask, CellGrid::npos,
-                          [&](size_t j, double dx, double dy, double dz, double r2) {
-                            const double r = std::sqrt(r2);
-                            const double V = mass[j] / density[j];
-                            const double F = kernel.grad_factor(r) * h;
-                            // weights: W and h grad_g W = h F (x_g - x_j); columns 1, (x_j - x_g)/h
-                            const double wt[4] = {kernel.w(r), F * dx, F * dy, F * dz};
-                            const double col[4] = {1.0, -dx / h, -dy / h, -dz / h};
-                            double fj[kMaxColumns];
-                            for (int k = 0; k < nf; ++k) {
-                              FitResult& res = *fields[k].res;
-                              for (int c = 0; c < fields[k].nc; ++c) {
-                                const double fc = fields[k].f[fields[k].nc * j + c];
-                                fj[col0[k] + c] = fc;
-                                res.lo[c] = neighbours ? std::min(res.lo[c], fc) : fc;
-                                res.hi[c] = neighbours ? std::max(res.hi[c], fc) : fc;
-                              }
-                            }
-                            for (int a = 0; a < 4; ++a) {
-                              const double vw = V * wt[a];
-                              for (int b = 0; b < 4; ++b) A[a][b] += vw * col[b];
-                              for (int c = 0; c < nct; ++c) B[a][c] += vw * fj[c];
-                            }
-                            ++neighbours;
-                          });
+  // The neighbours gathered first (vectorised distance test); their weights next, in a loop
+  // without dependences (vectorised square roots and divisions); then the sums, in their order.
+  NeighbourList<double>& nl = thread_neighbour_list<double>();
+  gather_at(grid, pos, mask, xg, kNoSelf, nl);
+  const int neighbours = static_cast<int>(nl.n);
+  static thread_local std::vector<double> scratch;
+  if (scratch.size() < 7 * nl.n) scratch.resize(7 * nl.n);
+  // vw[a]: V_j times the weights W and h grad_g W = h F (x_g - x_j); col[b]: (x_j - x_g)/h.
+  double* vw[4] = {scratch.data(), scratch.data() + nl.n, scratch.data() + 2 * nl.n,
+                   scratch.data() + 3 * nl.n};
+  double* col[3] = {scratch.data() + 4 * nl.n, scratch.data() + 5 * nl.n,
+                    scratch.data() + 6 * nl.n};
+  {
+    const WendlandC2 kr = kernel;  // locals: the stores below cannot alias them
+    const size_t n = nl.n;
+    const uint32_t* J = nl.j.data();
+    const double *X = nl.dx.data(), *Y = nl.dy.data(), *Z = nl.dz.data(), *R2 = nl.r2.data();
+    double *v0 = vw[0], *v1 = vw[1], *v2 = vw[2], *v3 = vw[3], *c0 = col[0], *c1 = col[1],
+           *c2 = col[2];
+#pragma GCC ivdep  // the stores do not alias the loads (separate arrays)
+    for (size_t q = 0; q < n; ++q) {
+      const uint32_t j = J[q];
+      const double dx = X[q], dy = Y[q], dz = Z[q];
+      const double r = std::sqrt(R2[q]);
+      const double V = mass[j] / density[j];
+      const double F = kr.grad_factor(r) * h;
+      v0[q] = V * kr.w(r), v1[q] = V * (F * dx), v2[q] = V * (F * dy), v3[q] = V * (F * dz);
+      c0[q] = -dx / h, c1[q] = -dy / h, c2[q] = -dz / h;
+    }
+  }
+  for (int q = 0; q < neighbours; ++q) {
+    const size_t j = nl.j[q];
+    double fj[kMaxColumns];
+    for (int k = 0; k < nf; ++k) {
+      FitResult& res = *fields[k].res;
+      for (int c = 0; c < fields[k].nc; ++c) {
+        const double fc = fields[k].f[fields[k].nc * j + c];
+        fj[col0[k] + c] = fc;
+        res.lo[c] = q ? std::min(res.lo[c], fc) : fc;
+        res.hi[c] = q ? std::max(res.hi[c], fc) : fc;
+      }
+    }
+    const double cq[4] = {1.0, col[0][q], col[1][q], col[2][q]};
+    for (int a = 0; a < 4; ++a) {
+      const double v = vw[a][q];
+      for (int b = 0; b < 4; ++b) A[a][b] += v * cq[b];
+      for (int c = 0; c < nct; ++c) B[a][c] += v * fj[c];
+    }
+  }
   for (int k = 0; k < nf; ++k) fields[k].res->neighbours = neighbours;
   if (neighbours == 0 || !(A[0][0] > 0.0)) return;
   const double shepard = A[0][0];
@@ -133,7 +157,7 @@ void fit_fields(const CellGrid& grid, const WendlandC2& kernel, const double* po
 
 }  // namespace
 
-FitResult fit_linear(const CellGrid& grid, const WendlandC2& kernel, const double* pos,
+FitResult fit_linear(const CellGrid& grid, const WendlandC2& kernel, const SoaPositions& pos,
                      const double* mass, const double* density, BodyMask mask, const double* xg,
                      const double* f, int nc, double* value, double* grad, double det_min) {
   FitResult res;
@@ -143,7 +167,7 @@ FitResult fit_linear(const CellGrid& grid, const WendlandC2& kernel, const doubl
 }
 
 std::array<FitResult, 2> fit_linear_pair(const CellGrid& grid, const WendlandC2& kernel,
-                                         const double* pos, const double* mass,
+                                         const SoaPositions& pos, const double* mass,
                                          const double* density, BodyMask mask, const double* xg,
                                          const double* f, double* value, double* grad,
                                          const double* g, double* g_value, double* g_grad,

@@ -167,6 +167,7 @@ void OpenBoundaryModel::impose(System& s) {
                      " mL/s) is below what the fluid's equation of state can hold");
     }
   }
+  xs_.assign(x, st.size());
   std::vector<int8_t> order(st.size(), 2);
   for (int b : buffer_bodies(openings_)) {
     const BodyRange& br = st.body(b);
@@ -187,7 +188,7 @@ void OpenBoundaryModel::impose(System& s) {
                                  ? cond_[o].womersley->velocity(womersley_s(op, xi), s.eval_time)
                                  : speed[o] * profile_at(cond_[o], op, xi);
             double vf[3], gv[9];
-            fr = fit_linear_pair(s.grid, s.kernel, x, m, rho, fm, xg, rho, val, grad, v, vf, gv,
+            fr = fit_linear_pair(s.grid, s.kernel, xs_, m, rho, fm, xg, rho, val, grad, v, vf, gv,
                                  p_.det_min)[0];
             if (fr.order >= 0) {
               extrapolate(xg, xi, 1, val, grad, rho + i);
@@ -203,7 +204,7 @@ void OpenBoundaryModel::impose(System& s) {
             for (int a = 0; a < 3; ++a) v[3 * i + a] = -u * op.normal[static_cast<size_t>(a)];
           } else {
             rho[i] = rho_imposed[o];
-            fr = fit_linear(s.grid, s.kernel, x, m, rho, fm, xg, v, 3, val, grad, p_.det_min);
+            fr = fit_linear(s.grid, s.kernel, xs_, m, rho, fm, xg, v, 3, val, grad, p_.det_min);
             if (fr.order >= 0) {
               extrapolate(xg, xi, 3, val, grad, v + 3 * i);
               // The ghost node lies up to two buffer depths inside: in a branch 2-3 particles

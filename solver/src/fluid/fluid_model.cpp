@@ -88,14 +88,7 @@ PairBatch<T>& gather_pairs(const CellGrid& g, const SoaPositions& xs, BodyMask m
   static thread_local PairBatch<T> b;
   const double r2max = g.radius() * g.radius();
   const double xi[3] = {xs.x[i], xs.y[i], xs.z[i]};
-  b.n = 0;
-  g.for_each_run(xi, mask, [&](uint32_t j0, uint32_t j1, double px, double py, double pz) {
-    b.reserve(j1 - j0);
-    const double p[3] = {px, py, pz};
-    const size_t o = b.n;
-    b.n += select_within(xs, j0, j1, p, r2max, static_cast<uint32_t>(i), b.j.data() + o,
-                         b.dx.data() + o, b.dy.data() + o, b.dz.data() + o, b.r2.data() + o);
-  });
+  gather_at(g, xs, mask, xi, static_cast<uint32_t>(i), b);
   b.pad(static_cast<uint32_t>(i), static_cast<T>(4.0 * r2max));  // q = 4: F = 0 exactly
   return b;
 }
@@ -143,9 +136,8 @@ void FluidModel::update_sps(System& s) {
   for (size_t b = 0; b < st.bodies().size(); ++b) {
     if (!(fluid_mask_ & body_bit(static_cast<int>(b)))) continue;
     const BodyRange& br = st.body(static_cast<int>(b));
-    velocity_gradient(s.grid, s.kernel, st.real("position"), st.real("viscous_velocity"),
-                      st.real("mass"), st.real("density"), br.begin, br.end,
-                      fluid_mask_ | boundary_mask_, G.data());
+    velocity_gradient(s.grid, s.kernel, soa_, st.real("viscous_velocity"), st.real("mass"),
+                      st.real("density"), br.begin, br.end, fluid_mask_ | boundary_mask_, G.data());
     parallel_for(br.begin, br.end, [&](size_t i) {
       double nt;
       p_.sps.stress(G.data() + 9 * i, tau + 6 * i, &nt);
@@ -309,9 +301,9 @@ void FluidModel::end_step(System& s) {
     if (bad >= 1e300) return;
     const size_t i = static_cast<size_t>(bad);
     const double* x = st.real("position") + 3 * i;
-    throw BlowUp("step " + std::to_string(s.step) + ", t = " + std::to_string(s.time) + " s: " +
-                 what + "particle " + std::to_string(id[i]) + " of body " + br.name + " at (" +
-                 std::to_string(x[0] * 1e3) + ", " + std::to_string(x[1] * 1e3) + ", " +
+    throw BlowUp("step " + std::to_string(s.step) + ", t = " + std::to_string(s.time) +
+                 " s: " + what + "particle " + std::to_string(id[i]) + " of body " + br.name +
+                 " at (" + std::to_string(x[0] * 1e3) + ", " + std::to_string(x[1] * 1e3) + ", " +
                  std::to_string(x[2] * 1e3) + ") mm has density " + std::to_string(rho[i]) +
                  " kg/m^3, outside [" + std::to_string(low) + ", " + std::to_string(high) + "]" +
                  hint);

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "valvesph/solver/neighbour_list.hpp"
+
 namespace vsph::solver::fluid {
 
 /// Per-particle data the pair loop reads for a neighbour j, packed in one record of kPack
@@ -20,20 +22,12 @@ enum : size_t { kV = 0, kRho = 3, kP = 4, kM = 5, kVol = 6, kFluid = 7, kVvis = 
 /// Neighbours of one particle: index and x_i - x_j, r^2 as arrays, padded with entries that
 /// add exactly zero (j = i, r^2 beyond the support, so F = 0) to a multiple of kLanes.
 template <class T>
-struct PairBatch {
+struct PairBatch : NeighbourList<T> {
   static constexpr size_t kLanes = 32 / sizeof(T);  // 8 floats, 4 doubles
-  std::vector<uint32_t> j;
-  std::vector<T> dx, dy, dz, r2;
-  size_t n = 0;  // entries before padding
-  /// Keeps the first n entries and makes room for `extra` more.
-  void reserve(size_t extra) {
-    const size_t need = n + extra + kLanes;
-    if (need <= j.size()) return;
-    const size_t c = std::max(need, 2 * j.size());
-    j.resize(c), dx.resize(c), dy.resize(c), dz.resize(c), r2.resize(c);
-  }
   void pad(uint32_t self, T r2_outside) {
-    for (size_t k = n; k % kLanes; ++k) j[k] = self, dx[k] = dy[k] = dz[k] = 0, r2[k] = r2_outside;
+    this->reserve(this->n + kLanes);
+    for (size_t k = this->n; k % kLanes; ++k)
+      this->j[k] = self, this->dx[k] = this->dy[k] = this->dz[k] = 0, this->r2[k] = r2_outside;
   }
 };
 

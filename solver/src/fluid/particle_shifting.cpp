@@ -5,6 +5,7 @@
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/solver/fluid/fluid_model.hpp"
+#include "valvesph/solver/neighbour_list.hpp"
 #include "valvesph/solver/parallel.hpp"
 
 namespace vsph::solver::fluid {
@@ -25,16 +26,32 @@ std::vector<double> ParticleShifting::concentration_gradient(const System& s) co
   const double* rho = st.real("density");
   const BodyRange& br = st.body(body_);
   std::vector<double> g(3 * (br.end - br.begin), 0.0);
-  parallel_for(br.begin, br.end, [&](size_t i) {
-    double gc[3] = {0.0, 0.0, 0.0};
-    // grad C_i = sum_j V_j grad W_ij (Lind et al. 2012, eq. 12)
-    s.grid.for_each_neighbour(x + 3 * i, x, support_, i,
-                              [&](size_t j, double dx, double dy, double dz, double r2) {
-                                const double f = s.kernel.grad_factor(std::sqrt(r2)) * m[j] / rho[j];
-                                gc[0] += f * dx, gc[1] += f * dy, gc[2] += f * dz;
-                              });
-    for (int k = 0; k < 3; ++k) g[3 * (i - br.begin) + k] = gc[k];
-  });
+  SoaPositions xs;  // for the vectorised neighbour search
+  xs.assign(x, st.size());
+  parallel_for(
+      br.begin, br.end,
+      [&](size_t i) {
+        double gc[3] = {0.0, 0.0, 0.0};
+        NeighbourList<double>& nl = thread_neighbour_list<double>();
+        gather_at(s.grid, xs, support_, x + 3 * i, static_cast<uint32_t>(i), nl);
+        // grad C_i = sum_j V_j grad W_ij (Lind et al. 2012, eq. 12): the factors first, in a
+        // loop without dependences (vectorised), then the sums in the neighbours' order.
+        static thread_local std::vector<double> f;
+        if (f.size() < nl.n) f.resize(nl.n);
+        const WendlandC2 kr = s.kernel;  // a local: the stores below cannot alias it
+        const uint32_t* J = nl.j.data();
+        const double* R2 = nl.r2.data();
+        double* F = f.data();
+#pragma GCC ivdep  // the stores do not alias the loads (separate arrays)
+        for (size_t k = 0; k < nl.n; ++k) {
+          const uint32_t j = J[k];
+          F[k] = kr.grad_factor(std::sqrt(R2[k])) * m[j] / rho[j];
+        }
+        for (size_t k = 0; k < nl.n; ++k)
+          gc[0] += f[k] * nl.dx[k], gc[1] += f[k] * nl.dy[k], gc[2] += f[k] * nl.dz[k];
+        for (int k = 0; k < 3; ++k) g[3 * (i - br.begin) + k] = gc[k];
+      },
+      kParallelMinNeighbourLoop);
   return g;
 }
 

@@ -38,6 +38,8 @@ MdbcStats mdbc_wall_density(System& s, BodyMask fluid, BodyMask walls, double rh
   const double* normal = st.real("normal");
   const int32_t* layer = st.ints("layer");
   double* rho = st.real("density");
+  SoaPositions xs;  // for the fits' vectorised neighbour search
+  xs.assign(x, st.size());
   std::vector<signed char> order(st.size(), -1);
   for (size_t b = 0; b < st.bodies().size(); ++b) {
     if (!(walls & body_bit(static_cast<int>(b)))) continue;
@@ -60,7 +62,7 @@ MdbcStats mdbc_wall_density(System& s, BodyMask fluid, BodyMask walls, double rh
           // Density and gradient at the ghost node from the fluid only (first-order consistent
           // fit, Liu & Liu 2006; Shepard average where the system is ill-conditioned).
           const boundary::FitResult fit =
-              boundary::fit_linear(s.grid, s.kernel, x, m, rho, fluid, xq, rho, 1, &value, grad);
+              boundary::fit_linear(s.grid, s.kernel, xs, m, rho, fluid, xq, rho, 1, &value, grad);
           order[i] = static_cast<signed char>(fit.order);
           if (fit.order < 0) {
             rho[i] = rho0;  // no fluid near: the wall rests at the reference density

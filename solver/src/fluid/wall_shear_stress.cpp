@@ -21,13 +21,13 @@ double dot(const double* a, double dx, double dy, double dz) {
 /// det(I - t grad n) = (1 - t k1)(1 - t k2) (parallel surfaces, do Carmo 1976, Differential
 /// Geometry of Curves and Surfaces, sec. 3-5), grad n from a first-order consistent fit of n
 /// over the wall particles. 1 where the fit fails or the result is implausible.
-double surface_area_ratio(const System& s, BodyMask walls, const double* normal, size_t i,
-                          double t) {
+double surface_area_ratio(const System& s, const SoaPositions& xs, BodyMask walls,
+                          const double* normal, size_t i, double t) {
   const ParticleStore& st = s.store;
   const double* x = st.real("position");
   double value[3], g[9];  // g[3 c + a] = d n_c / d x_a
   const boundary::FitResult fit =
-      boundary::fit_linear(s.grid, s.kernel, x, st.real("mass"), st.real("density"), walls,
+      boundary::fit_linear(s.grid, s.kernel, xs, st.real("mass"), st.real("density"), walls,
                            x + 3 * i, normal, 3, value, g);
   if (fit.order < 1) return 1.0;
   // A = I - t P G P, P = I - n n^T: the normal direction keeps eigenvalue 1.
@@ -63,6 +63,8 @@ void wall_surface(const System& s, BodyMask walls, BodyMask fluid, const WallShe
   const double* normal = st.has("normal") ? st.real("normal") : nullptr;
   const int32_t* layer = st.has("layer") ? st.ints("layer") : nullptr;
   const double dp = s.spacing;
+  SoaPositions xs;  // the area ratios' fits search neighbours in it
+  if (curved) xs.assign(x, st.size());
   for (size_t b = 0; b < st.bodies().size(); ++b) {
     if (!(walls & body_bit(static_cast<int>(b)))) continue;
     const BodyRange& br = st.body(static_cast<int>(b));
@@ -96,7 +98,7 @@ void wall_surface(const System& s, BodyMask walls, BodyMask fluid, const WallShe
       const double lay = layer ? layer[i] : std::max(0.0, std::round(dmin / dp - 1.0));
       surface[i] = lay < 0.5;
       if (surface[i] && curved)
-        ratio[i] = surface_area_ratio(s, walls, normal, i, (lay + 0.5) * dp);
+        ratio[i] = surface_area_ratio(s, xs, walls, normal, i, (lay + 0.5) * dp);
     });
   }
 }

@@ -13,27 +13,29 @@ struct WendlandC2 {
   WendlandC2() = default;
   WendlandC2(double h_, int dim_ = 3) : h(h_), dim(dim_) {
     const double pi = 3.14159265358979323846;
-    alpha = dim == 1 ? 3.0 / (4.0 * h) : dim == 2 ? 7.0 / (4.0 * pi * h * h)
-                                                  : 21.0 / (16.0 * pi * h * h * h);
+    alpha = dim == 1   ? 3.0 / (4.0 * h)
+            : dim == 2 ? 7.0 / (4.0 * pi * h * h)
+                       : 21.0 / (16.0 * pi * h * h * h);
   }
   /// Radius of the support (2h).
   double support() const { return 2.0 * h; }
 
+  // Without a branch (a select), so that loops over neighbours calling it vectorise.
   template <class T = double>
   T w(T r) const {
     T q = r / static_cast<T>(h);
-    if (q >= T(2)) return T(0);
     T a = T(1) - T(0.5) * q;
     T a2 = a * a;
-    return static_cast<T>(alpha) * a2 * a2 * (T(2) * q + T(1));
+    const T v = static_cast<T>(alpha) * a2 * a2 * (T(2) * q + T(1));
+    return q >= T(2) ? T(0) : v;
   }
   /// F(r) with grad_i W_ij = F(r_ij) (x_i - x_j): F = (dW/dr)/r = -5 a_d (1 - q/2)^3 / h^2.
   template <class T = double>
   T grad_factor(T r) const {
     T q = r / static_cast<T>(h);
-    if (q >= T(2)) return T(0);
     T a = T(1) - T(0.5) * q;
-    return static_cast<T>(-5.0 * alpha / (h * h)) * a * a * a;
+    const T v = static_cast<T>(-5.0 * alpha / (h * h)) * a * a * a;
+    return q >= T(2) ? T(0) : v;
   }
 };
 

@@ -86,4 +86,15 @@ size_t select_within(const SoaPositions& x, uint32_t j0, uint32_t j1, const doub
                      double r2max, uint32_t self, uint32_t* J, double* dx, double* dy, double* dz,
                      double* r2);
 
+/// No particle: the `self` of a point that is not a particle's (a ghost node).
+inline constexpr uint32_t kNoSelf = UINT32_MAX;
+
+/// The neighbours of the point p among the bodies in mask, j != self: exactly those of
+/// CellGrid::for_each_neighbour(p, ...) and in its order, with p - x_j and r^2 in double. One
+/// call for all the candidate runs (select_within's loop inlined into the cell walk).
+/// T = float rounds the separations and r^2 (the test is in double).
+template <class T>
+void gather_at(const CellGrid& g, const SoaPositions& xs, BodyMask mask, const double p[3],
+               uint32_t self, NeighbourList<T>& l);
+
 }  // namespace vsph::solver

@@ -6,6 +6,7 @@
 
 #include "valvesph/solver/cell_grid.hpp"
 #include "valvesph/solver/kernel.hpp"
+#include "valvesph/solver/neighbour_list.hpp"
 
 namespace vsph::solver::boundary {
 
@@ -18,11 +19,12 @@ struct FitResult {
 };
 
 /// Fits value (nc) and gradient (3 x nc, gradient of component c at grad[3 c + a]) at xg of
-/// the per-particle field f (n x nc, row-major) from the particles of `mask`, with volumes
-/// mass / density. The scaled system's determinant must exceed det_min (1 for a full support)
-/// for the linear fit; otherwise the Shepard average is returned with a zero gradient. With a
-/// 2-D kernel the particles lie in a z = const plane and the z gradient is 0.
-FitResult fit_linear(const CellGrid& grid, const WendlandC2& kernel, const double* pos,
+/// the per-particle field f (n x nc, row-major) from the particles of `mask` (positions `pos`,
+/// the store's as x, y, z arrays), with volumes mass / density. The scaled system's determinant
+/// must exceed det_min (1 for a full support) for the linear fit; otherwise the Shepard average is
+/// returned with a zero gradient. With a 2-D kernel the particles lie in a z = const plane and the
+/// z gradient is 0.
+FitResult fit_linear(const CellGrid& grid, const WendlandC2& kernel, const SoaPositions& pos,
                      const double* mass, const double* density, BodyMask mask, const double* xg,
                      const double* f, int nc, double* value, double* grad, double det_min = 1e-3);
 
@@ -30,7 +32,7 @@ FitResult fit_linear(const CellGrid& grid, const WendlandC2& kernel, const doubl
 /// in one neighbour pass, e.g. density and velocity at a velocity inlet's ghost node: the same
 /// results (each field's own order and ranges) as two fit_linear calls, at the cost of one.
 std::array<FitResult, 2> fit_linear_pair(const CellGrid& grid, const WendlandC2& kernel,
-                                         const double* pos, const double* mass,
+                                         const SoaPositions& pos, const double* mass,
                                          const double* density, BodyMask mask, const double* xg,
                                          const double* f, double* value, double* grad,
                                          const double* g, double* g_value, double* g_grad,

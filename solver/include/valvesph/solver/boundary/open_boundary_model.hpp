@@ -23,6 +23,7 @@
 #include "valvesph/solver/fluid/tait_eos.hpp"
 #include "valvesph/solver/inflow/windkessel_rcr.hpp"
 #include "valvesph/solver/inflow/womersley.hpp"
+#include "valvesph/solver/neighbour_list.hpp"
 #include "valvesph/solver/system.hpp"
 
 namespace vsph::solver::boundary {
@@ -94,6 +95,7 @@ class OpenBoundaryModel : public Model {
   OpenBoundaryParams p_;
   std::vector<Opening> openings_;
   std::vector<ZoneColumns> columns_;  // per opening, from its zone's particles at setup
+  SoaPositions xs_;                   // positions as x, y, z arrays for the fits (each evaluation)
   std::vector<OpeningCondition> cond_;
   std::vector<double> profile_norm_;
   std::vector<OpeningState> states_;
