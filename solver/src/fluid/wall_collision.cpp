@@ -34,11 +34,14 @@ long WallCollision::collide(System& s) {
   const double* normal = st.real("normal");
   const double limit = p_.limit * s.spacing;
   std::vector<double> depth(st.size(), 0.0);
+  // The walls' positions for the neighbour search (walls do not move in this loop).
+  SoaPositions xs;
+  xs.assign(x, st.size());
   for (size_t b = 0; b < st.bodies().size(); ++b) {
     if (!(bodies_ & body_bit(static_cast<int>(b)))) continue;
     const BodyRange& br = st.body(static_cast<int>(b));
     parallel_for(br.begin, br.end, [&](size_t i) {
-      const WallDistance wd = past_lumen_surface(s, x + 3 * i, i, walls_);
+      const WallDistance wd = past_lumen_surface(s, xs, x + 3 * i, i, walls_);
       if (wd.wall == kNoWall || wd.distance <= limit) return;
       const double* nw = normal + 3 * wd.wall;
       const double* vw = v + 3 * wd.wall;

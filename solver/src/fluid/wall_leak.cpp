@@ -33,14 +33,18 @@ BodyMask leak_check_walls(const ParticleStore& st) {
   return m;
 }
 
-WallDistance past_lumen_surface(const System& s, const double* xi, size_t self, BodyMask walls) {
+WallDistance past_lumen_surface(const System& s, const SoaPositions& xs, const double* xi,
+                                size_t self, BodyMask walls) {
   const ParticleStore& st = s.store;
   const double* x = st.real("position");
   double best = s.grid.radius() * s.grid.radius();
   WallDistance r;
-  s.grid.for_each_neighbour(xi, x, walls, self, [&](size_t j, double, double, double, double r2) {
-    if (r2 < best || (r2 == best && j < r.wall)) best = r2, r.wall = j;
-  });
+  NeighbourList<double>& nl = thread_neighbour_list<double>();
+  gather_at(s.grid, xs, walls, xi, self == kNoWall ? kNoSelf : static_cast<uint32_t>(self), nl);
+  for (size_t k = 0; k < nl.n; ++k) {
+    const size_t j = nl.j[k];
+    if (nl.r2[k] < best || (nl.r2[k] == best && j < r.wall)) best = nl.r2[k], r.wall = j;
+  }
   if (r.wall == kNoWall) return r;
   const double* nw = st.real("normal") + 3 * r.wall;
   const double* xw = x + 3 * r.wall;
@@ -60,13 +64,15 @@ WallLeakReport find_wall_leaks(const System& s, BodyMask fluid, BodyMask walls,
   const size_t n = st.size();
   std::vector<double> dist(n, 0.0);
   std::vector<size_t> nearest(n, kNoWall);
+  SoaPositions xs;  // for the vectorised neighbour search
+  xs.assign(x, n);
   for (size_t b = 0; b < st.bodies().size(); ++b) {
     if (!(fluid & body_bit(static_cast<int>(b)))) continue;
     const BodyRange& br = st.body(static_cast<int>(b));
     rep.checked += br.end - br.begin;
     parallel_for(br.begin, br.end, [&](size_t i) {
       const double* xi = x + 3 * i;
-      const WallDistance wd = past_lumen_surface(s, xi, i, walls);
+      const WallDistance wd = past_lumen_surface(s, xs, xi, i, walls);
       if (wd.wall != kNoWall) {
         dist[i] = wd.distance;
         nearest[i] = wd.wall;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "valvesph/solver/neighbour_list.hpp"
 #include "valvesph/solver/system.hpp"
 
 namespace vsph::solver::fluid {
@@ -52,7 +53,9 @@ struct WallDistance {
   size_t wall = kNoWall;  // kNoWall: no wall particle within the support
   double distance = 0.0;  // d, m (negative inside the lumen)
 };
-WallDistance past_lumen_surface(const System& s, const double* x, size_t self, BodyMask walls);
+/// `xs`: the store's positions as x, y, z arrays (those of `walls` as they are now).
+WallDistance past_lumen_surface(const System& s, const SoaPositions& xs, const double* x,
+                                size_t self, BodyMask walls);
 
 /// Tests every particle of the bodies in `fluid` against the wall particles of `walls` (one
 /// neighbour query each, in parallel; deterministic for any thread count). Uses the grid as
