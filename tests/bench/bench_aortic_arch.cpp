@@ -7,9 +7,10 @@
 // the fluid model's mDBC fits and SPS velocity gradient are timed again on their own on the
 // final state, and an output (WSS, snapshot written to results.h5) is timed on its own.
 // Prints particle-steps/s and particle-evaluations/s overall, the share of each stage, and
-// the figures a cycle extrapolates to. Env: VALVESPH_BENCH_STEPS (default 20, after 3 warm-up
-// steps), VALVESPH_BENCH_THREADS (default 1 and 2). Starts from rest at t = 0 (inflow still
-// ramping): the neighbour work per evaluation is that of the cycle, the buffer transfers less.
+// the CPU hours one case run (solver.time.end_time) would take at this dt and CPU per step. Env:
+// VALVESPH_BENCH_STEPS (default 20, after 3 warm-up steps), VALVESPH_BENCH_THREADS (default 1 and
+// 2). Starts from rest at t = 0 (inflow still ramping): the neighbour work per evaluation is that
+// of the cycle, the buffer transfers less.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -114,6 +115,7 @@ TEST(Bench, AorticArchStep) {
   const std::vector<Scenario> table{{"aortic_fsi", declare_fluid, run_fluid}};
   const Config solver = kase.config("solver", *solver_schema(table));
   const double output_interval = solver.section("time").si("output_interval");
+  const double end_time = solver.section("time").si("end_time");  // the case's cycle
   const int steps =
       std::getenv("VALVESPH_BENCH_STEPS") ? std::atoi(std::getenv("VALVESPH_BENCH_STEPS")) : 20;
   std::vector<int> thread_counts{1, 2};
@@ -213,6 +215,12 @@ TEST(Bench, AorticArchStep) {
         "%.1f; %.2f ms a step\n",
         steps_per_output, 1e3 * check.cpu, 1e3 * wss.cpu, 1e3 * write.cpu,
         1e3 * (check.cpu + wss.cpu + write.cpu) / steps_per_output);
+    // At this dt and CPU time per step (the start's; the cycle's speeds shorten dt a little).
+    const double cycle_steps = end_time / dt_mean, cpu_h = cycle_steps * run.cpu / steps / 3600;
+    std::printf(
+        "  %.2f s simulated = %.0f steps at this dt: %.2f CPU-h (%.2f h on 2 cores if the step "
+        "scaled perfectly)\n",
+        end_time, cycle_steps, cpu_h, cpu_h / 2);
     EXPECT_GT(fm.stats().pairs, 0);
     EXPECT_GT(fm.mdbc_stats().linear, 0u);
   }
