@@ -28,6 +28,18 @@ std::shared_ptr<Schema> metrics_schema() {
   vplane->numbers("normal", "", {}, {}, {}, "disc normal (downstream)").required();
   vplane->number("radius", "mm", 0, 0.01, 1000, "disc radius (annulus)").required();
 
+  auto line = Schema::make("a polyline through the lumen, sampled at evenly spaced points");
+  line->string("name", "", "name (column line of lines.csv)").required();
+  line->numbers("points", "mm", {}, {}, {},
+                "vertices x, y, z, x, y, z, ... (patient frame, at least two)")
+      .required();
+  line->integer("samples", 101, 2, 100000,
+                "sample points, evenly spaced in arc length, both ends included");
+  line->numbers("window", "s", {}, 0.0, {},
+                "[t0, t1]: average over the saved steps in it (steady flow); default: the last "
+                "saved step")
+      .optional();
+
   auto s = Schema::make("metrics stage: results -> metrics.json, curves.csv, fields.h5");
   s->number("cycle_start", "s", 0.0, 0.0, {},
             "start of the cardiac cycle the time-integrated "
@@ -91,6 +103,10 @@ std::shared_ptr<Schema> metrics_schema() {
   s->section_list("planes", plane,
                   "cross-section planes for flow, pressure drop and EOA; when given, no plane "
                   "is placed automatically");
+  s->section_list("lines", line,
+                  "lines along which the fluid velocity and pressure are interpolated (Shepard-"
+                  "normalised SPH sum, Wendland C2, the particles' h) and averaged over a time "
+                  "window: lines.csv");
   s->boolean("auto_planes", true,
              "aortic_fsi without metrics.planes: place lvot (upstream), vena_contracta and "
              "ascending (downstream) discs on the inlet opening's axis (the segmentation's "
@@ -165,6 +181,25 @@ Settings Settings::from(const Config& c, const std::string& scenario) {
     s.planes.push_back(pl);
     s.plane_roles.push_back(q.string("role"));
   }
+  for (const Config& q : c.sections("lines")) {
+    Line l;
+    l.name = q.string("name");
+    const std::vector<double> v = q.numbers_si("points");
+    VSPH_CHECK(v.size() >= 6 && v.size() % 3 == 0,
+               q.path() << ".points: needs x, y, z of at least two points, got " << v.size()
+                        << " numbers");
+    for (size_t i = 0; i < v.size(); i += 3) l.vertices.emplace_back(v[i], v[i + 1], v[i + 2]);
+    l.samples = q.integer("samples");
+    if (q.has("window")) {
+      const std::vector<double> w = q.numbers_si("window");
+      VSPH_CHECK(w.size() == 2 && w[0] <= w[1], q.path()
+                                                    << ".window: needs [t0, t1] with t0 <= t1");
+      l.window = std::make_pair(w[0], w[1]);
+    }
+    for (const Line& o : s.lines)
+      VSPH_CHECK(o.name != l.name, q.path() << ".name: line " << l.name << " declared twice");
+    s.lines.push_back(l);
+  }
   s.auto_planes = c.boolean("auto_planes");
   s.auto_plane_distances = {c.si("lvot_distance"), c.si("vena_contracta_distance"),
                             c.si("ascending_distance")};
@@ -218,6 +253,9 @@ void take(Geometry& g, const json& a, bool mm) {
   if (!a.is_object()) return;
   if (g.spacing <= 0 && a.contains("spacing") && a["spacing"].is_number())
     g.spacing = a["spacing"].get<double>() * (mm ? 1e-3 : 1.0);
+  if (g.smoothing_length <= 0 && a.contains("smoothing_length") &&
+      a["smoothing_length"].is_number())
+    g.smoothing_length = a["smoothing_length"].get<double>() * (mm ? 1e-3 : 1.0);
   if (g.contact_distance <= 0 && a.contains("contact_distance") &&
       a["contact_distance"].is_number())
     g.contact_distance = a["contact_distance"].get<double>() * (mm ? 1e-3 : 1.0);
@@ -347,6 +385,7 @@ void run_metrics(StageContext& ctx) {
                                        << ")");
   write_file_atomic(ctx.out / "metrics.json", sheet.to_json(ctx.kase.id, scenario).dump(1) + "\n");
   curves.write(ctx.out / "curves.csv");
+  if (!settings.lines.empty()) line_metrics(run, ctx.out / "lines.csv", ctx.summary["lines"]);
   if (!fields.bodies.empty()) {
     write_particles_file(ctx.out / "fields.h5", fields);
     write_xdmf(ctx.out / "fields.xdmf", "fields.h5", {{0.0, "/", &fields}}, false);

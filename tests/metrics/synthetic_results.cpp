@@ -224,7 +224,7 @@ void write_aortic(const fs::path& dir, const Aortic& a) {
       const double f = triangle(t), Q = a.Qp * f, G = a.Gp * f;
       const double umax = 2 * Q / (M_PI * R * R), vj = Q / (M_PI * a.Rj * a.Rj);
       ParticleSet set;
-      set.attributes = {{"spacing", s}, {"valve_axis", {0, 0, 1}}};
+      set.attributes = {{"spacing", s}, {"smoothing_length", 1.4 * s}, {"valve_axis", {0, 0, 1}}};
       if (a.openings_in_results) set.attributes["openings"] = openings;
       // Fluid particles below z = buffer_depth form the inlet buffer body.
       std::vector<double> bx[2];

@@ -10,6 +10,7 @@
 
 #include "synthetic_results.hpp"
 #include "valvesph/core/config.hpp"
+#include "valvesph/core/csv.hpp"
 #include "valvesph/core/results.hpp"
 #include "valvesph/core/units.hpp"
 #include "valvesph/metrics/metrics_stage.hpp"
@@ -546,4 +547,70 @@ TEST(MetricsStage, ReportFixturesAndRangesUseNamesThisStageWrites) {
       EXPECT_TRUE(graded) << r.quantity << " (" << r.name_regex
                           << ") grades no metric this stage writes";
     }
+}
+
+// metrics.lines on the synthetic tube (Poiseuille u = umax (1 - r^2 / R^2), p = 1e4 + G (L - z)):
+// the axis line's pressure is the linear field (the lattice is symmetric about the samples),
+// its velocity umax less the kernel's smoothing of the parabola (1.6 % at h = 0.7 mm, R = 4 mm:
+// Wendland C2's second moment), averaged over the window's steps with their RMS in time; a
+// sample outside the lumen is empty; bad lines and windows stop the stage naming the key.
+TEST(MetricsStage, LinesSampleTheFluidAlongPolylinesOverAWindow) {
+  fs::path solver = synth::fresh_dir("aortic_lines_solver");
+  synth::Aortic a;
+  synth::write_aortic(solver, a);
+  auto kase = [](const std::string& lines) { return aortic_case(R"("lines": [)" + lines + "],"); };
+  Sheet s = run_case("aortic_lines", kase(R"(
+    {"name": "axis", "points": [0, 0, 2, 0, 0, 6], "samples": 5, "window": [0.1, 0.1]},
+    {"name": "bent", "points": [0, 0, 4, 2, 0, 4, 10, 0, 4], "samples": 11,
+     "window": [0.05, 0.1]})"),
+                     solver);
+  std::ifstream in(s.dir / "lines.csv");
+  const auto rows =
+      vsph::parse_csv(std::string(std::istreambuf_iterator<char>(in), {}), "lines.csv");
+  ASSERT_EQ(rows.size(), 1u + 5 + 11);
+  EXPECT_EQ(rows[0][7], "u_z [m/s]");
+  const double umax = 2 * a.Qp / (M_PI * a.R * a.R);
+  for (size_t i = 1; i <= 5; ++i) {
+    const double z = 1e-3 * std::stod(rows[i][4]);
+    EXPECT_NEAR(z, 2e-3 + 1e-3 * double(i - 1), 1e-12);
+    EXPECT_NEAR(std::stod(rows[i][9]), 1e4 + a.Gp * (a.L - z), 1e-6 * a.Gp * a.L) << z;
+    const double u = std::stod(rows[i][7]);
+    EXPECT_LT(u, umax);
+    EXPECT_GT(u, 0.98 * umax) << z;
+    EXPECT_EQ(rows[i][12], "1");
+  }
+  // bent: arc length 10 mm, samples 1 mm apart; at the axis (first row) over the window's
+  // steps 0.05, 0.075, 0.1 s (Q / Qp = 0.5, 0.75, 1): mean 0.75, RMS in time 0.204 of umax.
+  const auto& b0 = rows[6];
+  EXPECT_EQ(b0[0], "bent");
+  EXPECT_EQ(b0[12], "3");
+  EXPECT_NEAR(std::stod(b0[7]), 0.75 * std::stod(rows[3][7]), 1e-9);
+  EXPECT_NEAR(std::stod(b0[8]), std::sqrt(0.0625 / 1.5) * std::stod(rows[3][7]), 1e-9);
+  EXPECT_NEAR(std::stod(rows[8][2]), 2.0, 1e-9);  // the vertex (2, 0, 4) mm
+  EXPECT_EQ(rows[16][7], "");                     // (10, 0, 4) mm: outside the lumen
+  EXPECT_EQ(rows[16][12], "0");
+  const json manifest = vsph::read_json_file((s.dir / "manifest.json").string());
+  const json& summary = manifest["summary"];
+  EXPECT_EQ(summary["lines"][1]["steps"], 3);
+  EXPECT_EQ(summary["lines"][1]["with_fluid"], 6);  // x = 0 to 5 mm: within 2h of the lumen
+
+  auto refused = [&](const std::string& name, const std::string& lines) {
+    fs::path d = synth::fresh_dir(name);
+    std::ofstream(d / "case.json") << kase(lines);
+    testing::internal::CaptureStderr();
+    EXPECT_NE(run_metrics_stage(d / "case.json", solver, d / "metrics"), 0) << name;
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_FALSE(fs::exists(d / "metrics" / "lines.csv")) << name;
+    return err;
+  };
+  EXPECT_NE(refused("lines_points", R"({"name": "a", "points": [0, 0, 1, 0, 0]})")
+                .find("metrics.lines[0].points: needs x, y, z of at least two points"),
+            std::string::npos);
+  EXPECT_NE(refused("lines_window", R"({"name": "a", "points": [0, 0, 1, 0, 0, 5],
+                                        "window": [0.11, 0.12]})")
+                .find("no saved step in [0.11, 0.12] s"),
+            std::string::npos);
+  EXPECT_NE(refused("lines_outside", R"({"name": "a", "points": [20, 0, 1, 20, 0, 5]})")
+                .find("metrics.lines a: no point has fluid"),
+            std::string::npos);
 }

@@ -14,6 +14,7 @@
 #include "valvesph/core/particles.hpp"
 #include "valvesph/core/stage.hpp"
 #include "valvesph/metrics/curves.hpp"
+#include "valvesph/metrics/line_probe.hpp"
 #include "valvesph/metrics/metric_sheet.hpp"
 #include "valvesph/metrics/plane_flux.hpp"
 #include "valvesph/metrics/step_data.hpp"
@@ -42,6 +43,7 @@ struct Settings {
   std::vector<Plane> planes;
   std::vector<std::string> plane_roles;  // flow, upstream, downstream, vena_contracta
   std::optional<Plane> valve_plane;
+  std::vector<Line> lines;         // metrics.lines: sampled into lines.csv
   std::optional<Vec3> valve_axis;  // declared (atrium/ventricle to aorta direction)
   bool auto_planes = true;         // place planes from the inlet when none are declared
   std::array<double, 3> auto_plane_distances{8e-3, 20e-3, 35e-3};  // lvot, vc, ascending
@@ -51,6 +53,7 @@ struct Settings {
 /// Geometry known from the results or the earlier stages' files (SI).
 struct Geometry {
   double spacing = 0;
+  double smoothing_length = 0;     // the kernel's h (0: unknown)
   double contact_distance = 0;     // touching distance of two solids (0: unknown)
   std::optional<Vec3> valve_axis;  // atrium -> ventricle (mitral), ventricle -> aorta
   std::optional<Vec3> annulus_centre;
@@ -82,6 +85,8 @@ struct Run {
 std::string place_planes_from_inlet(Settings& settings, const Geometry& geometry);
 
 void peak_systole_metrics(Run& run);
+/// metrics.lines -> `file` (lines.csv); `summary` gets each line's samples, steps and window.
+void line_metrics(const Run& run, const std::filesystem::path& file, json& summary);
 void orifice_metrics(Run& run);
 void leaflet_stress_metrics(Run& run);
 void coaptation_metrics(Run& run);
