@@ -7,7 +7,7 @@ PACKAGES=(
   libinsighttoolkit5-dev libvtk9-dev libcgal-dev libeigen3-dev
   libhdf5-dev hdf5-tools libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev libssl-dev
   zlib1g-dev
-  xvfb xauth snakemake chromium poppler-utils
+  xvfb xauth snakemake chromium poppler-utils python3
 )
 
 missing=()

@@ -16,3 +16,10 @@ valvesph_add_test(NAME test_mitral_phantom_cycle LABEL validation
   SOURCES test_mitral_phantom_cycle.cpp LIBS valvesph_pipelines TIMEOUT 900)
 add_dependencies(test_mitral_phantom_cycle valvesph)
 target_include_directories(test_mitral_phantom_cycle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../pipelines)
+
+# The FDA benchmark nozzle example (examples/fda_nozzle), coarse and shortened, against the
+# published PIV and wall pressure (label validation).
+valvesph_add_test(NAME test_fda_nozzle LABEL validation
+  SOURCES test_fda_nozzle.cpp LIBS valvesph_pipelines TIMEOUT 400)
+add_dependencies(test_fda_nozzle valvesph)
+target_include_directories(test_fda_nozzle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../pipelines)
