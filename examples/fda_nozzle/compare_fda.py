@@ -150,7 +150,7 @@ def svg_panel(x0, y0, w, h, title, ylabel, measured, curve):
     yl, yh = min(ys + [0.0]), max(ys)
     pad = 0.05 * (yh - yl or 1.0)
     yl, yh = yl - pad, yh + pad
-    X = lambda x: x0 + 50 + (x - xl) / ((xh - xl) or 1) * (w - 70)
+    X = lambda x: x0 + 64 + (x - xl) / ((xh - xl) or 1) * (w - 84)
     Y = lambda y: y0 + h - 35 - (y - yl) / ((yh - yl) or 1) * (h - 60)
     s = [f'<text x="{x0 + w / 2}" y="{y0 + 15}" text-anchor="middle" font-size="13">{title}</text>',
          f'<rect x="{X(xl)}" y="{Y(yh)}" width="{X(xh) - X(xl)}" height="{Y(yl) - Y(yh)}" '
