@@ -21,5 +21,6 @@ target_include_directories(test_mitral_phantom_cycle PRIVATE ${CMAKE_CURRENT_SOU
 # published PIV and wall pressure (label validation).
 valvesph_add_test(NAME test_fda_nozzle LABEL validation
   SOURCES test_fda_nozzle.cpp LIBS valvesph_pipelines TIMEOUT 400)
-add_dependencies(test_fda_nozzle valvesph)
+add_dependencies(test_fda_nozzle valvesph valvesph-segment valvesph-particles valvesph-solve
+  valvesph-metrics)
 target_include_directories(test_fda_nozzle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../pipelines)
