@@ -23,6 +23,8 @@ void check_inside_lumen(const System& s, const std::string& file) {
   for (size_t b = 0; b < st.bodies().size(); ++b)
     if (st.body(static_cast<int>(b)).kind == "fluid") fluid |= body_bit(static_cast<int>(b));
   const double* x = st.real("position");
+  SoaPositions xs;  // for the vectorised neighbour search
+  xs.assign(x, st.size());
   for (const BodyRange& b : st.bodies()) {
     if (b.kind != "rigid_body") continue;
     size_t outside = 0, worst = b.begin;
@@ -30,7 +32,7 @@ void check_inside_lumen(const System& s, const std::string& file) {
     bool near_fluid = false;
     for (size_t i = b.begin; i < b.end; ++i) {
       const fluid::WallDistance wd =
-          walls ? fluid::past_lumen_surface(s, x + 3 * i, i, walls) : fluid::WallDistance{};
+          walls ? fluid::past_lumen_surface(s, xs, x + 3 * i, i, walls) : fluid::WallDistance{};
       if (wd.wall != fluid::kNoWall && wd.distance > s.spacing) {
         ++outside;
         if (wd.distance > far) far = wd.distance, worst = i;
