@@ -58,9 +58,10 @@ Case load_case(const fs::path& file) {
   VSPH_CHECK(c.raw.contains("scenario") && c.raw["scenario"].is_string(),
              f << ": scenario: required string");
   c.scenario = c.raw["scenario"].get<std::string>();
-  VSPH_CHECK(c.scenario == "mitral_structural" || c.scenario == "aortic_fsi",
-             f << ": scenario: '" << c.scenario
-               << "' is not one of mitral_structural, aortic_fsi");
+  // which scenarios exist is the stages' to say (StageSpec::scenarios), not the case reader's
+  VSPH_CHECK(std::regex_match(c.scenario, std::regex("[a-z][a-z0-9_]{0,63}")),
+             f << ": scenario: '" << c.scenario << "' is not a scenario name (lower case, "
+               << "digits, '_')");
   return c;
 }
 

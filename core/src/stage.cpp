@@ -3,6 +3,7 @@
 #include <fcntl.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -132,10 +133,21 @@ void keep_inherited_descriptors() {
   }
 }
 
+// The case's scenario must be one the stage runs.
+void check_scenario(const StageSpec& spec, const Case& c) {
+  if (std::find(spec.scenarios.begin(), spec.scenarios.end(), c.scenario) != spec.scenarios.end())
+    return;
+  std::string names;
+  for (const std::string& s : spec.scenarios) names += (names.empty() ? "" : ", ") + s;
+  VSPH_FAIL(c.file.string() << ": scenario: '" << c.scenario << "' is not one of " << names << " ("
+                            << spec.tool << ")");
+}
+
 int run(const StageSpec& spec, const std::string& case_file, const std::vector<std::string>& ins,
         const std::string& out, bool force, int threads, bool resume, bool check_only) {
   auto t0 = std::chrono::steady_clock::now();
   Case c = load_case(case_file);
+  check_scenario(spec, c);
   std::map<std::string, Config> sections;
   for (const auto& [name, schema] : spec.sections) sections.emplace(name, c.config(name, *schema));
   if (check_only) {

@@ -439,6 +439,7 @@ StageSpec metrics_stage_spec() {
   s.stage = "metrics";
   s.tool = "valvesph-metrics";
   s.purpose = "solver results -> metrics.json (values with units), curves.csv, fields.h5/.xdmf";
+  s.scenarios = {"mitral_structural", "aortic_fsi"};
   s.sections = {{"metrics", metrics_schema()}};
   s.min_in = 1;
   s.max_in = 3;

@@ -475,6 +475,7 @@ StageSpec particles_stage_spec() {
   s.purpose =
       "Turns the segmentation's structures into particle bodies: layered leaflets, chordae, "
       "aortic fluid, wall and buffers, native or mechanical aortic valve (particles.h5).";
+  s.scenarios = {"mitral_structural", "aortic_fsi"};
   s.sections = {{"particles", particles_schema()}};
   s.min_in = 1;
   s.max_in = 1;

@@ -107,6 +107,7 @@ StageSpec report_stage_spec() {
       "Per-patient report (self-contained HTML) from the metrics folder and, optionally, the "
       "segmentation, particles and solver folders.\n"
       "Cohort tables: valvesph-report --cohort DIR_OF_CASE_OUTPUTS --out DIR/cohort";
+  s.scenarios = {"mitral_structural", "aortic_fsi"};
   s.sections = {{"report", report_schema()}};
   s.min_in = 1;
   s.max_in = 5;

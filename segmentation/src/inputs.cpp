@@ -239,6 +239,7 @@ StageSpec segmentation_stage() {
   s.purpose =
       "Label maps and surfaces -> leaflet mid-surfaces, annulus, aortic lumen, landmarks "
       "and measurements (mm, LPS).";
+  s.scenarios = {"mitral_structural", "aortic_fsi"};
   s.sections = {{"inputs", inputs_schema()}, {"segmentation", segmentation_schema()}};
   s.min_in = s.max_in = 0;
   s.case_inputs = case_input_files;

@@ -27,6 +27,7 @@ StageSpec toy_stage() {
   spec.stage = "toy";
   spec.tool = "valvesph-toy";
   spec.purpose = "a toy stage for tests";
+  spec.scenarios = {"mitral_structural", "aortic_fsi"};
   spec.sections = {{"metrics", s}};
   spec.case_inputs = [](const Case& c, const std::map<std::string, Config>&) {
     return std::vector<fs::path>{c.resolve("input.txt")};
@@ -70,8 +71,9 @@ TEST(Case, TopLevelValidation) {
   EXPECT_EQ(msg(R"({"id": "p01", "scenario": "aortic_fsi", "solvr": {}})"), f + ": solvr: unknown key");
   EXPECT_EQ(msg(R"({"id": "p 01", "scenario": "aortic_fsi"})"),
             f + ": id: 'p 01' must be 1-64 letters, digits, '_' or '-'");
-  EXPECT_EQ(msg(R"({"id": "p01", "scenario": "tricuspid"})"),
-            f + ": scenario: 'tricuspid' is not one of mitral_structural, aortic_fsi");
+  EXPECT_EQ(msg(R"({"id": "p01", "scenario": "Tricuspid valve"})"),
+            f + ": scenario: 'Tricuspid valve' is not a scenario name (lower case, digits, '_')");
+  EXPECT_EQ(msg(R"({"id": "p01", "scenario": "tricuspid"})"), "");  // the stages say (below)
   EXPECT_NE(msg(R"({"id": "p01", )").find("invalid JSON"), std::string::npos);
   EXPECT_NE(msg("").find("invalid JSON"), std::string::npos);
   // Issue 32: each error of the file names it; a deep or odd value is refused before any echo.
@@ -108,6 +110,18 @@ TEST(Stage, RunsSkipsAndRerunsOnChange) {
   EXPECT_EQ(runs, 2);
   std::ofstream(d / "input.txt") << "changed";
   EXPECT_EQ(call(spec, {"x", "--case", (d / "case.json").string(), "--out", out}), 0);
+  EXPECT_EQ(runs, 3);
+  // a scenario the stage does not run: one line naming it and the stage's, nothing written
+  std::ofstream(d / "other.json") << R"({"id": "p02", "scenario": "tricuspid"})";
+  const std::string out2 = (d / "out" / "p02" / "toy").string();
+  testing::internal::CaptureStderr();
+  EXPECT_NE(call(spec, {"x", "--case", (d / "other.json").string(), "--out", out2}), 0);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("scenario: 'tricuspid' is not one of mitral_structural, aortic_fsi "
+                     "(valvesph-toy)"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(out2));
   EXPECT_EQ(runs, 3);
   fs::remove_all(d);
 }

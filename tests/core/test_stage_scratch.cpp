@@ -37,6 +37,7 @@ StageSpec resumable_stage() {
   spec.stage = "toy";
   spec.tool = "valvesph-toy";
   spec.purpose = "a resumable toy stage";
+  spec.scenarios = {"aortic_fsi"};
   spec.sections = {{"solver", s}};
   spec.supports_resume = true;
   spec.resume_ignores = {"/solver/end"};

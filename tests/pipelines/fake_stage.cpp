@@ -105,6 +105,7 @@ StageSpec spec_for(const std::string& tool, const json& case_raw) {
   StageSpec s;
   s.tool = tool;
   s.purpose = "fake stage for the pipeline tests";
+  s.scenarios = {"mitral_structural", "aortic_fsi"};
   auto schema = Schema::make("fake");
   schema->boolean("fail", false, "fail with a one-line error");
   schema->boolean("block_record", false, "make the driver's pipeline.json unwritable");

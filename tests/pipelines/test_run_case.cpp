@@ -167,11 +167,20 @@ TEST(PipeRunCase, ResumesTheSolverFromItsScratchCheckpoint) {
 
 TEST(PipeRunCase, AnUnreadableCaseFailsWithoutOutput) {
   Fixture f("unreadable");
-  std::ofstream(f.dir / "bad.json") << "{\"id\": \"p01\", \"scenario\": \"tricuspid\"}";
+  std::ofstream(f.dir / "bad.json") << "{\"id\": \"p01\", \"scenario\": \"Tricuspid valve\"}";
   CaseOutcome r = f.run(f.dir / "bad.json");
   EXPECT_TRUE(r.failed());
-  EXPECT_NE(r.error.find("scenario: 'tricuspid'"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("scenario: 'Tricuspid valve'"), std::string::npos) << r.error;
   EXPECT_FALSE(fs::exists(f.out));
+  // a scenario no stage runs is the stages' to refuse: the first stage's check, before any runs
+  std::ofstream(f.dir / "other.json") << "{\"id\": \"p02\", \"scenario\": \"tricuspid\"}";
+  CaseOutcome o = f.run(f.dir / "other.json");
+  EXPECT_TRUE(o.failed());
+  EXPECT_NE(o.error.find("segmentation: "), std::string::npos) << o.error;
+  EXPECT_NE(o.error.find("scenario: 'tricuspid' is not one of mitral_structural, aortic_fsi"),
+            std::string::npos)
+      << o.error;
+  EXPECT_FALSE(fs::exists(f.out / "p02" / "segmentation"));
 }
 
 TEST(PipeRunCase, ThreadsAreSharedBetweenJobs) {

@@ -75,6 +75,7 @@ StageSpec solver_stage(const std::vector<Scenario>& table) {
   spec.purpose =
       "Simulates the case (aortic_fsi: blood flow; mitral_structural: leaflet mechanics) from "
       "the particles stage's folder; writes results.h5 + results.xdmf and checkpoint.h5.";
+  for (const Scenario& sc : table) spec.scenarios.push_back(sc.name);
   spec.sections = {{"solver", solver_schema(table)}};
   spec.min_in = spec.max_in = 1;
   spec.supports_resume = true;

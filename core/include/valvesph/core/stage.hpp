@@ -47,6 +47,8 @@ struct StageSpec {
   std::string purpose;  // one line for --help
   /// The case sections this stage owns and validates, with their schemas.
   std::vector<std::pair<std::string, std::shared_ptr<Schema>>> sections;
+  /// The case scenarios this stage runs (a case of another scenario is refused naming them).
+  std::vector<std::string> scenarios;
   int min_in = 0, max_in = 0;  // how many --in folders
   bool supports_resume = false;
   /// JSON pointers of config keys a run may change and still continue a checkpoint
