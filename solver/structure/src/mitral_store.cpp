@@ -23,14 +23,15 @@ constexpr const char* kLeaflets = "leaflets";
 constexpr const char* kChordae = "chordae";
 
 // The first store index of body `name`, after checking it holds `count` particles in their
-// particle-file order (ids ascending by one: no sort has reordered them).
-size_t body_start(const System& s, const char* name, size_t count) {
+// particle-file order (ids ascending by one); `check_order` false: the O(1) part only (the
+// integrator never sorts a store whose models visit no neighbours, checked in setup).
+size_t body_start(const System& s, const char* name, size_t count, bool check_order = false) {
   const int b = s.body(name);
   VSPH_CHECK(b >= 0, "mitral valve: the store has no body " << name << " (populate() first)");
   const solver::BodyRange& r = s.store.body(b);
   VSPH_CHECK(r.size() == count, "mitral valve: body " << name << " has " << r.size()
                                                       << " particles, the model " << count);
-  if (s.store.has("id")) {
+  if (check_order && s.store.has("id")) {
     const int32_t* id = s.store.ints("id");
     for (size_t i = r.begin + 1; i < r.end; ++i)
       VSPH_CHECK(id[i] == id[i - 1] + 1,
@@ -106,8 +107,14 @@ void MitralModel::populate(ParticleStore& st) const {
 }
 
 void MitralModel::setup(System& s) {
-  body_start(s, kLeaflets, body_.size());
-  body_start(s, kChordae, chords_.size());
+  // the leaflets keep their particle-file order: no model may need the store sorted
+  for (const auto& m : s.models)
+    VSPH_CHECK(!m->needs_neighbours(),
+               "mitral valve: model " << m->name() << " visits store neighbours, which sorts the "
+                                      << "store; the leaflets beside such a model (a fluid) are "
+                                         "not built");
+  body_start(s, kLeaflets, body_.size(), true);
+  body_start(s, kChordae, chords_.size(), true);
   s.body_dynamics(s.body(kLeaflets)).motion = solver::Motion::Driven;
   s.body_dynamics(s.body(kChordae)).motion = solver::Motion::Fixed;
   copy_to_store(s);
@@ -133,7 +140,8 @@ void MitralModel::copy_to_store(System& s) const {
 
 void MitralModel::integrate(System& s, solver::Update u, double dt) {
   if (u == solver::Update::HalfStep) return;  // one update of the whole step
-  copy_from_store(s);
+  // the model owns its bodies' x and v (no other model moves them): it writes them to the
+  // store after each step and reads them back only on restore
   double taken = 0.0;
   try {
     taken = advance(dt);
@@ -267,6 +275,7 @@ void MitralModel::restore(System& s, const json& a) {
   VSPH_CHECK(a.at("start_time").get<double>() == t0_ &&
                  a.at("pathology").get<std::string>() == opt_.pathology,
              "checkpoint of another start time or pathology than the case's");
+  body_start(s, kLeaflets, body_.size(), true);
   copy_from_store(s);
   t_ = a.at("time").get<double>();
   remodels_ = remodels_logged_ = a.value("remodels", 0);
