@@ -7,8 +7,6 @@
 #include "fluid_pairs.hpp"
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/log.hpp"
-#include "valvesph/solver/fluid/density_diffusion_fourtakas2019.hpp"
-#include "valvesph/solver/fluid/viscosity_laminar_lo_shao2002.hpp"
 #include "valvesph/solver/integrator.hpp"
 #include "valvesph/solver/neighbour_list.hpp"
 #include "valvesph/solver/parallel.hpp"
@@ -158,29 +156,16 @@ void FluidModel::interact(System& s) {
   const int32_t* body = st.ints(ParticleStore::kBodyField);
   double* acc = st.real("acceleration");
   double* drho = st.real("density_rate");
-  const FluidTerms& tm = p_.terms;
   const double h = s.kernel.h;
   PairTerms<T> c;
   c.eta2 = static_cast<T>(0.01 * h * h);
-  c.nu4 = static_cast<T>(tm.laminar ? 4.0 * p_.viscosity / p_.eos.rho0 : 0.0);
-  c.alpha_h = static_cast<T>(tm.alpha * h);
   c.c0 = static_cast<T>(p_.eos.c0);
-  c.k2dhc0 = static_cast<T>(2.0 * tm.delta * h * p_.eos.c0);
-  c.diff = tm.density_diffusion == "molteni2009"     ? 1
-           : tm.density_diffusion == "fourtakas2019" ? 2
-                                                     : 0;
-  // Fourtakas hydrostatic part to second order in eps = rho0 g.x_ji / B (|eps| ~ 1e-3):
-  // rho0 [(1 + eps)^(1/gamma) - 1] = rho0 [eps/gamma - (gamma - 1) eps^2 / (2 gamma^2)].
-  const double gam = p_.eos.gamma;
-  for (int a = 0; a < 3; ++a) c.ge[a] = static_cast<T>(p_.eos.rho0 * s.gravity[a] / p_.eos.B());
-  c.h1 = static_cast<T>(p_.eos.rho0 / gam);
-  c.h2 = static_cast<T>(-p_.eos.rho0 * (gam - 1.0) / (2.0 * gam * gam));
   // Wendland C2 gradient factor F(r) = cF (1 - q/2)^3, q = r/h < 2 (kernel.hpp), with the
   // constants hoisted out of the pair loop.
   c.inv_h = static_cast<T>(1.0 / h);
   c.cF = static_cast<T>(-5.0 * s.kernel.alpha / (h * h));
-  c.laminar = c.nu4 > T(0), c.artificial = c.alpha_h > T(0), c.sps = tau != nullptr;
   c.tau = tau;
+  setup_pair_terms(TermSetup{p_.terms, p_.eos, p_.viscosity, h, s.gravity}, c);
   const bool normalise = c.laminar && p_.laplacian_normalisation;
   const T dim = static_cast<T>(s.kernel.dim);
   const BodyMask fm = fluid_mask_, all = fluid_mask_ | boundary_mask_;

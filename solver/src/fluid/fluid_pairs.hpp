@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "valvesph/solver/fluid/terms.hpp"
 #include "valvesph/solver/neighbour_list.hpp"
 
 namespace vsph::solver::fluid {
@@ -29,16 +30,6 @@ struct PairBatch : NeighbourList<T> {
     for (size_t k = this->n; k % kLanes; ++k)
       this->j[k] = self, this->dx[k] = this->dy[k] = this->dz[k] = 0, this->r2[k] = r2_outside;
   }
-};
-
-/// Constants and switches of the pair terms (fluid_model.cpp fills them).
-template <class T>
-struct PairTerms {
-  T inv_h, cF, eta2, nu4, alpha_h, c0, k2dhc0, ge[3], h1, h2;
-  int diff = 0;  // 0 none, 1 Molteni 2009, 2 Fourtakas 2019
-  bool laminar = false, artificial = false, sps = false;
-  const T* pack = nullptr;      // kPack values per particle
-  const double* tau = nullptr;  // SPS stress, 6 per particle (sps only)
 };
 
 /// The particle i side of the pairs.

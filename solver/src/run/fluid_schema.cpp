@@ -34,16 +34,10 @@ const Binding<FluidSection>& fluid_section_binding() {
         .number("smagorinsky", "1", 0.12, 0.0, 1.0, "SPS Smagorinsky constant C_s",
                 [](F& f) -> double& { return f.fluid.sps.cs; })
         .number("isotropic_constant", "1", 0.0066, 0.0, 1.0, "SPS constant C_I",
-                [](F& f) -> double& { return f.fluid.sps.ci; })
-        .string("density_diffusion", "fourtakas2019", "density diffusion term",
-                fluid::term_names("density_diffusion"),
-                [](F& f) -> std::string& { return f.fluid.terms.density_diffusion; })
-        .number("delta", "1", 0.1, 0.0, 1.0, "density diffusion coefficient",
-                [](F& f) -> double& { return f.fluid.terms.delta; })
-        .number("artificial_viscosity", "1", 0.0, 0.0, 1.0, "Monaghan alpha (0: off)",
-                [](F& f) -> double& { return f.fluid.terms.alpha; })
-        .string("wall_no_slip", "adami2012", "wall velocity in the viscous terms",
-                {"adami2012", "dbc"}, [](F& f) -> std::string& { return f.fluid.wall_no_slip; })
+                [](F& f) -> double& { return f.fluid.sps.ci; });
+    fluid::bind_terms(b, [](F& f) -> fluid::FluidTerms& { return f.fluid.terms; });
+    b.string("wall_no_slip", "adami2012", "wall velocity in the viscous terms",
+             {"adami2012", "dbc"}, [](F& f) -> std::string& { return f.fluid.wall_no_slip; })
         .string("wall_boundary", "dbc",
                 "wall density: dbc (continuity, Crespo et al. 2007) or mdbc (extrapolated from a "
                 "ghost node in the fluid, English et al. 2022; walls need normal and layer)",

@@ -7,21 +7,13 @@
 #include <vector>
 
 #include "valvesph/solver/fluid/tait_eos.hpp"
+#include "valvesph/solver/fluid/terms.hpp"
 #include "valvesph/solver/fluid/turbulence_sps_dalrymple_rogers2006.hpp"
 #include "valvesph/solver/fluid/wall_mdbc.hpp"
 #include "valvesph/solver/neighbour_list.hpp"
 #include "valvesph/solver/system.hpp"
 
 namespace vsph::solver::fluid {
-
-/// Which terms are on (filled from names by select_terms() in terms.hpp).
-struct FluidTerms {
-  std::string density_diffusion = "fourtakas2019";  // "none", "molteni2009", "fourtakas2019"
-  double delta = 0.1;                               // diffusion coefficient
-  bool laminar = true;                              // Lo & Shao 2002
-  bool sps = true;                                  // Dalrymple & Rogers 2006
-  double alpha = 0.0;                               // artificial viscosity (0: off)
-};
 
 /// Defaults are solver.fluid's (blood, c0 = 10 x 2 m/s; test: FluidSection.DefaultsAreTheCases).
 struct FluidParams {
@@ -40,7 +32,7 @@ struct FluidParams {
   /// support is full (the trace within 20 % of d).
   bool laplacian_normalisation = true;
   double max_speed = 2.0;  // m/s, the declared largest flow speed (c0 = 10 x this by default)
-  double cfl = 0.2;                              // safety factor on the acoustic and force limits
+  double cfl = 0.2;        // safety factor on the acoustic and force limits
   bool single_precision = false;                 // pair arithmetic in float (positions stay double)
   std::array<double, 2> density_band{0.7, 1.3};  // x rho0; outside is a blow-up
   /// x rho0: a DBC wall particle above it is a blow-up (0: not checked, the default). The
@@ -95,7 +87,7 @@ class FluidModel : public Model {
   MdbcStats mdbc_stats_;
   bool count_pairs_ = false;
   double vmax_run_ = 0.0;  // largest fluid speed of the steps this process ran
-  SoaPositions soa_;  // positions as x, y, z arrays for the neighbour search (each evaluation)
+  SoaPositions soa_;       // positions as x, y, z arrays for the neighbour search (each evaluation)
 };
 
 }  // namespace vsph::solver::fluid
