@@ -199,9 +199,10 @@ template <class T, class Fetch>
       const size_t k = k0 + l;
       const T a = std::max(T(0), T(1) - T(0.5) * std::sqrt(R2[k]) * c.inv_h);
       const T F = c.cF * a * a * a;
-      dr[l] += q[kVol][l] * F *
-               ((pi.vx - q[kV][l]) * DX[k] + (pi.vy - q[kV + 1][l]) * DY[k] +
-                (pi.vz - q[kV + 2][l]) * DZ[k]);
+      // grad_i W_ij = F x_ij: V_j F times u_ij . x_ij.
+      dr[l] += ContinuityWcsph::pair<T>(q[kVol][l] * F, (pi.vx - q[kV][l]) * DX[k] +
+                                                            (pi.vy - q[kV + 1][l]) * DY[k] +
+                                                            (pi.vz - q[kV + 2][l]) * DZ[k]);
     }
   }
   PairSums<T> s;

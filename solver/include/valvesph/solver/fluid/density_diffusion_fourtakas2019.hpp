@@ -3,7 +3,6 @@
 // rho_ji^H = rho0 [(1 + rho0 g.x_ji / B)^(1/gamma) - 1] (the hydrostatic density difference).
 // With dh = 0 it is the delta-SPH term of Molteni & Colagrossi 2009 (Comput. Phys. Commun. 180).
 #pragma once
-#include <cmath>
 
 namespace vsph::solver::fluid {
 
@@ -11,10 +10,6 @@ struct DensityDiffusionFourtakas2019 {
   template <class T>
   static T pair(T k2dhc0, T rho_i, T rho_j, T dh, T F, T V_j) {
     return -k2dhc0 * ((rho_j - rho_i) - dh) * F * V_j;
-  }
-  /// rho_ji^H for g.x_ji = gdotx (x_ji = x_j - x_i), B = c0^2 rho0 / gamma.
-  static double hydrostatic(double rho0, double B, double gamma, double gdotx) {
-    return rho0 * (std::pow(1.0 + rho0 * gdotx / B, 1.0 / gamma) - 1.0);
   }
 };
 
