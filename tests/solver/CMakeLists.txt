@@ -3,6 +3,8 @@ valvesph_add_test(NAME solver_engine_tests LABEL unit
           test_inflow.cpp test_neighbour_select.cpp test_fluid_pairs.cpp test_wall_density.cpp
           test_fluid_section.cpp
   LIBS valvesph_solver)
+valvesph_add_test(NAME solver_engine_checklist_tests LABEL unit
+  SOURCES test_engine_checklists.cpp)
 valvesph_add_test(NAME solver_womersley_tests LABEL unit
   SOURCES test_womersley_profile.cpp LIBS valvesph_solver)
 valvesph_add_test(NAME solver_open_boundary_tests LABEL unit
