@@ -24,9 +24,9 @@ struct FluidTerms {
 /// speed, packed neighbour data) set by the fluid model, each term's by its set-up in terms.cpp.
 template <class T>
 struct PairTerms {
-  T inv_h = 0, cF = 0, eta2 = 0, c0 = 0;            // Wendland C2 gradient factor, eta^2 = 0.01 h^2
-  T nu4 = 0;                                        // laminar: 4 nu
-  T alpha_h = 0;                                    // artificial viscosity: alpha h
+  T inv_h = 0, cF = 0, eta2 = 0;  // Wendland C2 gradient factor, eta^2 = 0.01 h^2
+  T nu4 = 0;                      // laminar: 4 nu
+  T alpha_h = 0, c0 = 0;          // artificial viscosity: alpha h; the sound speed
   T k2dhc0 = 0, ge[3] = {0, 0, 0}, h1 = 0, h2 = 0;  // density diffusion (Fourtakas: ge, h1, h2)
   int diff = 0;                                     // 0 none, 1 Molteni 2009, 2 Fourtakas 2019
   bool laminar = false, artificial = false, sps = false;
