@@ -20,12 +20,14 @@ std::string where(const System& s, size_t i) {
   return os.str();
 }
 
-// Calls f(i, dynamics of i's body) for every particle, body by body, in parallel.
+// Calls f(i, dynamics of i's body) for every particle, body by body, in parallel; `integrated`:
+// only the bodies the scheme moves (Free) or whose density it integrates.
 template <class F>
-void for_each_particle(System& s, F&& f) {
+void for_each_particle(System& s, F&& f, bool integrated = false) {
   for (size_t b = 0; b < s.store.bodies().size(); ++b) {
     const BodyRange& br = s.store.body(static_cast<int>(b));
     const BodyDynamics& d = s.dynamics[b];
+    if (integrated && d.motion != Motion::Free && !d.integrate_density) continue;
     parallel_for(br.begin, br.end, [&](size_t i) { f(i, d); });
   }
 }
@@ -104,24 +106,28 @@ void TimeIntegrator::step(System& s, double dt_cap) {
 
 void TimeIntegrator::symplectic_step(System& s, double dt) {
   ParticleStore& st = s.store;
-  // Predictor: half step from t^n with the rates at t^n.
+  // Predictor: half step from t^n with the rates at t^n (the copies of x^n, v^n, rho^n only for
+  // the bodies the scheme integrates: only the corrector reads them).
   {
     double *x = st.real("position"), *v = st.real("velocity"), *r = st.real("density");
     double *x0 = st.real("position_n"), *v0 = st.real("velocity_n"), *r0 = st.real("density_n");
     const double *a = st.real("acceleration"), *dr = st.real("density_rate");
-    for_each_particle(s, [&](size_t i, const BodyDynamics& d) {
-      for (int k = 0; k < 3; ++k) {
-        x0[3 * i + k] = x[3 * i + k];
-        v0[3 * i + k] = v[3 * i + k];
-      }
-      r0[i] = r[i];
-      if (d.motion == Motion::Free)
-        for (int k = 0; k < 3; ++k) {
-          x[3 * i + k] += 0.5 * dt * v[3 * i + k];
-          v[3 * i + k] += 0.5 * dt * a[3 * i + k];
-        }
-      if (d.integrate_density) r[i] += 0.5 * dt * dr[i];
-    });
+    for_each_particle(
+        s,
+        [&](size_t i, const BodyDynamics& d) {
+          for (int k = 0; k < 3; ++k) {
+            x0[3 * i + k] = x[3 * i + k];
+            v0[3 * i + k] = v[3 * i + k];
+          }
+          r0[i] = r[i];
+          if (d.motion == Motion::Free)
+            for (int k = 0; k < 3; ++k) {
+              x[3 * i + k] += 0.5 * dt * v[3 * i + k];
+              v[3 * i + k] += 0.5 * dt * a[3 * i + k];
+            }
+          if (d.integrate_density) r[i] += 0.5 * dt * dr[i];
+        },
+        true);
   }
   for (auto& m : s.models) m->integrate(s, Update::HalfStep, dt);
   s.eval_time = s.time + 0.5 * dt;
@@ -132,19 +138,22 @@ void TimeIntegrator::symplectic_step(System& s, double dt) {
     const double *x0 = st.real("position_n"), *v0 = st.real("velocity_n"),
                  *r0 = st.real("density_n");
     const double *a = st.real("acceleration"), *dr = st.real("density_rate");
-    for_each_particle(s, [&](size_t i, const BodyDynamics& d) {
-      if (d.motion == Motion::Free)
-        for (int k = 0; k < 3; ++k) {
-          double vn = v0[3 * i + k] + dt * a[3 * i + k];
-          x[3 * i + k] = x0[3 * i + k] + 0.5 * dt * (vn + v0[3 * i + k]);
-          v[3 * i + k] = vn;
-        }
-      if (d.integrate_density) {
-        // rho^{n+1} = rho^n (2 - eps) / (2 + eps), eps = -(drho/dt / rho^{n+1/2}) dt
-        double eps = -dr[i] / r[i] * dt;
-        r[i] = r0[i] * (2.0 - eps) / (2.0 + eps);
-      }
-    });
+    for_each_particle(
+        s,
+        [&](size_t i, const BodyDynamics& d) {
+          if (d.motion == Motion::Free)
+            for (int k = 0; k < 3; ++k) {
+              double vn = v0[3 * i + k] + dt * a[3 * i + k];
+              x[3 * i + k] = x0[3 * i + k] + 0.5 * dt * (vn + v0[3 * i + k]);
+              v[3 * i + k] = vn;
+            }
+          if (d.integrate_density) {
+            // rho^{n+1} = rho^n (2 - eps) / (2 + eps), eps = -(drho/dt / rho^{n+1/2}) dt
+            double eps = -dr[i] / r[i] * dt;
+            r[i] = r0[i] * (2.0 - eps) / (2.0 + eps);
+          }
+        },
+        true);
   }
   for (auto& m : s.models) m->integrate(s, Update::FullStep, dt);
 }

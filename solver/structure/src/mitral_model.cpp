@@ -409,6 +409,11 @@ double MitralModel::dt_limit() const {
 
 double MitralModel::advance(double max_dt) {
   const double dt = std::min(dt_limit(), max_dt);
+  advance_by(dt);
+  return dt;
+}
+
+void MitralModel::advance_by(double dt) {
   // the preload is a dynamic relaxation towards the diseased geometry: damped more
   model_.damping = t_ < t0_ ? std::max(opt_.damping, opt_.preload_damping) : opt_.damping;
   const std::vector<Vec3> tips = papillary_tips(t_);
@@ -455,7 +460,6 @@ double MitralModel::advance(double max_dt) {
   const double t_before = t_;
   t_ += dt;
   maybe_remodel(t_before);
-  return dt;
 }
 
 }  // namespace vsph::structure

@@ -132,25 +132,27 @@ void MitralModel::copy_from_store(const System& s) {
 void MitralModel::copy_to_store(System& s) const {
   const size_t l0 = body_start(s, kLeaflets, body_.size());
   double *x = s.store.real("position"), *v = s.store.real("velocity");
-  solver::parallel_for(0, body_.size(), [&](size_t i) {
+  // a copy each step: serial (a parallel region costs more than it saves at these sizes)
+  for (size_t i = 0; i < body_.size(); ++i) {
     put(x, l0 + i, body_.x[i]);
     put(v, l0 + i, body_.v[i]);
-  });
+  }
 }
 
 void MitralModel::integrate(System& s, solver::Update u, double dt) {
   if (u == solver::Update::HalfStep) return;  // one update of the whole step
   // the model owns its bodies' x and v (no other model moves them): it writes them to the
   // store after each step and reads them back only on restore
-  double taken = 0.0;
+  // the System's step is at most max_dt's limit at this state (no sub-stepping is built)
+  VSPH_CHECK(dt <= limit_, "mitral valve: a step of " << dt << " s exceeds the leaflets' limit of "
+                                                      << limit_
+                                                      << " s (sub-stepping is not built)");
   try {
-    taken = advance(dt);
+    advance_by(dt);
   } catch (const Error& e) {
     throw solver::BlowUp("step " + std::to_string(s.step + 1) + ", t = " + std::to_string(t_) +
                          " s: " + e.what());
   }
-  VSPH_CHECK(taken == dt, "mitral valve: a step of " << dt << " s exceeds the leaflets' limit of "
-                                                     << taken << " s (sub-stepping is not built)");
   ++steps_this_run_;
   copy_to_store(s);
 }

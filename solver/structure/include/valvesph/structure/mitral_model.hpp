@@ -99,7 +99,7 @@ class MitralModel : public solver::Model {
   void compute(solver::System&) override {}
   /// On the scheme's last update: one step of the leaflets over dt (<= max_dt).
   void integrate(solver::System& s, solver::Update u, double dt) override;
-  double max_dt(const solver::System&) const override { return dt_limit(); }
+  double max_dt(const solver::System&) const override { return limit_ = dt_limit(); }
   bool needs_neighbours() const override { return false; }
   void end_step(solver::System& s) override;
   /// Writes the snapshot fields (F, P, Cauchy stress, contact, chord forces and tips) and the
@@ -121,6 +121,7 @@ class MitralModel : public solver::Model {
   void remodel();
   void keep_thickness();
   void maybe_remodel(double t_before);
+  void advance_by(double dt);
   void copy_from_store(const solver::System& s);
   void copy_to_store(solver::System& s) const;
   double ramp(double t, double origin, double duration) const;
@@ -149,6 +150,7 @@ class MitralModel : public solver::Model {
   std::vector<double> obstacle_s_;
   StepState state_;
   long steps_this_run_ = 0;  // steps this process took (the summary's throughput)
+  mutable double limit_ = 0.0;  // dt_limit() at the state max_dt() last saw
   int remodels_logged_ = 0;
 };
 
