@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <optional>
 
 #include "valvesph/core/check.hpp"
 
@@ -24,11 +26,17 @@ std::string csv_line(const std::vector<std::string>& cells) {
 }
 
 std::vector<std::vector<std::string>> parse_csv(const std::string& text, const std::string& where) {
-  std::vector<std::vector<std::string>> rows;
+  std::vector<std::vector<std::string>> out;
+  for (auto& r : parse_csv_rows(text, where)) out.push_back(std::move(r.cells));
+  return out;
+}
+
+std::vector<CsvRow> parse_csv_rows(const std::string& text, const std::string& where) {
+  std::vector<CsvRow> rows;
   std::vector<std::string> row;
   std::string cell;
   bool quoted = false, any = false;
-  size_t line = 1;
+  size_t line = 1, first = 1;  // first: the line the current row starts on
   for (size_t i = 0; i < text.size(); ++i) {
     char c = text[i];
     if (quoted) {
@@ -43,8 +51,10 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text, const s
       }
       continue;
     }
-    if (c == '"') {
-      VSPH_CHECK(cell.empty(), where << ": line " << line << ": quote inside an unquoted cell");
+    if (c == '"') {  // blanks before the opening quote are dropped
+      VSPH_CHECK(cell.find_first_not_of(" \t") == std::string::npos,
+                 where << ": line " << line << ": quote inside an unquoted cell");
+      cell.clear();
       quoted = any = true;
     } else if (c == ',') {
       row.push_back(cell);
@@ -53,11 +63,11 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text, const s
     } else if (c == '\n' || c == '\r') {
       if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
       if (any || !cell.empty()) row.push_back(cell);
-      if (!row.empty()) rows.push_back(row);
+      if (!row.empty()) rows.push_back({first, row});
       row.clear();
       cell.clear();
       any = false;
-      ++line;
+      first = ++line;
     } else {
       cell += c;
       any = true;
@@ -65,7 +75,74 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text, const s
   }
   VSPH_CHECK(!quoted, where << ": line " << line << ": unterminated quoted cell");
   if (any || !cell.empty()) row.push_back(cell);
-  if (!row.empty()) rows.push_back(row);
+  if (!row.empty()) rows.push_back({first, row});
+  return rows;
+}
+
+namespace {
+
+// The number a whole token spells (a leading '+' allowed), or nothing.
+std::optional<double> number(const std::string& tok) {
+  const char* b = tok.data() + (tok.size() > 1 && tok[0] == '+' ? 1 : 0);
+  const char* e = tok.data() + tok.size();
+  double v = 0.0;
+  const auto r = std::from_chars(b, e, v);
+  if (r.ec != std::errc() || r.ptr != e) return std::nullopt;
+  return v;
+}
+
+// The tokens of one line: cells split at ',' or ';', each trimmed and split at blanks; an
+// empty cell is an empty token (so that the error can name its column).
+std::vector<std::string> tokens(const std::string& line) {
+  std::vector<std::string> out;
+  size_t a = 0;
+  while (true) {
+    const size_t b = std::min(line.find_first_of(",;", a), line.size());
+    const std::string cell = line.substr(a, b - a);
+    size_t i = cell.find_first_not_of(" \t\r");
+    if (i == std::string::npos) out.emplace_back();
+    while (i != std::string::npos) {
+      const size_t j = std::min(cell.find_first_of(" \t\r", i), cell.size());
+      out.push_back(cell.substr(i, j - i));
+      i = cell.find_first_not_of(" \t\r", j);
+    }
+    if (b == line.size()) return out;
+    a = b + 1;
+  }
+}
+
+}  // namespace
+
+std::vector<NumberRow> read_number_csv(const std::filesystem::path& file, size_t columns,
+                                       const std::string& expected) {
+  const std::string f = file.string();
+  std::ifstream in(file);
+  VSPH_CHECK(in, f << ": cannot open the file (expected a CSV of " << expected << ")");
+  std::vector<NumberRow> rows;
+  bool content = false;  // a line other than blank or comment was seen
+  size_t lineno = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++lineno;
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::vector<std::string> tok = tokens(line);
+    const bool header = !content && !number(tok[0]);  // its first cell is not a number
+    content = true;
+    if (header) continue;
+    NumberRow row{lineno, {}};
+    for (size_t c = 0; c < tok.size(); ++c) {
+      const auto v = number(tok[c]);
+      VSPH_CHECK(v, f << ":" << lineno << ": column " << c + 1 << ": '" << tok[c]
+                      << "' is not a number (expected " << expected << ")");
+      VSPH_CHECK(std::isfinite(*v), f << ":" << lineno << ": column " << c + 1
+                                      << ": non-finite value '" << tok[c] << "'");
+      row.values.push_back(*v);
+    }
+    VSPH_CHECK(row.values.size() >= columns, f << ":" << lineno << ": expected " << columns
+                                               << " numbers (" << expected << "), got "
+                                               << row.values.size());
+    rows.push_back(std::move(row));
+  }
   return rows;
 }
 

@@ -1,42 +1,16 @@
 #include "valvesph/pipelines/cohort.hpp"
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <map>
 
 #include "valvesph/core/case.hpp"
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/csv.hpp"
 #include "valvesph/pipelines/out_layout.hpp"
 
 namespace vsph::pipe {
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    char ch = line[i];
-    if (quoted) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
-        ++i;
-      } else if (ch == '"') {
-        quoted = false;
-      } else {
-        out.back() += ch;
-      }
-    } else if (ch == '"') {
-      quoted = true;
-    } else if (ch == ',') {
-      out.emplace_back();
-    } else if (ch != '\r') {
-      out.back() += ch;
-    }
-  }
-  for (auto& f : out) {
-    auto a = f.find_first_not_of(" \t"), b = f.find_last_not_of(" \t");
-    f = a == std::string::npos ? "" : f.substr(a, b - a + 1);
-  }
-  return out;
-}
 
 std::vector<CohortEntry> read_cohort(const fs::path& csv_in) {
   fs::path csv = fs::absolute(csv_in).lexically_normal();
@@ -44,19 +18,24 @@ std::vector<CohortEntry> read_cohort(const fs::path& csv_in) {
   VSPH_CHECK(fs::is_regular_file(csv), f << ": cohort file does not exist");
   std::ifstream in(csv);
   VSPH_CHECK(in, f << ": cannot read the cohort file");
-  std::string line;
-  int lineno = 0, column = -1;
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  int column = -1;
   std::vector<CohortEntry> out;
   std::map<std::string, const CohortEntry*> ids;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    auto fields = split_csv_line(line);
+  for (CsvRow& row : parse_csv_rows(text, f)) {
+    const int lineno = static_cast<int>(row.line);
+    auto& fields = row.cells;
+    for (auto& c : fields) {
+      auto a = c.find_first_not_of(" \t"), b = c.find_last_not_of(" \t");
+      c = a == std::string::npos ? "" : c.substr(a, b - a + 1);
+    }
+    const bool blank = std::all_of(fields.begin(), fields.end(), [](auto& c) { return c.empty(); });
+    if (blank || fields[0].starts_with("#")) continue;
     if (column < 0) {
       for (std::size_t i = 0; i < fields.size(); ++i)
         if (fields[i] == "case") column = static_cast<int>(i);
-      VSPH_CHECK(column >= 0,
-                 f << ":" << lineno << ": the header needs a 'case' column, got '" << line << "'");
+      VSPH_CHECK(column >= 0, f << ":" << lineno << ": the header needs a 'case' column, got '"
+                                << csv_line(fields) << "'");
       continue;
     }
     VSPH_CHECK(static_cast<int>(fields.size()) > column && !fields[column].empty(),

@@ -3,11 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/csv.hpp"
 
 namespace vsph::seg {
 
@@ -110,27 +109,10 @@ std::array<Vector3d, 2> cluster_two(const std::vector<Vector3d>& pts) {
 }
 
 std::vector<Vector3d> read_points_csv(const std::filesystem::path& path) {
-  const std::string f = path.string();
-  std::ifstream in(path);
-  VSPH_CHECK(in, f << ": landmark file does not exist or cannot be read");
   std::vector<Vector3d> pts;
-  std::string line;
-  int lineno = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.empty() || line[0] == '#') continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream ss(line);
-    double x, y, z;
-    if (!(ss >> x >> y >> z)) {
-      VSPH_CHECK(lineno == 1, f << ":" << lineno << ": expected three numbers x,y,z in mm");
-      continue;  // header
-    }
-    VSPH_CHECK(std::isfinite(x) && std::isfinite(y) && std::isfinite(z),
-               f << ":" << lineno << ": non-finite coordinate");
-    pts.emplace_back(x, y, z);
-  }
-  VSPH_CHECK(!pts.empty(), f << ": no points");
+  for (const NumberRow& r : read_number_csv(path, 3, "x,y,z in mm"))
+    pts.emplace_back(r.values[0], r.values[1], r.values[2]);
+  VSPH_CHECK(!pts.empty(), path.string() << ": no points");
   return pts;
 }
 

@@ -21,19 +21,13 @@ std::string error_of(const fs::path& csv) {
 
 }  // namespace
 
-TEST(PipeCohort, SplitsQuotedFields) {
-  EXPECT_EQ(split_csv_line("a, b ,c"), (std::vector<std::string>{"a", "b", "c"}));
-  EXPECT_EQ(split_csv_line("\"x, y\",\"say \"\"hi\"\"\",\r"),
-            (std::vector<std::string>{"x, y", "say \"hi\"", ""}));
-}
-
 TEST(PipeCohort, ResolvesRowsAgainstTheCsvFolder) {
   fs::path d = fresh_dir("cohort_ok");
   fs::create_directories(d / "cases");
   write_case(d / "cases", "p01");
   write_case(d / "cases", "p02");
   std::ofstream(d / "c.csv")
-      << "# a comment\ngroup,case\n\nA,cases/p01.json\nB,\"cases/p02.json\"\n";
+      << "# a comment, \"quoted\"\ngroup , case\n\nA,cases/p01.json\nB, \"cases/p02.json\"\n";
   auto rows = read_cohort(d / "c.csv");
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].row, 1);

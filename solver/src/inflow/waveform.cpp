@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/csv.hpp"
 
 namespace vsph::solver::inflow {
 
@@ -20,26 +19,14 @@ Waveform Waveform::aortic(double peak, double cycle, double peak_time, double sy
 }
 
 Waveform Waveform::csv(const std::filesystem::path& file, double cycle) {
-  std::ifstream in(file);
-  VSPH_CHECK(in, file.string() << ": cannot open the inlet waveform");
   Waveform w;
   w.kind_ = Kind::Table;
   w.cycle_ = cycle;
-  std::string line;
-  int row = 0;
-  while (std::getline(in, line)) {
-    ++row;
-    if (line.empty() || line[0] == '#') continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream is(line);
-    double t, v;
-    if (!(is >> t >> v)) {
-      VSPH_CHECK(row == 1, file.string() << ": line " << row << ": expected time_s,velocity_m_s");
-      continue;  // header
-    }
+  for (const NumberRow& r : read_number_csv(file, 2, "time_s,velocity_m_s")) {
+    const double t = r.values[0], v = r.values[1];
     VSPH_CHECK(w.t_.empty() || t > w.t_.back(),
-               file.string() << ": line " << row << ": time " << t << " s is not increasing");
-    VSPH_CHECK(t >= 0 && t <= cycle, file.string() << ": line " << row << ": time " << t
+               file.string() << ":" << r.line << ": time " << t << " s is not increasing");
+    VSPH_CHECK(t >= 0 && t <= cycle, file.string() << ":" << r.line << ": time " << t
                                                    << " s outside the cycle [0, " << cycle << "]");
     w.t_.push_back(t);
     w.v_.push_back(v);

@@ -1,10 +1,9 @@
 #include "valvesph/structure/waveforms.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/csv.hpp"
 #include "valvesph/core/units.hpp"
 
 namespace vsph::structure {
@@ -73,23 +72,12 @@ Waveform default_papillary_motion(double period, double amplitude_m) {
 
 Waveform read_waveform_csv(const std::filesystem::path& path, const std::string& unit,
                            double period) {
-  std::ifstream in(path);
-  VSPH_CHECK(in, path.string() << ": cannot open waveform CSV");
   Waveform w;
   w.period = period;
-  std::string line;
-  size_t row = 0;
   const double factor = units::to_si(1.0, unit);
-  while (std::getline(in, line)) {
-    ++row;
-    if (row == 1 || line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    for (char& c : line)
-      if (c == ',' || c == ';') c = ' ';
-    std::istringstream ls(line);
-    double a, b;
-    VSPH_CHECK(ls >> a >> b, path.string() << ": line " << row << ": expected 'time, value'");
-    w.t.push_back(a);
-    w.v.push_back(b * factor);
+  for (const NumberRow& r : read_number_csv(path, 2, "time_s,value_" + unit)) {
+    w.t.push_back(r.values[0]);
+    w.v.push_back(r.values[1] * factor);
   }
   w.validate(path.string());
   return w;

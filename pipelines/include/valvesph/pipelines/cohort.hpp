@@ -17,11 +17,9 @@ struct CohortEntry {
   std::string load_error;
 };
 
-/// Splits one CSV line (RFC 4180 quoting: "a, b" and "" inside quotes).
-std::vector<std::string> split_csv_line(const std::string& line);
-
-/// Reads and checks a cohort: every case file exists, no two cases share an id, no id is one
-/// of the driver's own names under OUT. Throws one line naming the CSV, line and value otherwise.
+/// Reads and checks a cohort (core parse_csv_rows: RFC 4180 quoting, "#" comment rows): every case
+/// file exists, no two cases share an id, no id is one of the driver's own names under OUT. Throws
+/// one line naming the CSV, line and value otherwise.
 std::vector<CohortEntry> read_cohort(const fs::path& csv);
 
 }  // namespace vsph::pipe
