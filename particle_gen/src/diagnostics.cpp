@@ -11,13 +11,13 @@ namespace vsph::pgen {
 std::vector<double> kernel_sums(const std::vector<Vec3>& at, const std::vector<Vec3>& points,
                                 const std::vector<double>& volumes, double h) {
   CellList cl(points, 2 * h);
+  const WendlandC2 kernel(h);
   std::vector<double> s(at.size(), 0.0);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < long(at.size()); ++i) {
     double acc = 0;
-    cl.for_neighbours(at[i], 2 * h, [&](uint32_t j, double d2) {
-      acc += volumes[j] * wendland_c2(std::sqrt(d2), h);
-    });
+    cl.for_neighbours(at[i], 2 * h,
+                      [&](uint32_t j, double d2) { acc += volumes[j] * kernel.w(std::sqrt(d2)); });
     s[i] = acc;
   }
   return s;

@@ -216,7 +216,7 @@ RelaxStats relax_near_wall(std::vector<Vec3>& fluid, const std::vector<Vec3>& wa
     }
   std::vector<Vec3> step(mobile.size());
   std::vector<double> slot_vol(all.size());
-  const double inv_h = 1 / h, dw_over_r = -5 * wendland_c2(0, h) / (h * h);
+  const double alpha = WendlandC2(h).alpha, inv_h = 1 / h, dw_over_r = -5 * alpha / (h * h);
   for (int it = 0; it < o.iterations; ++it) {
     const CellList cl(all, 2 * h, 2);
     for (size_t q = 0; q < cl.size(); ++q) slot_vol[q] = vol[cl.slot_index(uint32_t(q))];
@@ -232,7 +232,7 @@ RelaxStats relax_near_wall(std::vector<Vec3>& fluid, const std::vector<Vec3>& wa
         sum += slot_vol[q] * a * a * a * a * (4 * hq + 1);
         if (d2 > 0) g += (slot_vol[q] * a * a * a) * (x - cl.slot_point(q));
       });
-      worst = std::max(worst, std::abs(wendland_c2(0, h) * sum - 1));
+      worst = std::max(worst, std::abs(alpha * sum - 1));
       Vec3 d = -0.5 * h * h * dw_over_r * g;
       const double len = d.norm();
       if (len > clip) d *= clip / len;

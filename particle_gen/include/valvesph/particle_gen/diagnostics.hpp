@@ -4,26 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "valvesph/core/kernel.hpp"
 #include "valvesph/particle_gen/geometry.hpp"
 
 namespace vsph::pgen {
-
-/// Wendland C2 kernel in 3D (Wendland 1995; the aortic FSI paper's eq. 4 kernel):
-/// W(q) = 21 / (16 pi h^3) (1 - q/2)^4 (2q + 1) for q = r/h <= 2.
-inline double wendland_c2(double r, double h) {
-  const double q = r / h;
-  if (q >= 2) return 0;
-  const double a = 1 - 0.5 * q;
-  return 21.0 / (16.0 * M_PI * h * h * h) * a * a * a * a * (2 * q + 1);
-}
-
-/// dW/dr of the Wendland C2 kernel: -5 alpha q (1 - q/2)^3 / h.
-inline double wendland_c2_dr(double r, double h) {
-  const double q = r / h;
-  if (q >= 2) return 0;
-  const double a = 1 - 0.5 * q;
-  return -5.0 * 21.0 / (16.0 * M_PI * h * h * h) * q * a * a * a / h;
-}
 
 struct KernelSums {
   double min = 0, max = 0, mean = 0;

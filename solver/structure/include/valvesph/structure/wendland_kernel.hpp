@@ -1,12 +1,12 @@
-// The engine's Wendland C2 kernel (valvesph/solver/kernel.hpp) with the vector gradient the
+// The one Wendland C2 kernel (valvesph/core/kernel.hpp) with the vector gradient the
 // total-Lagrangian terms use.
 #pragma once
-#include "valvesph/solver/kernel.hpp"
+#include "valvesph/core/kernel.hpp"
 #include "valvesph/structure/neo_hookean.hpp"
 
 namespace vsph::structure {
 
-using solver::WendlandC2;
+using vsph::WendlandC2;
 
 /// grad_i W(|d|), d = x_i - x_j.
 inline Vec3 kernel_gradient(const WendlandC2& k, const Vec3& d) {
