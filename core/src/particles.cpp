@@ -147,6 +147,18 @@ void write_particle_set(hid_t file, const std::string& root, const ParticleSet& 
   h5::set_attr(r, "bodies", names);
 }
 
+json read_set_attributes(hid_t group, const std::string& where) {
+  if (!h5::has_attr(group, "attributes")) return json::object();
+  json j;
+  try {
+    j = json::parse(h5::attr_string(group, "attributes"));
+  } catch (const json::exception&) {
+    VSPH_FAIL(where << ": attributes are not valid JSON");
+  }
+  VSPH_CHECK(j.is_object(), where << ": attributes are not a JSON object");
+  return j;
+}
+
 ParticleSet read_particle_set(hid_t file, const std::string& root,
                               const std::vector<std::string>& fields) {
   h5::Handle rootg;
@@ -157,11 +169,7 @@ ParticleSet read_particle_set(hid_t file, const std::string& root,
   }
   ParticleSet set;
   VSPH_CHECK(h5::has_attr(r, "bodies"), "HDF5 group " << root << " is not a particle set");
-  try {
-    set.attributes = json::parse(h5::attr_string(r, "attributes"));
-  } catch (const json::exception&) {
-    VSPH_FAIL("HDF5 group " << root << ": attributes are not valid JSON");
-  }
+  set.attributes = read_set_attributes(r, "HDF5 group " + root);
   std::string names = h5::attr_string(r, "bodies");
   size_t pos = 0;
   while (!names.empty() && pos <= names.size()) {

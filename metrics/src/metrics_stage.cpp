@@ -8,6 +8,7 @@
 #include "valvesph/core/h5.hpp"
 #include "valvesph/core/log.hpp"
 #include "valvesph/core/manifest.hpp"
+#include "valvesph/core/particles.hpp"
 #include "valvesph/core/units.hpp"
 #include "valvesph/metrics/time_series.hpp"
 
@@ -300,8 +301,7 @@ Geometry load_geometry(const ResultsData& data, const std::vector<fs::path>& in_
     if (!m) continue;
     if (m->stage == "particles" && fs::exists(d / "particles.h5")) {
       h5::Handle f = h5::open_file(d / "particles.h5");
-      if (h5::has_attr(f.id(), "attributes"))
-        take(g, json::parse(h5::attr_string(f.id(), "attributes")), false);
+      take(g, read_set_attributes(f.id(), (d / "particles.h5").string()), false);
     } else if (m->stage == "segmentation" && fs::exists(d / "landmarks.json")) {
       const std::string f = (d / "landmarks.json").string();
       const json j = read_json_file(f);

@@ -2,6 +2,7 @@
 
 #include "valvesph/core/check.hpp"
 #include "valvesph/core/h5.hpp"
+#include "valvesph/core/particles.hpp"
 
 namespace vsph::metrics {
 
@@ -12,8 +13,7 @@ ResultsData::ResultsData(const std::filesystem::path& file) : file_(file), reade
     scalars_.push_back(reader_.scalars(k));
     if (k == 0) {
       h5::Handle g = h5::open_group(f.id(), step_group(k));
-      if (h5::has_attr(g.id(), "attributes"))
-        attributes_ = json::parse(h5::attr_string(g.id(), "attributes"));
+      attributes_ = read_set_attributes(g.id(), file.string() + ": " + step_group(k));
       for (const std::string& body : h5::list(g.id())) {
         h5::Handle b = h5::open_group(g.id(), body);
         fields_.emplace_back(body, h5::list(b.id()));

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "valvesph/core/check.hpp"
+#include "valvesph/core/h5.hpp"
 #include "valvesph/core/particles.hpp"
 #include "valvesph/core/results.hpp"
 
@@ -43,6 +44,26 @@ TEST(Particles, H5RoundTrip) {
   EXPECT_TRUE(l.at("region").integer);
   EXPECT_EQ(l.at("region").ints[1], kRegionP3);
   EXPECT_EQ(region_name(kRegionP3), "P3");
+  fs::remove(p);
+}
+
+TEST(Particles, SetAttributesAreReadAloneAndChecked) {
+  fs::path p = fs::temp_directory_path() / ("vsph_attrs_" + std::to_string(::getpid()) + ".h5");
+  write_particles_file(p, sample());
+  {
+    h5::Handle f = h5::open_file(p);
+    EXPECT_EQ(read_set_attributes(f.id(), "x")["spacing"], 5e-4);
+  }
+  h5::Handle f = h5::create_file(p);
+  EXPECT_EQ(read_set_attributes(f.id(), "x"), json::object());  // none: empty
+  h5::set_attr(f.id(), "attributes", std::string("{bad"));
+  try {
+    read_set_attributes(f.id(), "the.h5");
+    ADD_FAILURE() << "bad attributes accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "the.h5: attributes are not valid JSON");
+  }
+  f = h5::Handle();
   fs::remove(p);
 }
 

@@ -28,12 +28,12 @@
 //   contact             1       1  int: 1 when in contact this step (results)
 //   contact_pressure    Pa      1  (results)
 #pragma once
+#include <hdf5.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <hdf5.h>
 
 #include "valvesph/core/config.hpp"
 
@@ -55,10 +55,18 @@ enum ParticleFlag : int32_t {
 /// Values of the "region" field: Carpentier scallops and aortic regions.
 enum RegionTag : int32_t {
   kRegionNone = 0,
-  kRegionA1 = 1, kRegionA2 = 2, kRegionA3 = 3,
-  kRegionP1 = 4, kRegionP2 = 5, kRegionP3 = 6,
-  kRegionAscending = 10, kRegionArch = 11, kRegionBranch1 = 12, kRegionBranch2 = 13,
-  kRegionBranch3 = 14, kRegionDescending = 15,
+  kRegionA1 = 1,
+  kRegionA2 = 2,
+  kRegionA3 = 3,
+  kRegionP1 = 4,
+  kRegionP2 = 5,
+  kRegionP3 = 6,
+  kRegionAscending = 10,
+  kRegionArch = 11,
+  kRegionBranch1 = 12,
+  kRegionBranch2 = 13,
+  kRegionBranch3 = 14,
+  kRegionDescending = 15,
 };
 
 /// Name of a region tag ("A1", "P2", "arch", ...), "none" for 0.
@@ -108,6 +116,10 @@ void write_particle_set(hid_t file, const std::string& root, const ParticleSet& 
 /// Reads a set written by write_particle_set; `fields` limits which fields are read (empty: all).
 ParticleSet read_particle_set(hid_t file, const std::string& root,
                               const std::vector<std::string>& fields = {});
+
+/// The "attributes" JSON object of a particle set's group (an empty object if it has none),
+/// without reading the bodies; throws naming `where` if it is not a JSON object.
+json read_set_attributes(hid_t group, const std::string& where);
 
 /// Whole-file helpers for particles.h5.
 void write_particles_file(const fs::path& path, const ParticleSet& set);
