@@ -13,7 +13,7 @@ const char* kRoles[3] = {"upstream", "vena_contracta", "downstream"};
 // The discs at the declared arc lengths, each interpolated linearly between its two rows.
 std::string place_along_centreline(Settings& settings, const Geometry& geometry) {
   const auto& c = geometry.centreline;
-  const char* keys[3] = {"lvot_distance", "vena_contracta_distance", "ascending_distance"};
+  const char* keys[3] = {"lvot_distance_mm", "vena_contracta_distance_mm", "ascending_distance_mm"};
   for (int k = 0; k < 3; ++k) {
     const double s = 1e3 * settings.auto_plane_distances[k];
     VSPH_CHECK(s <= c.back().s_mm,

@@ -56,7 +56,7 @@ std::shared_ptr<Schema> metrics_schema() {
   s->number("contact_pressure_threshold", "kPa", 50.0, 0.0, {},
             "contact pressure counted as "
             "coaptation (Rim et al. 2014: 50 kPa)");
-  s->number("coaptation_radius", "mm", 1.0, 0.0, 20.0,
+  s->number("coaptation_radius_mm", "mm", 1.0, 0.0, 20.0,
             "a free-edge particle is coapted when a "
             "contact particle lies this close");
   s->number("contact_distance", "mm", 0.0, 0.0, 20.0,
@@ -66,7 +66,8 @@ std::shared_ptr<Schema> metrics_schema() {
   s->number("footprint_factor", "", 0.71, 0.5, 2.0,
             "radius of a particle's projected footprint "
             "in spacings (0.71 closes a square lattice)");
-  s->number("raster_cell", "mm", 0.0, 1e-3, 10.0, "cell of the area raster; default: spacing / 4")
+  s->number("raster_cell_mm", "mm", 0.0, 1e-3, 10.0,
+            "cell of the area raster; default: spacing / 4")
       .optional();
   s->number("closed_area_fraction", "", 0.05, 1e-4, 0.9,
             "valve counted closed below this share "
@@ -75,7 +76,7 @@ std::shared_ptr<Schema> metrics_schema() {
             "mechanical leaflet: open above closed + this share of its stops' span "
             "(angle_open_deg - angle_closed_deg), closed below it; fully open above open - this "
             "share");
-  s->number("neighbour_exclusion", "mm", 0.0, 0.0, 100.0,
+  s->number("neighbour_exclusion_mm", "mm", 0.0, 0.0, 100.0,
             "penetration check: particles of one leaflet closer than this in the reference "
             "(reference_position, else the first saved step) are neighbours, and leaflet particles "
             "this close to a chord's anchor belong "
@@ -87,7 +88,7 @@ std::shared_ptr<Schema> metrics_schema() {
   s->number("slab_spacings", "", 2.0, 0.5, 20.0,
             "thickness of a plane's sampling slab in "
             "particle spacings");
-  s->number("opening_offset", "mm", 3.0, 0.0, 100.0,
+  s->number("opening_offset_mm", "mm", 3.0, 0.0, 100.0,
             "openings are sampled this far inside the "
             "lumen");
   s->number("tawss_low", "Pa", 0.4, 0.0, {}, "low-TAWSS threshold");
@@ -119,13 +120,21 @@ std::shared_ptr<Schema> metrics_schema() {
              "tangent, radius 1.1 x its section's farthest wall point), else along the inlet "
              "opening's straight axis (read from results, particles or landmarks; radius 1.1 x "
              "the inlet's)");
-  s->number("lvot_distance", "mm", 8.0, 0.0, 500.0,
+  s->number("lvot_distance_mm", "mm", 8.0, 0.0, 500.0,
             "auto plane lvot: arc length from the inlet along the centreline (else its axis)");
-  s->number("vena_contracta_distance", "mm", 20.0, 0.0, 500.0,
+  s->number("vena_contracta_distance_mm", "mm", 20.0, 0.0, 500.0,
             "auto plane vena_contracta: arc length from the inlet along the centreline");
-  s->number("ascending_distance", "mm", 35.0, 0.0, 500.0,
+  s->number("ascending_distance_mm", "mm", 35.0, 0.0, 500.0,
             "auto plane ascending: arc length from the inlet along the centreline (defaults: "
             "the aortic_arch example's planes, placed along its inlet axis by hand)");
+  // keys in mm carry _mm (issue 25): the old names say where they went
+  s->moved("coaptation_radius", "metrics.coaptation_radius_mm");
+  s->moved("raster_cell", "metrics.raster_cell_mm");
+  s->moved("neighbour_exclusion", "metrics.neighbour_exclusion_mm");
+  s->moved("opening_offset", "metrics.opening_offset_mm");
+  s->moved("lvot_distance", "metrics.lvot_distance_mm");
+  s->moved("vena_contracta_distance", "metrics.vena_contracta_distance_mm");
+  s->moved("ascending_distance", "metrics.ascending_distance_mm");
   return s;
 }
 
@@ -150,16 +159,16 @@ Settings Settings::from(const Config& c, const std::string& scenario) {
   if (c.has("cycle_period")) s.cycle_period = c.si("cycle_period");
   if (c.has("peak_systole_time")) s.peak_systole_time = c.si("peak_systole_time");
   s.contact_threshold = c.si("contact_pressure_threshold");
-  s.coaptation_radius = c.si("coaptation_radius");
+  s.coaptation_radius = c.si("coaptation_radius_mm");
   if (c.has("contact_distance")) s.contact_distance = c.si("contact_distance");
   s.footprint_factor = c.number("footprint_factor");
-  if (c.has("raster_cell")) s.raster_cell = c.si("raster_cell");
+  if (c.has("raster_cell_mm")) s.raster_cell = c.si("raster_cell_mm");
   s.closed_fraction = c.number("closed_area_fraction");
   s.leaflet_open_fraction = c.number("leaflet_open_fraction");
   s.slab_factor = c.number("slab_spacings");
-  if (c.has("neighbour_exclusion")) s.neighbour_exclusion = c.si("neighbour_exclusion");
+  if (c.has("neighbour_exclusion_mm")) s.neighbour_exclusion = c.si("neighbour_exclusion_mm");
   s.penetration_fraction = c.number("penetration_fraction");
-  s.opening_offset = c.si("opening_offset");
+  s.opening_offset = c.si("opening_offset_mm");
   s.tawss_low = c.si("tawss_low");
   s.tawss_high = c.si("tawss_high");
   s.ecap_high = c.number("ecap_high");
@@ -209,13 +218,14 @@ Settings Settings::from(const Config& c, const std::string& scenario) {
     s.lines.push_back(l);
   }
   s.auto_planes = c.boolean("auto_planes");
-  s.auto_plane_distances = {c.si("lvot_distance"), c.si("vena_contracta_distance"),
-                            c.si("ascending_distance")};
-  VSPH_CHECK(s.auto_plane_distances[0] < s.auto_plane_distances[1] &&
-                 s.auto_plane_distances[1] < s.auto_plane_distances[2],
-             p << ": lvot_distance < vena_contracta_distance < ascending_distance expected, got "
-               << c.number("lvot_distance") << ", " << c.number("vena_contracta_distance") << ", "
-               << c.number("ascending_distance") << " mm");
+  s.auto_plane_distances = {c.si("lvot_distance_mm"), c.si("vena_contracta_distance_mm"),
+                            c.si("ascending_distance_mm")};
+  VSPH_CHECK(
+      s.auto_plane_distances[0] < s.auto_plane_distances[1] &&
+          s.auto_plane_distances[1] < s.auto_plane_distances[2],
+      p << ": lvot_distance_mm < vena_contracta_distance_mm < ascending_distance_mm expected, got "
+        << c.number("lvot_distance_mm") << ", " << c.number("vena_contracta_distance_mm") << ", "
+        << c.number("ascending_distance_mm") << " mm");
   return s;
 }
 

@@ -319,7 +319,7 @@ TEST(MetricsStage, AorticPlanesPlacedFromTheInlet) {
   fs::path solver = synth::fresh_dir("aortic_auto_solver");
   synth::write_aortic(solver);
   const std::string dist =
-      R"("lvot_distance": 4, "vena_contracta_distance": 8, "ascending_distance": 12)";
+      R"("lvot_distance_mm": 4, "vena_contracta_distance_mm": 8, "ascending_distance_mm": 12)";
   Sheet a = run_case("aortic_auto",
                      R"({"id": "a", "scenario": "aortic_fsi", "metrics": {)" + dist + "}}", solver);
   Sheet e = run_case("aortic_explicit", R"({"id": "e", "scenario": "aortic_fsi", "metrics": {
@@ -360,8 +360,8 @@ TEST(MetricsStage, AorticPlanesPlacedFromTheInlet) {
   EXPECT_NEAR(l.value("eoa_continuity"), e.value("eoa_continuity"), 1e-12);
   EXPECT_NEAR(l.value("flow_rate_peak_lvot"), e.value("flow_rate_peak_lvot"), 1e-9);
   run_case("aortic_auto_order",
-           R"({"id": "o", "scenario": "aortic_fsi", "metrics": {"lvot_distance": 10,
-               "vena_contracta_distance": 8}})",
+           R"({"id": "o", "scenario": "aortic_fsi", "metrics": {"lvot_distance_mm": 10,
+               "vena_contracta_distance_mm": 8}})",
            solver, 1);
 }
 
@@ -392,8 +392,8 @@ TEST(MetricsStage, AorticPlanesPlacedAlongTheCentreline) {
     return vsph::CentrelineRow{s, p, t.normalized(), 3.5, 40.0, 4.0};
   };
   const std::string dist =
-      R"({"id": "c", "scenario": "aortic_fsi", "metrics": {"lvot_distance": 4,
-          "vena_contracta_distance": 8, "ascending_distance": 12}})";
+      R"({"id": "c", "scenario": "aortic_fsi", "metrics": {"lvot_distance_mm": 4,
+          "vena_contracta_distance_mm": 8, "ascending_distance_mm": 12}})";
   fs::path straight = seg_folder(
       "aortic_cl_straight",
       {row(0, {0, 0, 0}, {0, 0, 1}), row(6, {0, 0, 6}, {0, 0, 1}), row(16, {0, 0, 16}, {0, 0, 1})});
@@ -427,7 +427,7 @@ TEST(MetricsStage, AorticPlanesPlacedAlongTheCentreline) {
   EXPECT_NEAR(planes["planes"][0]["centre_mm"][2].get<double>(), 4.0, 1e-6);
 
   run_case("aortic_cl_too_short",
-           R"({"id": "s", "scenario": "aortic_fsi", "metrics": {"ascending_distance": 40}})",
+           R"({"id": "s", "scenario": "aortic_fsi", "metrics": {"ascending_distance_mm": 40}})",
            solver, 1, bent);
   run_case(
       "aortic_cl_broken", dist, solver, 1,

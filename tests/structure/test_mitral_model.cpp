@@ -56,9 +56,9 @@ TEST(MitralModel, SecondaryMrDilatesAnnulusAndMovesTips) {
                               {"annulus_dilation", 1.2},
                               {"pathology_ramp", 1e-4},
                               {"pathology_settle", 0.0},
-                              {"papillary_amplitude", 0.0},
-                              {"papillary_apical", 4.0},
-                              {"papillary_lateral", 2.0},
+                              {"papillary_amplitude_mm", 0.0},
+                              {"papillary_apical_mm", 4.0},
+                              {"papillary_lateral_mm", 2.0},
                               {"mass_scaling", 100.0}}));
   // the diseased geometry is reached in a preload that ends at the cycle start
   ASSERT_NEAR(m.preload(), 1e-4, 1e-15);
@@ -83,8 +83,8 @@ TEST(MitralModel, PreloadIsUnloadedAndHoldsTheTips) {
   // secondary MR's preload: no transvalvular pressure and the papillary curve held at its
   // cycle-start value until the cycle starts; the other conditions have none
   const MitralOptions o = options_from_config(schema()->load(json{{"pathology", "secondary_mr"},
-                                                                  {"papillary_apical", 0.0},
-                                                                  {"papillary_lateral", 0.0}},
+                                                                  {"papillary_apical_mm", 0.0},
+                                                                  {"papillary_lateral_mm", 0.0}},
                                                              "solver.structure"),
                                               0.8, "closed");
   const ParticleSet set = make_synthetic_valve({});
@@ -126,9 +126,9 @@ MitralOptions secondary_preload(double remodel_interval, bool remodel_chords = t
                   {"annulus_dilation", 1.2},
                   {"pathology_ramp", 0.004},
                   {"pathology_settle", 0.002},
-                  {"papillary_amplitude", 0.0},
-                  {"papillary_apical", 2.0},
-                  {"papillary_lateral", 1.0},
+                  {"papillary_amplitude_mm", 0.0},
+                  {"papillary_apical_mm", 2.0},
+                  {"papillary_lateral_mm", 1.0},
                   {"remodel_interval", remodel_interval},
                   {"mass_scaling", 100.0}});
 }
@@ -505,7 +505,8 @@ TEST(MitralModel, EachBoundParameterDefaultsAsItsOptionsField) {
             (std::vector<std::string>{"youngs_modulus", "chordae_contact"}));
   // Each bound value reaches its field in SI.
   const MitralOptions r = options_from_config(
-      schema()->load(json{{"youngs_modulus", 2.0}, {"papillary_apical", 7.0}}, "s"), 0.8, "open");
+      schema()->load(json{{"youngs_modulus", 2.0}, {"papillary_apical_mm", 7.0}}, "s"), 0.8,
+      "open");
   EXPECT_DOUBLE_EQ(r.material.youngs_modulus, 2.0e6);
   EXPECT_DOUBLE_EQ(r.papillary_apical, 7.0e-3);
 }
@@ -529,7 +530,7 @@ TEST(MitralModel, UnloadedValveStaysAtRestWithLayersCloserThanTheSpacing) {
   const double dp = 0.5e-3;
   squeeze_layers(set, dp, 0.25 * dp);
   MitralModel m(set, options({{"peak_pressure", 0.0},
-                              {"papillary_amplitude", 0.0},
+                              {"papillary_amplitude_mm", 0.0},
                               {"leaflet_contact", false},
                               {"self_contact", false},
                               {"chordae_contact", false},

@@ -112,7 +112,7 @@ std::unique_ptr<FluidSetup> setup_fluid(const StageContext& ctx) {
   VSPH_CHECK(h >= s.spacing && h <= 3.0 * s.spacing,
              in.string() << ": smoothing_length " << h << " m is not 1 to 3 x the spacing "
                          << s.spacing << " m");
-  s.configure(bounding_domain(s.store, engine.si("domain_margin") + 2.0 * h), h);
+  s.configure(bounding_domain(s.store, engine.si("domain_margin_mm") + 2.0 * h), h);
   const FluidSection fsec = read_fluid_section(fcfg, engine);
   const fluid::FluidParams& fp = fsec.fluid;
   s.gravity = fsec.gravity;

@@ -22,7 +22,8 @@ std::shared_ptr<Schema> engine_schema() {
       {"symplectic", "verlet"});
   s->number("cfl", "1", 0.2, 0.01, 0.5, "safety factor on the acoustic and force step limits");
   s->number("dt_max", "ms", 0.1, 1e-6, 10.0, "largest time step");
-  s->number("domain_margin", "mm", 5.0, 0.0, 1000.0, "box margin around the particles");
+  s->number("domain_margin_mm", "mm", 5.0, 0.0, 1000.0, "box margin around the particles");
+  s->moved("domain_margin", "solver.engine.domain_margin_mm");
   return s;
 }
 

@@ -25,6 +25,11 @@ const Binding<MitralOptions>& options_binding() {
     b.schema().moved("h_over_dp",
                      "particles.smoothing_factor (the solver takes particles.h5's "
                      "smoothing_length)");
+    // keys in mm carry _mm (issue 25)
+    b.schema().moved("chord_insertion_radius", "solver.structure.chord_insertion_radius_mm");
+    b.schema().moved("papillary_apical", "solver.structure.papillary_apical_mm");
+    b.schema().moved("papillary_lateral", "solver.structure.papillary_lateral_mm");
+    b.schema().moved("papillary_amplitude", "solver.structure.papillary_amplitude_mm");
     b.number("cfl", "1", 0.3, 0.01, 1.0,
              "dt = cfl min(h, 2 closest spacing) / (solid sound speed + max speed)",
              &MitralOptions::cfl);
@@ -57,7 +62,7 @@ const Binding<MitralOptions>& options_binding() {
              "chord onset factor p: pulls once L >= p L0; p < 1 pre-tensions the chords "
              "at the segmented phase, loaded over the pressure ramp; 0 takes particles.h5's",
              &MitralOptions::chord_slack);
-    b.number("chord_insertion_radius", "mm", 0.0, 0.0, 5.0,
+    b.number("chord_insertion_radius_mm", "mm", 0.0, 0.0, 5.0,
              "0: each chord pulls on its anchor particle (mitral SPH paper); > 0: on the leaflet "
              "particles within this radius of it, by volume (a chord fans out at its insertion)",
              &MitralOptions::chord_insertion_radius);
@@ -69,9 +74,9 @@ const Binding<MitralOptions>& options_binding() {
              &MitralOptions::stiffness_reduction);
     b.number("annulus_dilation", "1", 1.3, 1.0, 2.0, "secondary MR: annulus radius factor",
              &MitralOptions::annulus_dilation);
-    b.number("papillary_apical", "mm", 5.0, 0.0, 30.0, "secondary MR: tips moved apically",
+    b.number("papillary_apical_mm", "mm", 5.0, 0.0, 30.0, "secondary MR: tips moved apically",
              &MitralOptions::papillary_apical);
-    b.number("papillary_lateral", "mm", 3.0, 0.0, 30.0, "secondary MR: tips moved laterally",
+    b.number("papillary_lateral_mm", "mm", 3.0, 0.0, 30.0, "secondary MR: tips moved laterally",
              &MitralOptions::papillary_lateral);
     b.number("pathology_ramp", "s", 0.15, 0.0, 1.0,
              "secondary MR: time to reach the diseased geometry, before the cycle starts",
@@ -110,7 +115,7 @@ const Binding<MitralOptions>& options_binding() {
                       "CSV time_s, LV-LA pressure (replaces the default curve)");
     b.schema().string("pressure_csv_unit", "mmHg", "unit of the pressure CSV values",
                       {"mmHg", "Pa", "kPa"});
-    b.schema().number("papillary_amplitude", "mm", 3.0, 0.0, 20.0,
+    b.schema().number("papillary_amplitude_mm", "mm", 3.0, 0.0, 20.0,
                       "systolic tip motion towards the annulus (default curve)");
     b.schema().string("papillary_csv", "", "CSV time_s, tip displacement towards the annulus (mm)");
     b.schema().moved("output_interval", "solver.time.output_interval (ms)");
@@ -133,7 +138,7 @@ MitralOptions options_from_config(const Config& c, double T, const std::string& 
           ? default_transvalvular_pressure(T, c.number("peak_pressure"))
           : read_waveform_csv(path(c.string("pressure_csv")), c.string("pressure_csv_unit"), T);
   o.papillary = c.string("papillary_csv").empty()
-                    ? default_papillary_motion(T, c.si("papillary_amplitude"))
+                    ? default_papillary_motion(T, c.si("papillary_amplitude_mm"))
                     : read_waveform_csv(path(c.string("papillary_csv")), "mm", T);
   double f = c.number("start_fraction");
   if (f < 0.0) f = phase == "closed" ? 0.3 : 0.0;
