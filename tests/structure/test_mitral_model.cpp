@@ -326,11 +326,7 @@ struct ValveSystem {
   solver::TimeIntegrator integrator;
   MitralModel* m = nullptr;
   ValveSystem(const ParticleSet& set, const MitralOptions& o) {
-    auto owned = std::make_unique<MitralModel>(set, o);
-    m = owned.get();
-    m->populate(s.store);
-    s.add(std::move(owned));
-    s.time = m->time();
+    m = &MitralModel::add_to(s, set, o);
     integrator.setup(s);
   }
   void step() {

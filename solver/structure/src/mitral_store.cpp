@@ -68,6 +68,16 @@ std::vector<std::string> MitralModel::output_fields() {
           "stiffness"};
 }
 
+MitralModel& MitralModel::add_to(System& s, const ParticleSet& particles,
+                                 const MitralOptions& options) {
+  auto owned = std::make_unique<MitralModel>(particles, options);
+  MitralModel& m = *owned;
+  m.populate(s.store);
+  s.add(std::move(owned));
+  s.time = m.time();
+  return m;
+}
+
 void MitralModel::populate(ParticleStore& st) const {
   VSPH_CHECK(st.size() == 0 && st.bodies().empty(), "mitral valve: the store must start empty");
   const int L = st.add_body(kLeaflets, "elastic_solid");

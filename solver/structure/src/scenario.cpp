@@ -157,11 +157,7 @@ void run(StageContext& ctx, const Config& solver) {
       options_from_config(solver.section("structure"), time.si("cycle_period"), phase, &ctx.kase);
   // the valve is one model on the engine's System: its store holds the leaflets and chordae
   solver::System system;
-  auto owned = std::make_unique<MitralModel>(particles, opt);
-  MitralModel& model = *owned;
-  model.populate(system.store);
-  system.add(std::move(owned));
-  system.time = model.time();
+  MitralModel& model = MitralModel::add_to(system, particles, opt);
   solver::TimeIntegrator integrator(solver::read_step_control(solver.section("engine")));
   integrator.setup(system);
 

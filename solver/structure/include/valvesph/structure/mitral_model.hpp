@@ -90,9 +90,10 @@ class MitralModel : public solver::Model {
 
   // ---- the model on a System (mitral_store.cpp) ----
   std::string name() const override { return "mitral_valve"; }
-  /// Adds the bodies `leaflets` and `chordae` with the results' fields (docs/contracts.md)
-  /// and the checkpoint's (reference shape, chord rest lengths) to an empty store.
-  void populate(solver::ParticleStore& st) const;
+  /// Builds the valve on an empty System: its bodies in the store, the model in its list, the
+  /// clock at the model's start (a preload's, if any); the integrator's setup() follows.
+  static MitralModel& add_to(solver::System& s, const ParticleSet& particles,
+                             const MitralOptions& options);
   /// The fields of a results.h5 snapshot.
   static std::vector<std::string> output_fields();
   void setup(solver::System& s) override;
@@ -122,6 +123,9 @@ class MitralModel : public solver::Model {
   void keep_thickness();
   void maybe_remodel(double t_before);
   void advance_by(double dt);
+  /// Adds the bodies `leaflets` and `chordae` with the results' fields (docs/contracts.md)
+  /// and the checkpoint's (reference shape, chord rest lengths) to an empty store.
+  void populate(solver::ParticleStore& st) const;
   void copy_from_store(const solver::System& s);
   void copy_to_store(solver::System& s) const;
   double ramp(double t, double origin, double duration) const;
